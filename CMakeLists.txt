@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(vigil VERSION 0.1.0 LANGUAGES CXX)
+
+# vigil: inspection planning with mobile robots (Faigl, Kulich, Preucil 2011).
+# One library per pipeline stage; include paths follow the tree from the repository root.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VIGIL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+
+include(cmake/Dependencies.cmake)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(tsp)
+add_subdirectory(geometry)
+add_subdirectory(cli)
+
+if(VIGIL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VIGIL_BUILD_BENCHMARKS)
+  add_subdirectory(experiments/bench)
+endif()

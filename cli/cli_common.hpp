@@ -1,0 +1,39 @@
+// Shared plumbing of the vigil subcommands: option parsing with Boost.Program_options, the
+// common value formats (ranges with "inf"), JSON output and the uniform error exit.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/commands.hpp"
+
+namespace vigil::cli {
+
+namespace po = boost::program_options;
+
+// Thrown for a bad command line; main prints "vigil <cmd>: message" and exits with 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses `args` against `options` (+ positional names). Handles --help by printing `usage` and
+// the option list; returns false then. Unknown options and missing required ones throw UsageError.
+bool parse_args(const Args& args, const std::string& usage, const po::options_description& options,
+                const po::positional_options_description& positional, po::variables_map& vm);
+
+// A visibility range: a non-negative number of metres, or "inf". Throws UsageError otherwise.
+double parse_range(const std::string& text, const std::string& option_name);
+// JSON form of a range: the number, or the string "inf".
+nlohmann::json range_to_json(double range);
+
+// Runs a subcommand body, turning exceptions into messages on stderr and exit codes:
+// InputError -> 1 (bad file), UsageError -> 2 (bad command line), anything else -> 3.
+int guarded(const std::string& command, const std::function<int()>& body);
+
+// Writes JSON with 2-space indent and a newline, or `text` when not in JSON mode.
+void print_json(const nlohmann::json& j);
+
+}  // namespace vigil::cli

@@ -1,0 +1,17 @@
+// The subcommands of the `vigil` executable. Each takes the arguments after its own name and
+// returns the process exit code; main.cpp maps a command name to one of these.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace vigil::cli {
+
+using Args = std::vector<std::string>;
+
+int run_map(const Args& args);         // map info | filter | generate   (cmd_map.cpp)
+int run_visibility(const Args& args);  // cmd_visibility.cpp
+int run_coverage(const Args& args);    // cmd_coverage.cpp
+int run_tsp(const Args& args);         // cmd_tsp.cpp
+
+}  // namespace vigil::cli

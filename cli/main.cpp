@@ -1,0 +1,49 @@
+// Entry point of the `vigil` tool: dispatches to one subcommand per pipeline stage.
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "cli/commands.hpp"
+
+namespace {
+
+const std::map<std::string, std::pair<int (*)(const vigil::cli::Args&), const char*>>& commands() {
+  using namespace vigil::cli;
+  static const std::map<std::string, std::pair<int (*)(const Args&), const char*>> table = {
+      {"map", {run_map, "map info | filter | generate: inspect, simplify or create maps"}},
+      {"visibility", {run_visibility, "range-d visibility region of one point"}},
+      {"coverage", {run_coverage, "exact coverage of a map by a guard set"}},
+      {"tsp", {run_tsp, "solve a TSPLIB instance with chained Lin-Kernighan"}},
+  };
+  return table;
+}
+
+void print_usage(std::ostream& out) {
+  out << "usage: vigil COMMAND [ARGS...]   (vigil COMMAND --help for details)\n\ncommands:\n";
+  for (const auto& [name, entry] : commands()) out << "  " << name << std::string(12 - name.size(), ' ') << entry.second << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(std::cout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::cout << "vigil " << VIGIL_VERSION << "\n";
+    return 0;
+  }
+  const auto it = commands().find(name);
+  if (it == commands().end()) {
+    std::cerr << "vigil: unknown command '" << name << "'\n";
+    print_usage(std::cerr);
+    return 2;
+  }
+  return it->second.first(vigil::cli::Args(argv + 2, argv + argc));
+}

@@ -1,0 +1,47 @@
+// A map as read from a TriVis-format file (../shared/maps/README.md): an outer border and
+// obstacle holes, in metres after [SCALE]. Loading validates the geometry and reports every
+// problem as "FILE:LINE: problem" through vigil::InputError.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/polygon.hpp"
+
+namespace vigil::geometry {
+
+struct Map {
+  std::string name;         // file stem, or the generator's name
+  Ring border;              // counter-clockwise
+  std::vector<Ring> holes;  // clockwise
+};
+
+// Warnings raised while cleaning (repeated consecutive vertices, exactly collinear vertices).
+struct LoadReport {
+  std::vector<std::string> warnings;  // each "SOURCE:LINE: what was cleaned"
+};
+
+// Parses the TriVis "simple" polygon format. `source` names the input in messages.
+// Throws vigil::InputError on any problem listed in the README.
+Map parse_map(std::string_view text, const std::string& source, LoadReport* report = nullptr);
+Map load_map(const std::filesystem::path& path, LoadReport* report = nullptr);
+
+// Writes [SCALE] 1 and coordinates in shortest round-trip form, so parse(format(m)) == m.
+std::string format_map(const Map& map);
+void save_map(const Map& map, const std::filesystem::path& path);
+
+// Validates ring sizes, simplicity, hole containment and hole disjointness of an in-memory map
+// (used by the loader, the generators and the filter). Throws InputError naming `source`.
+void validate_map(const Map& map, const std::string& source);
+
+struct MapInfo {
+  double width = 0, height = 0;  // bounding box of the border
+  int holes = 0;
+  int vertices = 0;  // border plus holes
+  double free_area = 0;
+};
+MapInfo map_info(const Map& map);
+
+}  // namespace vigil::geometry

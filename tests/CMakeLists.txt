@@ -1,0 +1,15 @@
+# One GoogleTest executable per tests/<stage>_*_test.cpp file. Tests that need ../shared read
+# VIGIL_SHARED_DIR and skip with a printed reason when it does not exist.
+set(VIGIL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared data (maps, tsplib, paper)")
+include(GoogleTest)
+file(GLOB VIGIL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${VIGIL_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE vigil_geometry vigil_tsp nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE VIGIL_EXE="$<TARGET_FILE:vigil>"
+                                             VIGIL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(${name} vigil)
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}"
+                       DISCOVERY_TIMEOUT 60)
+endforeach()

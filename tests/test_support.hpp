@@ -1,0 +1,46 @@
+// Helpers shared by the test executables: where ../shared is, and running the vigil binary.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace vigil::test {
+
+// The shared data folder named by VIGIL_SHARED_DIR, if it exists.
+inline std::optional<std::filesystem::path> shared_dir() {
+  const char* env = std::getenv("VIGIL_SHARED_DIR");
+  if (env == nullptr || !std::filesystem::is_directory(env)) return std::nullopt;
+  return std::filesystem::path(env);
+}
+
+#define VIGIL_REQUIRE_SHARED(var)                                                              \
+  const auto var##_opt = ::vigil::test::shared_dir();                                          \
+  if (!var##_opt) GTEST_SKIP() << "VIGIL_SHARED_DIR is unset or missing: shared data absent"; \
+  const std::filesystem::path var = *var##_opt
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr, interleaved
+};
+
+// Runs `vigil ARGS` through the shell; ARGS is passed verbatim.
+inline CommandResult run_vigil(const std::string& args) {
+  CommandResult result;
+  const std::string command = std::string(VIGIL_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace vigil::test
