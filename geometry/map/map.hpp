@@ -19,8 +19,12 @@ struct Map {
 };
 
 // Warnings raised while cleaning (repeated consecutive vertices, exactly collinear vertices).
+// The file's own vertex count is kept because the README's map table counts vertices as read
+// (potholes.txt: 154 read, 153 after its one collinear vertex is removed).
 struct LoadReport {
   std::vector<std::string> warnings;  // each "SOURCE:LINE: what was cleaned"
+  int raw_vertices = 0;               // border plus holes as read, before cleaning
+  int removed_vertices = 0;           // repeated or exactly collinear vertices dropped
 };
 
 // Parses the TriVis "simple" polygon format. `source` names the input in messages.
@@ -39,9 +43,12 @@ void validate_map(const Map& map, const std::string& source);
 struct MapInfo {
   double width = 0, height = 0;  // bounding box of the border
   int holes = 0;
-  int vertices = 0;  // border plus holes
-  double free_area = 0;
+  int vertices = 0;      // border plus holes, as held in memory (after cleaning)
+  int raw_vertices = 0;  // as read from the file (equals `vertices` for in-memory maps)
+  double free_area = 0;  // border area minus hole areas
 };
 MapInfo map_info(const Map& map);
+// Same, with raw_vertices taken from the load report of the file the map came from.
+MapInfo map_info(const Map& map, const LoadReport& report);
 
 }  // namespace vigil::geometry
