@@ -1,0 +1,40 @@
+// visible(W, d, p) of ALGORITHMS.md §4: the part of the workspace W that a guard at p sees within
+// the range model. Built once per workspace (a constrained triangulation), then answers many
+// queries by triangular expansion; the range cut is one angular pass, not a Boolean operation,
+// because the visibility polygon is star-shaped from p and the k-gon is convex around p.
+#pragma once
+
+#include <vector>
+
+#include "geometry/polygon.hpp"
+#include "geometry/triangulation/triangle_mesh.hpp"
+#include "geometry/visibility/range_model.hpp"
+
+namespace vigil::geometry {
+
+class VisibilityIndex {
+ public:
+  // `workspace`: the polygons with holes of W. W is closed: lines of sight may touch vertices and
+  // run along walls (ALGORITHMS.md §1, boundary semantics).
+  explicit VisibilityIndex(const std::vector<PolygonWithHoles>& workspace);
+
+  // True when p lies in W (interior or boundary).
+  bool contains(Point p) const;
+
+  // The range-limited visibility polygon of p, counter-clockwise. When p lies on the boundary of
+  // W the polygon has p as a vertex. Throws std::invalid_argument when p is outside W.
+  // Exact combinatorics: every decision is an exact orientation test on input points; only the
+  // returned vertices that are not map vertices are rounded to double.
+  Ring visible(Point p, const RangeModel& range) const;
+
+  const TriangleMesh& mesh() const { return mesh_; }
+
+ private:
+  TriangleMesh mesh_;
+};
+
+// The intersection of a polygon that is star-shaped from `p` (CCW, possibly with p itself as a
+// vertex and with radial edges) with the range model around p, in one angular pass.
+Ring clip_star_to_range(Point p, const std::vector<Point>& star, const RangeModel& range);
+
+}  // namespace vigil::geometry

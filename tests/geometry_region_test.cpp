@@ -1,0 +1,150 @@
+// Region operations, samplers and coverage verification.
+#include <gtest/gtest.h>
+
+#include "common/random.hpp"
+#include "geometry/region/region.hpp"
+#include "geometry/visibility/coverage.hpp"
+#include "geometry_fixtures.hpp"
+
+namespace vigil::test {
+namespace {
+
+using geometry::Region;
+
+TEST(Region, AreaAndBooleanOperations) {
+  const Region a = Region::from_ring(rect(0, 0, 4, 4));
+  const Region b = Region::from_ring(rect(2, 2, 6, 6));
+  EXPECT_DOUBLE_EQ(a.area(), 16.0);
+  EXPECT_DOUBLE_EQ((a - b).area(), 12.0);
+  EXPECT_DOUBLE_EQ((a & b).area(), 4.0);
+  EXPECT_DOUBLE_EQ((a | b).area(), 28.0);
+  EXPECT_EQ((a - b).components().size(), 1u);
+  EXPECT_DOUBLE_EQ(Region::from_ring(reversed(rect(0, 0, 4, 4))).area(), 16.0);
+}
+
+TEST(Region, SubtractingAllOfARoomLeavesNothing) {
+  Region room = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(4, 4, 6, 6))}});
+  EXPECT_DOUBLE_EQ(room.area(), 96.0);
+  room.subtract(Region::from_ring(rect(0, 0, 5, 10)));
+  room.subtract(Region::from_ring(rect(5, 0, 10, 10)));
+  EXPECT_EQ(room.area(), 0.0);
+  EXPECT_TRUE(room.empty());
+}
+
+TEST(Region, ComponentsHolesAndSlivers) {
+  Region r = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(4, 4, 6, 6))}});
+  r.subtract(Region::from_ring(rect(-1, 4.5, 11, 5.5)));  // cut through the hole: two pieces
+  const auto parts = r.components();
+  ASSERT_EQ(parts.size(), 2u);
+  for (const auto& part : parts) EXPECT_TRUE(part.holes.empty());
+  Region with_sliver = Region::from_ring(rect(0, 0, 1, 1)) | Region::from_ring(rect(5, 5, 5.0001, 5.0001));
+  EXPECT_EQ(with_sliver.components().size(), 2u);
+  with_sliver.drop_slivers(1e-6);
+  EXPECT_EQ(with_sliver.components().size(), 1u);
+  EXPECT_DOUBLE_EQ(with_sliver.area(), 1.0);
+  const auto one = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(4, 4, 6, 6))}}).components();
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].holes.size(), 1u);
+  EXPECT_GT(geometry::signed_area(one[0].outer), 0);
+  EXPECT_LT(geometry::signed_area(one[0].holes[0]), 0);
+}
+
+TEST(Region, LocateIsExactOnTheGrid) {
+  const Region r = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(4, 4, 6, 6))}});
+  EXPECT_EQ(r.locate({1, 1}), 1);
+  EXPECT_EQ(r.locate({5, 5}), -1);
+  EXPECT_EQ(r.locate({4, 5}), 0);
+  EXPECT_EQ(r.locate({10, 3}), 0);
+  EXPECT_EQ(r.locate({11, 3}), -1);
+}
+
+TEST(Region, BorderSamplesLieOnTheBorderUniformly) {
+  const Region r = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(4, 4, 6, 6))}});
+  EXPECT_DOUBLE_EQ(r.border_length(), 48.0);
+  Rng rng(7);
+  int on_hole = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const Point p = r.random_border_point(rng);
+    EXPECT_EQ(r.locate(p), 0) << p.x << "," << p.y;
+    if (p.x >= 4 && p.x <= 6 && p.y >= 4 && p.y <= 6) ++on_hole;
+  }
+  // The hole has 8 of the 48 m of border.
+  EXPECT_NEAR(static_cast<double>(on_hole) / n, 8.0 / 48.0, 0.03);
+}
+
+TEST(Region, InteriorSamplesLieInsideUniformly) {
+  const Region r = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(2, 2, 8, 8))}});
+  Rng rng(11);
+  const auto points = r.random_interior_points(rng, 5000);
+  int left_strip = 0;
+  for (Point p : points) {
+    EXPECT_GE(r.locate(p), 0);
+    if (p.x < 2) ++left_strip;
+  }
+  EXPECT_NEAR(left_strip / 5000.0, 20.0 / 64.0, 0.03);  // left strip is 20 of 64 m^2
+}
+
+TEST(Region, SamplingIsDeterministic) {
+  const Region r = Region::from_ring(rect(0, 0, 3, 2));
+  Rng a(5), b(5);
+  EXPECT_EQ(r.random_interior_points(a, 10), r.random_interior_points(b, 10));
+  EXPECT_EQ(r.random_border_point(a), r.random_border_point(b));
+}
+
+TEST(Region, ErodedByRobotRadius) {
+  const Region room = Region::from_ring(rect(0, 0, 10, 4));
+  const Region shrunk = room.eroded(0.5);
+  EXPECT_NEAR(shrunk.area(), 9.0 * 3.0, 1e-6);
+  // A hole grows by the radius with round corners: 2x2 -> 3x3 minus corner cut (1 - pi/4)*0.25.
+  const Region holed = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(4, 4, 6, 6))}}).eroded(0.5);
+  // Chords of the round corners lie inside the circle: the error is below arc length x tolerance.
+  EXPECT_NEAR(holed.area(), 81.0 - (4.0 + 4 * 2 * 0.5 + M_PI * 0.25), 2 * M_PI * 0.5 * 1e-4);  // arc length 2 pi r
+}
+
+TEST(Coverage, FourCornersOfAConvexRoom) {
+  const auto w = workspace_of(rect(0, 0, 6, 4));
+  const geometry::VisibilityIndex index(w.polygons);
+  const std::vector<Point> corners{{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  const auto none = geometry::verify_coverage(w, index, {}, {});
+  EXPECT_DOUBLE_EQ(none.covered_fraction, 0.0);
+  EXPECT_DOUBLE_EQ(none.uncovered_area, 24.0);
+  for (Point c : corners) {
+    const auto one = geometry::verify_coverage(w, index, std::vector<Point>{c}, {});
+    EXPECT_TRUE(one.complete());
+    EXPECT_EQ(one.uncovered_area, 0.0);
+  }
+  const auto all = geometry::verify_coverage(w, index, corners, {});
+  EXPECT_TRUE(all.complete());
+  EXPECT_DOUBLE_EQ(all.covered_fraction, 1.0);
+}
+
+TEST(Coverage, LimitedRangeLeavesTheMiddleUncovered) {
+  // Corners with d = 2 in a 6 x 4 room: each sees a quarter 24-gon, the rest stays uncovered.
+  const auto w = workspace_of(rect(0, 0, 6, 4));
+  const geometry::VisibilityIndex index(w.polygons);
+  const std::vector<Point> corners{{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  const geometry::RangeModel range{2.0, 24};
+  const auto report = geometry::verify_coverage(w, index, corners, range);
+  EXPECT_FALSE(report.complete());
+  EXPECT_NEAR(report.uncovered_area, 24.0 - range.area(), 1e-6);
+  EXPECT_EQ(report.uncovered_pieces.size(), 1u);
+}
+
+TEST(Coverage, PillarShadowNeedsASecondGuard) {
+  const auto w = workspace_of(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)});
+  const geometry::VisibilityIndex index(w.polygons);
+  const auto one = geometry::verify_coverage(w, index, std::vector<Point>{{1, 5}}, {});
+  EXPECT_NEAR(one.uncovered_area, 20.0, 1e-6);
+  // Opposite guards leave two triangles (4,4)-(6,4)-(5,11/3) and its mirror above: 2 * 1/3.
+  const auto two = geometry::verify_coverage(w, index, std::vector<Point>{{1, 5}, {9, 5}}, {});
+  EXPECT_NEAR(two.uncovered_area, 2.0 / 3.0, 1e-6);
+  EXPECT_EQ(two.uncovered_pieces.size(), 2u);
+  const auto four = geometry::verify_coverage(w, index, std::vector<Point>{{1, 5}, {9, 5}, {5, 1}, {5, 9}}, {});
+  EXPECT_NEAR(four.uncovered_area, 0.0, 1e-6);
+  EXPECT_TRUE(four.complete());
+  EXPECT_THROW(geometry::verify_coverage(w, index, std::vector<Point>{{5, 5}}, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vigil::test
