@@ -120,6 +120,23 @@ struct Where {
   std::string vertex(std::size_t ring, std::size_t i) const {
     return lines ? "line " + std::to_string((*lines)[ring][i]) : "vertex " + std::to_string(i);
   }
+  // Edges are named by their two vertices, which reads right whatever the ring's direction was
+  // in the file; an edge's line is the first of its two.
+  std::pair<int, int> edge_ends(std::size_t ring, std::size_t i) const {
+    const std::size_t n = lines ? (*lines)[ring].size() : 0;
+    if (!lines) return {static_cast<int>(i), -1};
+    const int a = (*lines)[ring][i], b = (*lines)[ring][(i + 1) % n];
+    return {std::min(a, b), std::max(a, b)};
+  }
+  int edge_line(std::size_t ring, std::size_t i) const { return lines ? edge_ends(ring, i).first : 0; }
+  std::pair<std::size_t, int> edge_key(std::size_t ring, std::size_t i) const {
+    return lines ? std::pair<std::size_t, int>{0, edge_line(ring, i)} : std::pair<std::size_t, int>{ring, static_cast<int>(i)};
+  }
+  std::string edge(std::size_t ring, std::size_t i, std::size_t n) const {
+    if (!lines) return "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n);
+    const auto [a, b] = edge_ends(ring, i);
+    return "lines " + std::to_string(a) + " and " + std::to_string(b);
+  }
   [[noreturn]] void fail(int line, const std::string& problem) const {
     throw InputError(source, line, problem);
   }
@@ -170,14 +187,12 @@ void check_edges(const Map& map, const Where& where) {
       ++k;
       if (f.ymax < e.ymin || e.ymax < f.ymin) continue;
       const auto [c, d] = endpoints(f);
-      // Report the edge that comes later in the file as the offending one.
-      const Edge& first = (f.ring < e.ring || (f.ring == e.ring && f.index < e.index)) ? f : e;
-      const Edge& second = &first == &f ? e : f;
+      bool bad;
+      Contact contact = Contact::touch;
       if (e.ring == f.ring) {
         const int n = static_cast<int>(rings[e.ring]->size());
-        const int i = first.index, j = second.index;
+        const int i = std::min(e.index, f.index), j = std::max(e.index, f.index);
         const Ring& ring = *rings[e.ring];
-        bool bad;
         if (j == i + 1) {
           bad = detail::adjacent_overlap(ring[i], ring[j], ring[(j + 1) % n]);
         } else if (i == 0 && j == n - 1) {
@@ -185,18 +200,25 @@ void check_edges(const Map& map, const Where& where) {
         } else {
           bad = detail::segment_contact(a, b, c, d) != Contact::none;
         }
-        if (bad)
-          where.fail(where.vertex_line(e.ring, j),
-                     ring_name(e.ring) + " is self-intersecting: the edge from " + where.vertex(e.ring, j) +
-                         " meets the edge from " + where.vertex(e.ring, i));
       } else {
-        const Contact contact = detail::segment_contact(a, b, c, d);
-        if (contact == Contact::none) continue;
+        contact = detail::segment_contact(a, b, c, d);
+        bad = contact != Contact::none;
+      }
+      if (!bad) continue;
+      // The edge that comes later in the file (or in the map) is the offending one.
+      const bool e_later = where.edge_key(e.ring, e.index) > where.edge_key(f.ring, f.index);
+      const Edge& late = e_later ? e : f;
+      const Edge& early = e_later ? f : e;
+      const std::string which = ": the edge between " + where.edge(late.ring, late.index, rings[late.ring]->size()) + " meets the edge between " +
+                                 where.edge(early.ring, early.index, rings[early.ring]->size());
+      if (e.ring == f.ring) {
+        where.fail(where.edge_line(late.ring, late.index), ring_name(e.ring) + " is self-intersecting" + which);
+      } else {
+        const Edge& hole = e.ring > f.ring ? e : f;
+        const Edge& other = e.ring > f.ring ? f : e;
         const std::string verb = contact == Contact::cross ? " crosses " : " touches ";
-        where.fail(where.vertex_line(second.ring, second.index),
-                   ring_name(second.ring) + verb + (first.ring == 0 ? "the border" : ring_name(first.ring)) +
-                       ": the edge from " + where.vertex(second.ring, second.index) + " meets the edge from " +
-                       where.vertex(first.ring, first.index));
+        where.fail(where.edge_line(late.ring, late.index),
+                   ring_name(hole.ring) + verb + (other.ring == 0 ? "the border" : ring_name(other.ring)) + which);
       }
     }
     active.push_back(id);
