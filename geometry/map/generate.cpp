@@ -141,7 +141,7 @@ Map hall(Rng& rng) {
 // holds one wall post and one cell diagonally opposite, so free pixels never meet only at a
 // corner and each lattice vertex has at most one outgoing boundary edge.
 Map maze(Rng& rng) {
-  const int nx = 5 + static_cast<int>(rng.below(4)), ny = 5 + static_cast<int>(rng.below(4));
+  const int nx = 6 + static_cast<int>(rng.below(4)), ny = 6 + static_cast<int>(rng.below(4));
   const double s = snap(rng.uniform(3.0, 4.0)), t = 0.3;
   const int cols = 2 * nx + 1, rows = 2 * ny + 1;
   std::vector<char> free_px(cols * rows, 0);
