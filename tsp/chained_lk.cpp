@@ -1,0 +1,354 @@
+#include "tsp/chained_lk.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "common/random.hpp"
+#include "tsp/held_karp.hpp"
+#include "tsp/neighbours.hpp"
+#include "tsp/one_tree.hpp"
+
+namespace vigil::tsp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The tour as an array `order` (position -> node) with its inverse `pos`. A 2-opt flip reverses
+// the shorter of the two paths it could reverse, so it costs at most n/2 swaps; every flip is
+// logged so that a rejected kick can be rolled back exactly.
+class ArrayTour {
+ public:
+  explicit ArrayTour(const std::vector<int>& order) : order_(order), pos_(order.size()), n_(static_cast<int>(order.size())) {
+    for (int i = 0; i < n_; ++i) pos_[order_[i]] = i;
+  }
+  int next(int v) const {
+    const int p = pos_[v] + 1;
+    return order_[p == n_ ? 0 : p];
+  }
+  int prev(int v) const {
+    const int p = pos_[v];
+    return order_[p == 0 ? n_ - 1 : p - 1];
+  }
+  int pos(int v) const { return pos_[v]; }
+  int at(int p) const { return order_[p]; }
+  const std::vector<int>& order() const { return order_; }
+
+  // Reverses the array-forward path a..b (a and b included). As a cycle this equals reversing
+  // the complementary path, which is done instead when shorter; returns true in that case.
+  bool reverse_path(int a, int b) {
+    int i = pos_[a], j = pos_[b];
+    int len = j - i;
+    if (len < 0) len += n_;
+    len += 1;
+    const bool complement = 2 * len > n_;
+    if (complement) {
+      i = j + 1 == n_ ? 0 : j + 1;
+      j = pos_[a] == 0 ? n_ - 1 : pos_[a] - 1;
+      len = n_ - len;
+    }
+    for (int s = 0; s < len / 2; ++s) {
+      const int u = order_[i], v = order_[j];
+      order_[i] = v;
+      pos_[v] = i;
+      order_[j] = u;
+      pos_[u] = j;
+      if (++i == n_) i = 0;
+      if (--j < 0) j = n_ - 1;
+    }
+    return complement;
+  }
+
+ private:
+  std::vector<int> order_, pos_;
+  int n_;
+};
+
+class ChainedLk {
+ public:
+  ChainedLk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand, const std::vector<int>& start,
+            const LkOptions& options)
+      : d_(cost),
+        cand_(cand),
+        tour_(start),
+        n_(cost.size()),
+        max_depth_(std::max(1, options.max_depth)),
+        rng_(options.seed),
+        queued_(static_cast<std::size_t>(n_), 0) {
+    length_ = tour_length(cost, start);
+    eps_ = 1e-9 * std::max(1.0, length_ / n_);
+  }
+
+  double length() const { return length_; }
+  std::vector<int> order() const { return tour_.order(); }
+
+  // Lin-Kernighan from every node until no improving move is left (don't-look bits as a queue).
+  void optimise_all() {
+    std::vector<int> nodes(static_cast<std::size_t>(n_));
+    std::iota(nodes.begin(), nodes.end(), 0);
+    for (int i = n_ - 1; i > 0; --i) std::swap(nodes[i], nodes[rng_.below(static_cast<std::uint64_t>(i) + 1)]);
+    for (int v : nodes) push(v);
+    keep_log_ = false;
+    run_queue();
+  }
+
+  // One step of the chain: double-bridge kick, LK repair, keep the result only if not longer.
+  void kick() {
+    log_.clear();
+    keep_log_ = true;
+    const double before = length_;
+    if (!double_bridge()) return;
+    run_queue();
+    if (length_ > before + eps_) {
+      while (!log_.empty()) undo_last();
+      length_ = before;
+    }
+  }
+
+ private:
+  struct Flip {
+    int a, b;         // reverse_path(a, b) was applied
+    bool complement;  // ... by reversing the complement, which leaves a..b in place
+  };
+
+  void flip(int a, int b) { log_.push_back({a, b, tour_.reverse_path(a, b)}); }
+  // The undo must remove the two new edges: after a direct reversal the segment reads b..a,
+  // after a complement reversal it still reads a..b.
+  void undo_last() {
+    const Flip f = log_.back();
+    log_.pop_back();
+    if (f.complement) tour_.reverse_path(f.a, f.b);
+    else tour_.reverse_path(f.b, f.a);
+  }
+
+  void push(int v) {
+    if (!queued_[v]) {
+      queued_[v] = 1;
+      queue_.push_back(v);
+    }
+  }
+
+  void run_queue() {
+    while (queue_head_ < queue_.size()) {
+      const int t1 = queue_[queue_head_++];
+      queued_[t1] = 0;
+      if (queue_head_ > 4096 && 2 * queue_head_ > queue_.size()) {
+        queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(queue_head_));
+        queue_head_ = 0;
+      }
+      improve_from(t1);
+    }
+    queue_.clear();
+    queue_head_ = 0;
+  }
+
+  // Tries an LK move starting by removing each of the two tour edges at t1.
+  void improve_from(int t1) {
+    for (int side = 0; side < 2; ++side) {
+      const int t2 = side == 0 ? tour_.next(t1) : tour_.prev(t1);
+      if (lk_move(t1, t2)) {
+        push(t1);
+        return;
+      }
+    }
+  }
+
+  // One LK move (variable depth): a chain of sequential 2-opt flips t1 t2 -> t3 t4, each keeping
+  // (t1, last t4) as the edge that would close the tour. The best closing point on the chain is
+  // kept. Breadth (backtracking) at the first levels as in linkern; depth up to max_depth_.
+  bool lk_move(int t1, int t2) {
+    const std::size_t mark = log_.size();
+    best_gain_ = eps_;
+    best_size_ = mark;
+    added_.clear();
+    search(1, t1, t2, d_(t1, t2), mark);
+    while (log_.size() > best_size_) undo_last();
+    if (best_size_ == mark) return false;
+    length_ -= best_gain_;
+    for (std::size_t k = mark; k < log_.size(); ++k) {
+      const Flip f = log_[k];
+      push(f.a);
+      push(f.b);
+      push(tour_.next(f.a));
+      push(tour_.prev(f.a));
+      push(tour_.next(f.b));
+      push(tour_.prev(f.b));
+    }
+    if (!keep_log_) log_.clear();
+    return true;
+  }
+
+  static constexpr int kBreadth[] = {5, 3, 2};
+
+  void search(int level, int t1, int t2, double gain, std::size_t mark) {
+    const bool fwd = tour_.next(t1) == t2;
+    const int t2_succ = fwd ? tour_.next(t2) : tour_.prev(t2);
+    struct Alt {
+      int t3, t4;
+      double g;
+    };
+    Alt alts[32];
+    int count = 0;
+    for (const Neighbour& nb : cand_[t2]) {
+      const double g1 = gain - nb.cost;
+      if (g1 <= eps_) break;  // candidates are sorted: no later one has positive gain either
+      const int t3 = nb.node;
+      if (t3 == t1 || t3 == t2_succ) continue;
+      const int t4 = fwd ? tour_.prev(t3) : tour_.next(t3);
+      if (was_added(t3, t4)) continue;
+      if (count < 32) alts[count++] = {t3, t4, g1 + d_(t3, t4)};
+    }
+    if (count == 0) return;
+    const int breadth = level <= 3 ? kBreadth[level - 1] : 1;
+    const int take = std::min(count, breadth);
+    std::partial_sort(alts, alts + take, alts + count, [](const Alt& a, const Alt& b) { return a.g > b.g; });
+    for (int k = 0; k < take; ++k) {
+      const Alt& a = alts[k];
+      if (fwd) flip(t2, a.t4);
+      else flip(a.t4, t2);
+      added_.push_back({t2, a.t3});
+      const double close = a.g - d_(a.t4, t1);
+      if (close > best_gain_) {
+        best_gain_ = close;
+        best_size_ = log_.size();
+      }
+      if (level < max_depth_) search(level + 1, t1, a.t4, a.g, mark);
+      if (best_size_ > mark) return;  // improvement found: stop backtracking, keep the chain
+      undo_last();
+      added_.pop_back();
+    }
+  }
+
+  bool was_added(int a, int b) const {
+    for (const auto& e : added_)
+      if ((e.first == a && e.second == b) || (e.first == b && e.second == a)) return true;
+    return false;
+  }
+
+  // Random walk of `steps` steps on the candidate graph, as in linkern's walk kick.
+  int walk(int from, int steps) {
+    int v = from;
+    for (int s = 0; s < steps; ++s) {
+      const auto& list = cand_[v];
+      v = list[rng_.below(list.size())].node;
+    }
+    return v;
+  }
+
+  // Reverses the segment with end nodes x and y and `len` nodes, whichever array direction it has.
+  void reverse_segment(int x, int y, int len) {
+    int span = tour_.pos(y) - tour_.pos(x);
+    if (span < 0) span += n_;
+    if (span == len - 1) flip(x, y);
+    else flip(y, x);
+  }
+
+  // Double bridge A B C D -> A D C B on four nearby cut points, done as four flips.
+  bool double_bridge() {
+    int nodes[4];
+    const int t1 = static_cast<int>(rng_.below(static_cast<std::uint64_t>(n_)));
+    nodes[0] = t1;
+    int found = 1;
+    for (int attempt = 0; attempt < 50 && found < 4; ++attempt) {
+      const int v = walk(t1, 1 + static_cast<int>(rng_.below(kWalkSteps)));
+      if (std::find(nodes, nodes + found, v) == nodes + found) nodes[found++] = v;
+    }
+    while (found < 4) {
+      const int v = static_cast<int>(rng_.below(static_cast<std::uint64_t>(n_)));
+      if (std::find(nodes, nodes + found, v) == nodes + found) nodes[found++] = v;
+    }
+    int p[4];
+    for (int k = 0; k < 4; ++k) p[k] = tour_.pos(nodes[k]);
+    std::sort(p, p + 4);
+    const int a1 = tour_.at(p[0]), b1 = tour_.at((p[0] + 1) % n_), b2 = tour_.at(p[1]);
+    const int c1 = tour_.at((p[1] + 1) % n_), c2 = tour_.at(p[2]), d1 = tour_.at((p[2] + 1) % n_);
+    const int d2 = tour_.at(p[3]), a0 = tour_.at((p[3] + 1) % n_);
+    const int len_b = p[1] - p[0], len_c = p[2] - p[1], len_d = p[3] - p[2];
+    const double delta = d_(a1, d1) + d_(d2, c1) + d_(c2, b1) + d_(b2, a0) - d_(a1, b1) - d_(b2, c1) - d_(c2, d1) -
+                         d_(d2, a0);
+    flip(b1, d2);  // A B C D -> A D^r C^r B^r
+    reverse_segment(d2, d1, len_d);
+    reverse_segment(c2, c1, len_c);
+    reverse_segment(b2, b1, len_b);
+    length_ += delta;
+    for (int v : {a1, b1, b2, c1, c2, d1, d2, a0}) push(v);
+    return true;
+  }
+
+  static constexpr int kWalkSteps = 8;
+
+  const CostFunction& d_;
+  const std::vector<std::vector<Neighbour>>& cand_;
+  ArrayTour tour_;
+  int n_;
+  int max_depth_;
+  Rng rng_;
+  double length_ = 0;
+  double eps_ = 0;
+  std::vector<char> queued_;
+  std::vector<int> queue_;
+  std::size_t queue_head_ = 0;
+  std::vector<Flip> log_;
+  bool keep_log_ = false;
+  std::vector<std::pair<int, int>> added_;
+  double best_gain_ = 0;
+  std::size_t best_size_ = 0;
+};
+
+// Rotates the tour to start at node 0 (a canonical form for callers and tests).
+std::vector<int> rotate_to_zero(std::vector<int> order) {
+  const auto it = std::find(order.begin(), order.end(), 0);
+  if (it != order.end()) std::rotate(order.begin(), it, order.end());
+  return order;
+}
+
+}  // namespace
+
+TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
+  const auto start = Clock::now();
+  const int n = cost.size();
+  TspResult result;
+  if (n <= 12) {
+    const ExactTour exact = held_karp(cost);
+    result.order = exact.order;
+    result.length = tour_length(cost, exact.order);
+    result.lower_bound = result.length;
+    result.exact = true;
+    result.seconds = seconds_since(start);
+    return result;
+  }
+  const auto cand = candidate_lists(cost, options.neighbours, options.quadrant);
+  std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
+  ChainedLk lk(cost, cand, initial, options);
+  lk.optimise_all();
+  const long long kicks = options.kicks < 0 ? n : options.kicks;
+  for (long long k = 0; k < kicks; ++k) {
+    if (options.time_limit > 0 && seconds_since(start) > options.time_limit) break;
+    lk.kick();
+    ++result.kicks;
+  }
+  result.order = rotate_to_zero(lk.order());
+  result.length = tour_length(cost, result.order);
+  result.seconds = seconds_since(start);
+  if (options.lower_bound) {
+    OneTreeOptions bo;
+    bo.upper_bound = result.length;
+    bo.tour = result.order;
+    bo.time_limit = options.bound_time_limit;
+    const OneTreeBound b = one_tree_bound(cost, bo);
+    result.lower_bound = std::min(b.bound, result.length);
+    result.bound_seconds = b.seconds;
+    if (result.lower_bound > 0) result.gap = 100.0 * (result.length - result.lower_bound) / result.lower_bound;
+  }
+  return result;
+}
+
+TspResult solve_tsp(const DistanceMatrix& matrix, const LkOptions& options) {
+  return solve_tsp(CostFunction(matrix), options);
+}
+
+}  // namespace vigil::tsp

@@ -1,0 +1,41 @@
+// Chained Lin-Kernighan for the symmetric TSP, after Applegate, Cook and Rohe, "Chained
+// Lin-Kernighan for large traveling salesman problems" (2003), i.e. Concorde's linkern:
+// LK moves (Lin and Kernighan 1973) repaired by double-bridge kicks placed near each other.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "tsp/distance_matrix.hpp"
+
+namespace vigil::tsp {
+
+struct LkOptions {
+  std::uint64_t seed = 1;
+  long long kicks = -1;       // number of kicks; < 0 means n (linkern's default)
+  double time_limit = 0;      // seconds for the whole solve; <= 0 means no limit
+  int neighbours = 10;        // candidate list size
+  int quadrant = 2;           // quadrant neighbours per quadrant (only with coordinates)
+  int max_depth = 50;         // LK search depth (number of flips in one move)
+  bool lower_bound = true;    // also compute the 1-tree bound (not part of `seconds`)
+  double bound_time_limit = 1.0;
+  std::vector<int> initial_tour;  // optional start tour (a permutation); greedy otherwise
+};
+
+struct TspResult {
+  std::vector<int> order;    // closed tour as a permutation of 0..n-1, starting at node 0
+  double length = 0;         // recomputed from the costs
+  double lower_bound = 0;    // 1-tree bound, or the length itself when solved exactly; 0 if off
+  double gap = 0;            // 100 * (length - lower_bound) / lower_bound, in percent
+  double seconds = 0;        // wall time of the tour search (candidates, start tour, LK, kicks)
+  double bound_seconds = 0;  // wall time of the lower bound
+  long long kicks = 0;       // kicks performed
+  bool exact = false;        // solved by Held-Karp (n <= 12): the tour is optimal
+};
+
+// Solves with Held-Karp for n <= 12 and chained LK otherwise. Deterministic for a given seed
+// unless the time limit cuts the run short.
+TspResult solve_tsp(const CostFunction& cost, const LkOptions& options = {});
+TspResult solve_tsp(const DistanceMatrix& matrix, const LkOptions& options = {});
+
+}  // namespace vigil::tsp

@@ -1,0 +1,27 @@
+// Candidate neighbour lists and the greedy-edge start tour shared by chained Lin-Kernighan and
+// the 1-tree bound. Restricting moves to a few near neighbours per node is what makes LK fast
+// (Lin and Kernighan 1973; Applegate, Cook and Rohe 2003 use quadrant neighbours for geometry).
+#pragma once
+
+#include <vector>
+
+#include "tsp/distance_matrix.hpp"
+
+namespace vigil::tsp {
+
+struct Neighbour {
+  int node;
+  double cost;
+};
+
+// For every node, up to `k` candidates sorted by cost: with coordinates, the `quadrant` nearest
+// in each of the four quadrants around the node first, filled up with the nearest overall;
+// without coordinates, the k nearest. (j in list(i) does not imply i in list(j).)
+// O(n^2) cost evaluations (about 0.1 s at n = 4461), which keeps it free of a k-d tree.
+std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, int k, int quadrant);
+
+// Greedy edge tour (shortest feasible edges first among the candidate edges, then fragments
+// joined end to end by nearest free endpoint). Returns a node order.
+std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates);
+
+}  // namespace vigil::tsp

@@ -1,0 +1,34 @@
+// Held-Karp 1-tree lower bound (Held and Karp 1970, 1971) with subgradient optimisation of node
+// penalties, step sizes after Volgenant and Jonker (1982). Any penalty vector gives a valid
+// bound; the subgradient search only makes it tighter (typically within 1 % of the optimum).
+#pragma once
+
+#include <vector>
+
+#include "tsp/distance_matrix.hpp"
+
+namespace vigil::tsp {
+
+struct OneTreeOptions {
+  // Length of a known tour; steers the step size. <= 0: a greedy tour is computed.
+  double upper_bound = 0;
+  // A known tour (optional): its edges join the sparse graph used for large n (keeps it connected).
+  std::vector<int> tour;
+  int max_iterations = 3000;
+  double time_limit = 1.0;  // seconds for the subgradient iterations (the final check is extra)
+};
+
+struct OneTreeBound {
+  double bound = 0;         // valid lower bound on the optimal tour (rounded up for integral costs)
+  std::vector<double> pi;   // penalties that attained it
+  int iterations = 0;
+  double seconds = 0;
+  bool tour_found = false;  // the best 1-tree was a tour: the bound is the optimum
+};
+
+// For n <= 150 every iteration builds the exact 1-tree in O(n^2). For larger n the iterations
+// use a sparse candidate graph (O(m log n) each) and the returned bound is re-evaluated once
+// exactly with the best penalties, so it stays a true lower bound.
+OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& options = {});
+
+}  // namespace vigil::tsp
