@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/input_error.hpp"
+#include "geometry/map/map_source.hpp"
 
 namespace vigil::cli {
 
@@ -42,6 +43,42 @@ double parse_range(const std::string& text, const std::string& option_name) {
 nlohmann::json range_to_json(double range) {
   if (std::isinf(range)) return "inf";
   return range;
+}
+
+void add_workspace_options(po::options_description& options, po::positional_options_description& positional) {
+  options.add_options()("map", po::value<std::string>()->required(), "map file or generated:KIND:SEED")(
+      "maps-dir", po::value<std::string>()->default_value(""), "directory that relative map paths are in")(
+      "relevance", po::value<double>()->default_value(0.0), "polygon filter threshold r in metres (0: off)")(
+      "robot-radius", po::value<double>()->default_value(0.0), "shrink the free space by this radius (m)");
+  positional.add("map", 1);
+}
+
+geometry::Workspace load_workspace(const po::variables_map& vm) {
+  geometry::FreeSpaceOptions options;
+  options.relevance = vm["relevance"].as<double>();
+  options.robot_radius = vm["robot-radius"].as<double>();
+  if (!(options.relevance >= 0) || !std::isfinite(options.relevance))
+    throw UsageError("--relevance must be a non-negative number of metres");
+  if (!(options.robot_radius >= 0) || !std::isfinite(options.robot_radius))
+    throw UsageError("--robot-radius must be a non-negative number of metres");
+  geometry::LoadReport report;
+  const auto map = geometry::resolve_map(vm["map"].as<std::string>(), vm["maps-dir"].as<std::string>(), &report);
+  for (const auto& w : report.warnings) std::cerr << "warning: " << w << "\n";
+  return geometry::make_workspace(map, options);
+}
+
+void add_range_options(po::options_description& options) {
+  options.add_options()("range", po::value<std::string>()->default_value("inf"), "visibility range d in metres, or inf")(
+      "disk-vertices", po::value<int>()->default_value(24), "vertices k of the range polygon");
+}
+
+geometry::RangeModel range_model(const po::variables_map& vm) {
+  geometry::RangeModel model;
+  model.range = parse_range(vm["range"].as<std::string>(), "range");
+  model.disk_vertices = vm["disk-vertices"].as<int>();
+  if (model.disk_vertices < 3 || model.disk_vertices > 100000)
+    throw UsageError("--disk-vertices must be between 3 and 100000");
+  return model;
 }
 
 int guarded(const std::string& command, const std::function<int()>& body) {

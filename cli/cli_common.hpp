@@ -9,6 +9,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "geometry/free_space/workspace.hpp"
+#include "geometry/visibility/range_model.hpp"
 
 namespace vigil::cli {
 
@@ -28,6 +30,15 @@ bool parse_args(const Args& args, const std::string& usage, const po::options_de
 double parse_range(const std::string& text, const std::string& option_name);
 // JSON form of a range: the number, or the string "inf".
 nlohmann::json range_to_json(double range);
+
+// The options every command that works on a workspace shares: positional MAP, --maps-dir,
+// --relevance (polygon filter, off by default) and --robot-radius.
+void add_workspace_options(po::options_description& options, po::positional_options_description& positional);
+geometry::Workspace load_workspace(const po::variables_map& vm);
+
+// --range D|inf and --disk-vertices K.
+void add_range_options(po::options_description& options);
+geometry::RangeModel range_model(const po::variables_map& vm);
 
 // Runs a subcommand body, turning exceptions into messages on stderr and exit codes:
 // InputError -> 1 (bad file), UsageError -> 2 (bad command line), anything else -> 3.

@@ -148,3 +148,67 @@ TEST(Coverage, PillarShadowNeedsASecondGuard) {
 
 }  // namespace
 }  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+// 30 x 30 room with a 20 x 20 lattice of small square holes: 1604 vertices, above the tiling
+// threshold, so the first subtraction splits it into tiles.
+Region lattice_room() {
+  PolygonWithHoles polygon{rect(0, 0, 30, 30), {}};
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      polygon.holes.push_back(reversed(rect(1.3 + 1.4 * i, 1.3 + 1.4 * j, 1.5 + 1.4 * i, 1.5 + 1.4 * j)));
+  return Region::from_polygon(polygon);
+}
+
+TEST(RegionTiling, TiledOperationsMatchTheUntiledGeometry) {
+  Region r = lattice_room();
+  EXPECT_GT(r.vertex_count(), Region::kTilingThreshold);
+  const double hole_area = 400 * 0.04;
+  EXPECT_NEAR(r.area(), 900 - hole_area, 1e-9);
+  EXPECT_NEAR(r.border_length(), 120 + 400 * 0.8, 1e-9);
+  // Cut a 0.1 m wide strip around the room's border: it touches no hole.
+  r.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+  EXPECT_GT(r.tile_count(), 1u);
+  EXPECT_NEAR(r.area(), 29.8 * 29.8 - hole_area, 1e-6);
+  // Tile cuts are not border: the length is the new outer ring plus the holes.
+  EXPECT_NEAR(r.border_length(), 4 * 29.8 + 400 * 0.8, 1e-6);
+  EXPECT_EQ(r.components().size(), 1u);
+  EXPECT_EQ(r.components()[0].holes.size(), 400u);
+  // Every point of the interior is interior, including points on the (invisible) cuts.
+  Rng rng(3);
+  for (int i = 0; i < 2000; ++i) {
+    const Point p = r.random_border_point(rng);
+    EXPECT_EQ(r.locate(p), 0);
+  }
+  for (Point p : r.random_interior_points(rng, 2000)) EXPECT_GE(r.locate(p), 0);
+  for (double x = 0.15; x < 29.9; x += 0.5) EXPECT_EQ(r.locate({x, 1.0}), 1) << x;
+  for (double y = 0.15; y < 29.9; y += 0.5) EXPECT_EQ(r.locate({1.0, y}), 1) << y;
+  // Splitting the room in two along x = 15.05 (between hole columns) gives two components.
+  r.subtract(Region::from_ring(rect(14.95, -1, 15.15, 31)));
+  EXPECT_EQ(r.components().size(), 2u);
+  // And subtracting everything leaves nothing.
+  r.subtract(Region::from_ring(rect(-1, -1, 31, 31)));
+  EXPECT_TRUE(r.empty());
+  EXPECT_EQ(r.area(), 0.0);
+}
+
+TEST(RegionTiling, ManySmallSubtractionsAgreeWithOneBigUnion) {
+  Region tiled = lattice_room();
+  std::vector<Ring> squares;
+  Rng rng(9);
+  for (int i = 0; i < 300; ++i) {
+    const double x = rng.uniform(0, 29), y = rng.uniform(0, 29), s = rng.uniform(0.2, 1.0);
+    squares.push_back(rect(x, y, x + s, y + s));
+  }
+  for (const Ring& q : squares) tiled.subtract(Region::from_ring(q));
+  Region once = lattice_room();
+  once.subtract(Region::union_of(squares));
+  EXPECT_NEAR(tiled.area(), once.area(), 1e-9);
+  EXPECT_NEAR((tiled - once).area() + (once - tiled).area(), 0.0, 1e-9);
+  EXPECT_EQ(tiled.components().size(), once.components().size());
+}
+
+}  // namespace
+}  // namespace vigil::test

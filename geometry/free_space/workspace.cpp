@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "geometry/map/filter.hpp"
+
 namespace vigil::geometry {
 
 Workspace make_workspace(const Map& map, const FreeSpaceOptions& options) {
@@ -9,8 +11,17 @@ Workspace make_workspace(const Map& map, const FreeSpaceOptions& options) {
   if (options.robot_radius < 0) throw std::invalid_argument("robot radius must be non-negative");
   Workspace w;
   w.name = map.name;
+  // Filter, then shrink (ALGORITHMS.md §2 allows either order; filtering the raw map keeps the
+  // shrink's arc vertices, which are then the only vertices closer than r). Both are optional.
+  Map filtered;
   const Map* source = &map;
-  // Filter first, then shrink: both are optional, and the filter's output is already valid.
+  if (options.relevance > 0) {
+    FilterOptions filter;
+    filter.threshold = options.relevance;
+    filtered = filter_map(map, filter);
+    source = &filtered;
+  }
+  // The Boolean rebuild of Algorithm 1 (border minus union of holes) happens here in any case.
   w.region = Region::from_polygon({source->border, source->holes});
   if (options.robot_radius > 0) w.region = w.region.eroded(options.robot_radius);
   w.polygons = w.region.components();

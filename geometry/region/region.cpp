@@ -91,6 +91,12 @@ std::vector<std::vector<Region::GridRing>> grid_components(const std::vector<Reg
   return out;
 }
 
+std::size_t vertex_count_of(const std::vector<Region::GridRing>& rings) {
+  std::size_t n = 0;
+  for (const auto& r : rings) n += r.size();
+  return n;
+}
+
 Ring to_ring(const Region::GridRing& ring) {
   Ring out;
   out.reserve(ring.size());
@@ -110,6 +116,99 @@ Point Region::from_grid(GridPoint g) {
   return {static_cast<double>(g.x) / kGridUnitsPerMetre, static_cast<double>(g.y) / kGridUnitsPerMetre};
 }
 
+Region::Piece Region::make_piece(std::vector<GridRing> rings) {
+  Piece piece{std::move(rings), {}};
+  for (const auto& r : piece.rings)
+    for (const auto& g : r) {
+      piece.box.xmin = std::min(piece.box.xmin, g.x), piece.box.xmax = std::max(piece.box.xmax, g.x);
+      piece.box.ymin = std::min(piece.box.ymin, g.y), piece.box.ymax = std::max(piece.box.ymax, g.y);
+    }
+  return piece;
+}
+
+void Region::set_untiled(std::vector<GridRing> rings) {
+  pieces_.clear();
+  cuts_x_.clear();
+  cuts_y_.clear();
+  if (!rings.empty()) pieces_.push_back(make_piece(std::move(rings)));
+}
+
+std::vector<Region::GridRing> Region::merged_rings() const {
+  if (pieces_.size() <= 1) return pieces_.empty() ? std::vector<GridRing>{} : pieces_[0].rings;
+  cl::Paths all;
+  for (const auto& piece : pieces_)
+    for (const auto& r : piece.rings) all.push_back(to_path(r));
+  return execute(cl::ctUnion, all, {});
+}
+
+void Region::tile() {
+  if (pieces_.size() != 1) return;
+  const std::vector<GridRing> rings = std::move(pieces_[0].rings);
+  const GridBox box = pieces_[0].box;
+  const std::size_t n = vertex_count_of(rings);
+  // About 128 vertices per tile, square tiles over the bounding box.
+  const int per_side = std::max(1, static_cast<int>(std::ceil(std::sqrt(n / 128.0))));
+  const std::int64_t span = std::max(box.xmax - box.xmin, box.ymax - box.ymin);
+  const std::int64_t size = span / per_side + 1;
+  // Cuts avoid every vertex coordinate, so no true boundary edge can run along a cut.
+  std::vector<std::int64_t> xs, ys;
+  for (const auto& r : rings)
+    for (const auto& g : r) xs.push_back(g.x), ys.push_back(g.y);
+  std::sort(xs.begin(), xs.end());
+  std::sort(ys.begin(), ys.end());
+  auto cuts = [&](std::int64_t lo, std::int64_t hi, const std::vector<std::int64_t>& taken) {
+    std::vector<std::int64_t> out;
+    for (std::int64_t c = lo + size; c < hi; c += size) {
+      std::int64_t cut = c;
+      while (std::binary_search(taken.begin(), taken.end(), cut)) ++cut;
+      out.push_back(cut);
+    }
+    return out;
+  };
+  cuts_x_ = cuts(box.xmin, box.xmax, xs);
+  cuts_y_ = cuts(box.ymin, box.ymax, ys);
+  std::vector<std::int64_t> bx{box.xmin - 1}, by{box.ymin - 1};
+  bx.insert(bx.end(), cuts_x_.begin(), cuts_x_.end());
+  by.insert(by.end(), cuts_y_.begin(), cuts_y_.end());
+  bx.push_back(box.xmax + 1);
+  by.push_back(box.ymax + 1);
+  const cl::Paths subject = to_paths(rings);
+  pieces_.clear();
+  for (std::size_t i = 0; i + 1 < by.size(); ++i)
+    for (std::size_t j = 0; j + 1 < bx.size(); ++j) {
+      const cl::Path cell{{bx[j], by[i]}, {bx[j + 1], by[i]}, {bx[j + 1], by[i + 1]}, {bx[j], by[i + 1]}};
+      auto piece_rings = execute(cl::ctIntersection, subject, {cell});
+      if (!piece_rings.empty()) pieces_.push_back(make_piece(std::move(piece_rings)));
+    }
+}
+
+bool Region::on_cut(const GridPoint& a, const GridPoint& b) const {
+  return (a.x == b.x && std::binary_search(cuts_x_.begin(), cuts_x_.end(), a.x)) ||
+         (a.y == b.y && std::binary_search(cuts_y_.begin(), cuts_y_.end(), a.y));
+}
+
+template <class Op>
+Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) {
+  if (vertex_count() > kTilingThreshold && other.vertex_count() * 4 < vertex_count()) tile();
+  std::vector<Piece> result;
+  result.reserve(pieces_.size());
+  for (auto& piece : pieces_) {
+    cl::Paths clip;
+    for (const auto& o : other.pieces_)
+      if (o.box.overlaps(piece.box))
+        for (const auto& r : o.rings) clip.push_back(to_path(r));
+    if (clip.empty()) {
+      if (keep_disjoint) result.push_back(std::move(piece));
+      continue;
+    }
+    auto rings = execute(op, to_paths(piece.rings), clip);
+    if (!rings.empty()) result.push_back(make_piece(std::move(rings)));
+  }
+  pieces_ = std::move(result);
+  if (pieces_.empty()) cuts_x_.clear(), cuts_y_.clear();
+  return *this;
+}
+
 Region Region::union_of(const std::vector<Ring>& rings) {
   cl::Paths paths;
   for (const Ring& r : rings) {
@@ -119,7 +218,7 @@ Region Region::union_of(const std::vector<Ring>& rings) {
     paths.push_back(std::move(path));
   }
   Region region;
-  region.rings_ = execute(cl::ctUnion, paths, {});
+  region.set_untiled(execute(cl::ctUnion, paths, {}));
   return region;
 }
 
@@ -143,53 +242,58 @@ Region Region::from_polygons(const std::vector<PolygonWithHoles>& polygons) {
     }
   }
   Region region;
-  region.rings_ = execute(cl::ctUnion, paths, {});
+  region.set_untiled(execute(cl::ctUnion, paths, {}));
   return region;
 }
 
 Region& Region::subtract(const Region& other) {
-  if (!empty() && !other.empty() && bbox().overlaps(other.bbox()))
-    rings_ = execute(cl::ctDifference, to_paths(rings_), to_paths(other.rings_));
-  return *this;
+  if (empty() || other.empty()) return *this;
+  return apply_piecewise(other, cl::ctDifference, true);
 }
 
 Region& Region::intersect(const Region& other) {
-  if (empty() || other.empty() || !bbox().overlaps(other.bbox()))
-    rings_.clear();
-  else
-    rings_ = execute(cl::ctIntersection, to_paths(rings_), to_paths(other.rings_));
-  return *this;
+  if (empty()) return *this;
+  if (other.empty()) {
+    set_untiled({});
+    return *this;
+  }
+  return apply_piecewise(other, cl::ctIntersection, false);
 }
 
 Region& Region::unite(const Region& other) {
   if (other.empty()) return *this;
   if (empty()) return *this = other;
-  rings_ = execute(cl::ctUnion, to_paths(rings_), to_paths(other.rings_));
+  cl::Paths a = to_paths(merged_rings());
+  for (const auto& r : other.merged_rings()) a.push_back(to_path(r));
+  set_untiled(execute(cl::ctUnion, a, {}));
   return *this;
 }
 
 double Region::area() const {
   __int128 sum = 0;
-  for (const auto& r : rings_) sum += twice_area(r);
+  for (const auto& piece : pieces_)
+    for (const auto& r : piece.rings) sum += twice_area(r);
   return static_cast<double>(sum) / (2.0 * kGridUnitsPerMetre * kGridUnitsPerMetre);
 }
 
 BBox Region::bbox() const {
   BBox box;
-  for (const auto& r : rings_)
-    for (const auto& g : r) box.add(from_grid(g));
+  for (const auto& piece : pieces_) {
+    box.add(from_grid({piece.box.xmin, piece.box.ymin}));
+    box.add(from_grid({piece.box.xmax, piece.box.ymax}));
+  }
   return box;
 }
 
 std::size_t Region::vertex_count() const {
   std::size_t n = 0;
-  for (const auto& r : rings_) n += r.size();
+  for (const auto& piece : pieces_) n += vertex_count_of(piece.rings);
   return n;
 }
 
 std::vector<PolygonWithHoles> Region::components() const {
   std::vector<PolygonWithHoles> out;
-  for (const auto& component : grid_components(rings_)) {
+  for (const auto& component : grid_components(merged_rings())) {
     PolygonWithHoles polygon;
     polygon.outer = to_ring(component[0]);
     for (std::size_t i = 1; i < component.size(); ++i) polygon.holes.push_back(to_ring(component[i]));
@@ -200,9 +304,9 @@ std::vector<PolygonWithHoles> Region::components() const {
 
 std::vector<Region> Region::component_regions() const {
   std::vector<Region> out;
-  for (auto& component : grid_components(rings_)) {
+  for (auto& component : grid_components(merged_rings())) {
     Region r;
-    r.rings_ = std::move(component);
+    r.set_untiled(std::move(component));
     out.push_back(std::move(r));
   }
   return out;
@@ -211,13 +315,13 @@ std::vector<Region> Region::component_regions() const {
 Region& Region::drop_slivers(double min_area) {
   std::vector<GridRing> kept;
   const double limit = 2.0 * min_area * kGridUnitsPerMetre * kGridUnitsPerMetre;
-  for (auto& component : grid_components(rings_)) {
+  for (auto& component : grid_components(merged_rings())) {
     __int128 a = 0;
     for (const auto& r : component) a += twice_area(r);
     if (static_cast<double>(a) > limit)
       for (auto& r : component) kept.push_back(std::move(r));
   }
-  rings_ = std::move(kept);
+  set_untiled(std::move(kept));
   return *this;
 }
 
@@ -225,84 +329,124 @@ Region Region::eroded(double radius, double arc_tolerance) const {
   if (radius <= 0 || empty()) return *this;
   cl::ClipperOffset offset;
   offset.ArcTolerance = arc_tolerance * kGridUnitsPerMetre;
-  offset.AddPaths(to_paths(rings_), cl::jtRound, cl::etClosedPolygon);
+  offset.AddPaths(to_paths(merged_rings()), cl::jtRound, cl::etClosedPolygon);
   cl::Paths solution;
   offset.Execute(solution, -radius * kGridUnitsPerMetre);
   Region out;
-  out.rings_ = execute(cl::ctUnion, solution, {});
+  out.set_untiled(execute(cl::ctUnion, solution, {}));
   return out;
 }
 
 int Region::locate(Point p) const {
   const GridPoint g = to_grid(p);
   const cl::IntPoint q(g.x, g.y);
-  int winding = 0;
-  for (const auto& r : rings_) {
-    const int in = cl::PointInPolygon(q, to_path(r));
-    if (in < 0) return 0;  // on this ring
-    if (in > 0) winding += twice_area(r) > 0 ? 1 : -1;
+  auto locate_in = [&](const std::vector<GridRing>& rings) {
+    int winding = 0;
+    for (const auto& r : rings) {
+      const int in = cl::PointInPolygon(q, to_path(r));
+      if (in < 0) return 0;  // on this ring
+      if (in > 0) winding += twice_area(r) > 0 ? 1 : -1;
+    }
+    return winding != 0 ? 1 : -1;
+  };
+  // A point on a tile cut is on the boundary of two pieces: decide on their union.
+  std::vector<GridRing> near;
+  bool boundary = false;
+  for (const auto& piece : pieces_) {
+    if (g.x < piece.box.xmin || g.x > piece.box.xmax || g.y < piece.box.ymin || g.y > piece.box.ymax) continue;
+    const int where = locate_in(piece.rings);
+    if (where > 0) return 1;
+    if (where == 0) {
+      boundary = true;
+      near.insert(near.end(), piece.rings.begin(), piece.rings.end());
+    }
   }
-  return winding != 0 ? 1 : -1;
+  if (!boundary) return -1;
+  if (cuts_x_.empty() && cuts_y_.empty()) return 0;
+  return locate_in(execute(cl::ctUnion, to_paths(near), {}));
 }
+
+namespace {
+
+struct BorderEdge {
+  Point a, b;
+};
+
+}  // namespace
 
 double Region::border_length() const {
   double length = 0;
-  for (const auto& r : rings_) length += perimeter(to_ring(r));
+  for (const auto& piece : pieces_)
+    for (const auto& r : piece.rings)
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const auto& a = r[i];
+        const auto& b = r[(i + 1) % r.size()];
+        if (!on_cut(a, b)) length += distance(from_grid(a), from_grid(b));
+      }
   return length;
 }
 
 Point Region::random_border_point(Rng& rng) const {
-  if (rings_.empty()) throw std::logic_error("random_border_point on an empty region");
-  std::vector<std::pair<Point, Point>> edges;
+  if (empty()) throw std::logic_error("random_border_point on an empty region");
+  std::vector<BorderEdge> edges;
   std::vector<double> cumulative;
   double total = 0;
-  for (const auto& r : rings_)
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      const Point a = from_grid(r[i]), b = from_grid(r[(i + 1) % r.size()]);
-      total += distance(a, b);
-      edges.emplace_back(a, b);
-      cumulative.push_back(total);
-    }
+  for (const auto& piece : pieces_)
+    for (const auto& r : piece.rings)
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const auto& ga = r[i];
+        const auto& gb = r[(i + 1) % r.size()];
+        if (on_cut(ga, gb)) continue;  // a tiling artefact, not border
+        const Point a = from_grid(ga), b = from_grid(gb);
+        total += distance(a, b);
+        edges.push_back({a, b});
+        cumulative.push_back(total);
+      }
   const double s = rng.uniform01() * total;
   const std::size_t e = std::min<std::size_t>(
       std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin(), edges.size() - 1);
   const double start = e == 0 ? 0.0 : cumulative[e - 1];
   const double length = cumulative[e] - start;
   const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
-  return edges[e].first + t * (edges[e].second - edges[e].first);
+  return edges[e].a + t * (edges[e].b - edges[e].a);
 }
 
 std::vector<Point> Region::random_interior_points(Rng& rng, std::size_t count) const {
-  if (rings_.empty()) throw std::logic_error("random_interior_points on an empty region");
-  std::vector<Ring> rings;
-  for (const auto& r : rings_) rings.push_back(to_ring(r));
-  const TriangleMesh mesh(rings);
-  if (mesh.triangle_count() == 0) throw std::logic_error("random_interior_points on a degenerate region");
+  if (empty()) throw std::logic_error("random_interior_points on an empty region");
+  // Each piece is triangulated on its own: rings of neighbouring tiles share edges, which a
+  // single nesting-parity triangulation would misread.
+  std::vector<std::array<Point, 3>> triangles;
   std::vector<double> cumulative;
   double total = 0;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    total += mesh.triangle_area(static_cast<int>(t));
-    cumulative.push_back(total);
+  for (const auto& piece : pieces_) {
+    std::vector<Ring> rings;
+    for (const auto& r : piece.rings) rings.push_back(to_ring(r));
+    const TriangleMesh mesh(rings);
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+      const auto& v = mesh.triangle(static_cast<int>(t));
+      triangles.push_back({mesh.vertex(v[0]), mesh.vertex(v[1]), mesh.vertex(v[2])});
+      total += mesh.triangle_area(static_cast<int>(t));
+      cumulative.push_back(total);
+    }
   }
+  if (triangles.empty()) throw std::logic_error("random_interior_points on a degenerate region");
   std::vector<Point> points;
   points.reserve(count);
   for (std::size_t k = 0; k < count; ++k) {
     const double s = rng.uniform01() * total;
-    const int t = static_cast<int>(std::min<std::size_t>(
-        std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin(), cumulative.size() - 1));
-    const auto& v = mesh.triangle(t);
+    const std::size_t t = std::min<std::size_t>(
+        std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin(), cumulative.size() - 1);
     double u = rng.uniform01(), w = rng.uniform01();
     if (u + w > 1) u = 1 - u, w = 1 - w;  // reflect into the triangle: uniform by area
-    const Point a = mesh.vertex(v[0]);
-    points.push_back(a + u * (mesh.vertex(v[1]) - a) + w * (mesh.vertex(v[2]) - a));
+    const auto& [a, b, c] = triangles[t];
+    points.push_back(a + u * (b - a) + w * (c - a));
   }
   return points;
 }
 
 std::vector<Ring> Region::rings() const {
   std::vector<Ring> out;
-  out.reserve(rings_.size());
-  for (const auto& r : rings_) out.push_back(to_ring(r));
+  for (const auto& r : merged_rings()) out.push_back(to_ring(r));
   return out;
 }
 

@@ -1,7 +1,9 @@
 // Region: a set of polygons with holes, used for uncovered space and coverage (the "U" of
 // ALGORITHMS.md §5-6). Vertices live on the integer grid of kernel.hpp, where Clipper's Boolean
 // operations use exact integer predicates; only new intersection points are rounded to the grid.
-// Value type: copying is cheap relative to Boolean operations; all operations are deterministic.
+// Large regions are split into tiles on first subtraction, so that a small subtraction touches
+// only the tiles it overlaps (the RDS/BP loops on maps with hundreds of holes); tile cuts are
+// invisible through this interface. Value type; all operations are deterministic.
 #pragma once
 
 #include <cstdint>
@@ -38,7 +40,7 @@ class Region {
   friend Region operator&(Region a, const Region& b) { return a.intersect(b); }
   friend Region operator|(Region a, const Region& b) { return a.unite(b); }
 
-  bool empty() const { return rings_.empty(); }
+  bool empty() const { return pieces_.empty(); }
   double area() const;  // exact area of the grid polygons, in m^2
   BBox bbox() const;
   std::size_t vertex_count() const;
@@ -64,15 +66,40 @@ class Region {
   // Points drawn uniformly by area (the region is triangulated once per call).
   std::vector<Point> random_interior_points(Rng& rng, std::size_t count) const;
 
-  // Boundary rings in metres: outers CCW, holes CW.
+  // Boundary rings in metres: outers CCW, holes CW (tile cuts merged away).
   std::vector<Ring> rings() const;
-  const std::vector<GridRing>& grid_rings() const { return rings_; }
+
+  // Number of tiles the region is currently split into (1 when untiled); for tests and benchmarks.
+  std::size_t tile_count() const { return pieces_.size(); }
+  // Regions with more vertices than this are tiled before a subtraction or intersection.
+  static constexpr std::size_t kTilingThreshold = 1500;
 
   static GridPoint to_grid(Point p);
   static Point from_grid(GridPoint g);
 
  private:
-  std::vector<GridRing> rings_;  // oriented: outer rings positive area, holes negative
+  struct GridBox {
+    std::int64_t xmin = INT64_MAX, ymin = INT64_MAX, xmax = INT64_MIN, ymax = INT64_MIN;
+    bool overlaps(const GridBox& o) const { return !(o.xmin > xmax || o.xmax < xmin || o.ymin > ymax || o.ymax < ymin); }
+  };
+  // The region inside one tile (or all of it when untiled). Rings are oriented: outer rings have
+  // positive area, holes negative.
+  struct Piece {
+    std::vector<GridRing> rings;
+    GridBox box;
+  };
+  static Piece make_piece(std::vector<GridRing> rings);
+  void set_untiled(std::vector<GridRing> rings);
+  std::vector<GridRing> merged_rings() const;  // all pieces, tile cuts merged away
+  void tile();
+  bool on_cut(const GridPoint& a, const GridPoint& b) const;  // edge ab lies along a tile cut
+  template <class Op>
+  Region& apply_piecewise(const Region& other, Op op, bool keep_disjoint);
+
+  std::vector<Piece> pieces_;
+  // Tile cut lines, chosen so that no vertex of the region lay on one when it was tiled: an edge
+  // along a cut is then always an artefact of tiling, never part of the true boundary.
+  std::vector<std::int64_t> cuts_x_, cuts_y_;
 };
 
 }  // namespace vigil::geometry

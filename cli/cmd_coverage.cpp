@@ -1,0 +1,67 @@
+// vigil coverage MAP --guards FILE [--range D] [--disk-vertices K]
+#include <iomanip>
+
+#include "cli/cli_common.hpp"
+#include "cli/guard_file.hpp"
+#include "common/input_error.hpp"
+#include "geometry/visibility/coverage.hpp"
+
+namespace vigil::cli {
+
+int run_coverage(const Args& args) {
+  return guarded("coverage", [&] {
+    po::options_description options("vigil coverage");
+    po::positional_options_description positional;
+    add_workspace_options(options, positional);
+    add_range_options(options);
+    options.add_options()("guards", po::value<std::string>()->required(), "JSON file {\"guards\": [[x, y], ...]}")(
+        "tolerance", po::value<double>()->default_value(geometry::kDefaultAreaTolerance),
+        "uncovered pieces up to this area (m^2) are slivers, not reported")(
+        "require-complete", po::bool_switch(), "exit with status 4 unless the coverage is complete")(
+        "json", po::bool_switch(), "print JSON (with the uncovered pieces)");
+    po::variables_map vm;
+    if (!parse_args(args, "vigil coverage MAP --guards FILE [--range D|inf] [--disk-vertices K] [--json]", options,
+                    positional, vm))
+      return 0;
+    const auto range = range_model(vm);
+    const double tolerance = vm["tolerance"].as<double>();
+    if (!(tolerance >= 0)) throw UsageError("--tolerance must be non-negative");
+    const auto guards = load_guards(vm["guards"].as<std::string>());
+    const auto workspace = load_workspace(vm);
+    const geometry::VisibilityIndex index(workspace.polygons);
+    for (std::size_t g = 0; g < guards.size(); ++g)
+      if (!index.contains(guards[g]))
+        throw InputError(vm["guards"].as<std::string>(), 0,
+                         "guards[" + std::to_string(g) + "] lies outside the workspace of " + vm["map"].as<std::string>());
+    const auto report = geometry::verify_coverage(workspace, index, guards, range, tolerance);
+    auto ring_json = [](const geometry::Ring& r) {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& q : r) j.push_back({q.x, q.y});
+      return j;
+    };
+    if (vm["json"].as<bool>()) {
+      nlohmann::json pieces = nlohmann::json::array();
+      for (const auto& piece : report.uncovered_pieces) {
+        nlohmann::json holes = nlohmann::json::array();
+        for (const auto& h : piece.holes) holes.push_back(ring_json(h));
+        pieces.push_back({{"area", geometry::area(piece)}, {"outer", ring_json(piece.outer)}, {"holes", holes}});
+      }
+      print_json({{"guards", guards.size()},
+                  {"range", range_to_json(range.range)},
+                  {"disk_vertices", range.disk_vertices},
+                  {"workspace_area", report.workspace_area},
+                  {"uncovered_area", report.uncovered_area},
+                  {"covered_fraction", report.covered_fraction},
+                  {"complete", report.complete()},
+                  {"pieces", pieces}});
+    } else {
+      std::cout << std::setprecision(10) << "guards:           " << guards.size() << "\n"
+                << "covered fraction: " << report.covered_fraction << "\n"
+                << "uncovered area:   " << report.uncovered_area << " m^2\n"
+                << "uncovered pieces: " << report.uncovered_pieces.size() << " (larger than " << tolerance << " m^2)\n";
+    }
+    return report.complete() || !vm["require-complete"].as<bool>() ? 0 : 4;
+  });
+}
+
+}  // namespace vigil::cli

@@ -1,0 +1,80 @@
+// vigil visibility MAP --at X Y [--range D] [--disk-vertices K]
+#include <iomanip>
+
+#include "cli/cli_common.hpp"
+#include "geometry/visibility/visibility.hpp"
+
+namespace vigil::cli {
+
+namespace {
+
+// Boost.Program_options reads "-1.5" as an option; take the two values after --at by hand.
+Args extract_at(const Args& args, std::vector<std::string>& at) {
+  Args rest;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--at") {
+      if (i + 2 >= args.size()) throw UsageError("--at needs two values: X Y");
+      at = {args[i + 1], args[i + 2]};
+      i += 2;
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  return rest;
+}
+
+double parse_coordinate(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) throw UsageError("--at: '" + text + "' is not a finite number");
+  return v;
+}
+
+}  // namespace
+
+int run_visibility(const Args& raw) {
+  return guarded("visibility", [&] {
+    std::vector<std::string> at;
+    const Args args = extract_at(raw, at);
+    po::options_description options("vigil visibility");
+    po::positional_options_description positional;
+    add_workspace_options(options, positional);
+    add_range_options(options);
+    options.add_options()("json", po::bool_switch(), "print JSON (area and polygon)");
+    po::variables_map vm;
+    const std::string usage = "vigil visibility MAP --at X Y [--range D|inf] [--disk-vertices K] [--json]";
+    if (!parse_args(args, usage + "\n  --at X Y              the guard position in metres", options, positional, vm))
+      return 0;
+    if (at.empty()) throw UsageError("the option '--at' is required (see --help)");
+    const geometry::Point p{parse_coordinate(at[0]), parse_coordinate(at[1])};
+    const auto range = range_model(vm);
+    const auto workspace = load_workspace(vm);
+    const geometry::VisibilityIndex index(workspace.polygons);
+    if (!index.contains(p))
+      throw UsageError("point (" + at[0] + ", " + at[1] + ") lies outside the workspace of " + vm["map"].as<std::string>());
+    const auto ring = index.visible(p, range);
+    nlohmann::json polygon = nlohmann::json::array();
+    for (const auto& q : ring) polygon.push_back({q.x, q.y});
+    const double area = geometry::signed_area(ring);
+    if (vm["json"].as<bool>()) {
+      print_json({{"at", {p.x, p.y}},
+                  {"range", range_to_json(range.range)},
+                  {"disk_vertices", range.disk_vertices},
+                  {"area", area},
+                  {"vertices", ring.size()},
+                  {"polygon", polygon}});
+    } else {
+      std::cout << std::setprecision(12) << "area:     " << area << " m^2\nvertices: " << ring.size() << "\npolygon: ";
+      for (const auto& q : ring) std::cout << " " << q.x << "," << q.y;
+      std::cout << "\n";
+    }
+    return 0;
+  });
+}
+
+}  // namespace vigil::cli
