@@ -1,5 +1,8 @@
 // vigil visibility MAP --at X Y [--range D] [--disk-vertices K]
+#include <chrono>
 #include <iomanip>
+
+#include "common/random.hpp"
 
 #include "cli/cli_common.hpp"
 #include "geometry/visibility/visibility.hpp"
@@ -35,6 +38,36 @@ double parse_coordinate(const std::string& text) {
   return v;
 }
 
+// Visibility at `count` points uniform in W: a quick look at region sizes and query cost.
+int report_random_queries(const geometry::Workspace& w, const geometry::VisibilityIndex& index,
+                          const geometry::RangeModel& range, int count, std::uint64_t seed, bool json) {
+  Rng rng(seed);
+  const auto points = w.region.random_interior_points(rng, static_cast<std::size_t>(count));
+  double area = 0, vertices = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& p : points) {
+    const auto ring = index.visible(p, range);
+    area += geometry::signed_area(ring);
+    vertices += static_cast<double>(ring.size());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json j = {{"queries", count},
+                            {"range", range_to_json(range.range)},
+                            {"disk_vertices", range.disk_vertices},
+                            {"mean_area", area / count},
+                            {"mean_vertices", vertices / count},
+                            {"mean_area_fraction", area / count / w.area},
+                            {"timing_s", {{"per_query", seconds / count}}}};
+  if (json) {
+    print_json(j);
+  } else {
+    std::cout << std::setprecision(6) << "queries:        " << count << "\nmean area:      " << area / count
+              << " m^2 (" << 100 * area / count / w.area << " % of W)\nmean vertices:  " << vertices / count
+              << "\ntime per query: " << 1e6 * seconds / count << " us\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_visibility(const Args& raw) {
@@ -45,16 +78,24 @@ int run_visibility(const Args& raw) {
     po::positional_options_description positional;
     add_workspace_options(options, positional);
     add_range_options(options);
-    options.add_options()("json", po::bool_switch(), "print JSON (area and polygon)");
+    options.add_options()("random", po::value<int>()->default_value(0),
+                          "instead of --at: query N points drawn uniformly in W, report mean area and time")(
+        "seed", po::value<std::uint64_t>()->default_value(1), "seed for --random")(
+        "json", po::bool_switch(), "print JSON (area and polygon)");
     po::variables_map vm;
-    const std::string usage = "vigil visibility MAP --at X Y [--range D|inf] [--disk-vertices K] [--json]";
+    const std::string usage =
+        "vigil visibility MAP (--at X Y | --random N [--seed S]) [--range D|inf] [--disk-vertices K] [--json]";
     if (!parse_args(args, usage + "\n  --at X Y              the guard position in metres", options, positional, vm))
       return 0;
-    if (at.empty()) throw UsageError("the option '--at' is required (see --help)");
-    const geometry::Point p{parse_coordinate(at[0]), parse_coordinate(at[1])};
+    const int random = vm["random"].as<int>();
+    if (random < 0) throw UsageError("--random must be non-negative");
+    if (at.empty() == (random == 0)) throw UsageError("give exactly one of --at X Y and --random N (see --help)");
     const auto range = range_model(vm);
     const auto workspace = load_workspace(vm);
     const geometry::VisibilityIndex index(workspace.polygons);
+    if (random > 0) return report_random_queries(workspace, index, range, random, vm["seed"].as<std::uint64_t>(),
+                                                 vm["json"].as<bool>());
+    const geometry::Point p{parse_coordinate(at[0]), parse_coordinate(at[1])};
     if (!index.contains(p))
       throw UsageError("point (" + at[0] + ", " + at[1] + ") lies outside the workspace of " + vm["map"].as<std::string>());
     const auto ring = index.visible(p, range);

@@ -9,7 +9,9 @@ foreach(source ${VIGIL_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE vigil_geometry vigil_tsp nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE VIGIL_EXE="$<TARGET_FILE:vigil>"
                                              VIGIL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_dependencies(${name} vigil)
+  if(name MATCHES "^cli_")  # only the end-to-end tests run the vigil executable
+    add_dependencies(${name} vigil)
+  endif()
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}"
                        DISCOVERY_TIMEOUT 60)
 endforeach()
