@@ -1,0 +1,72 @@
+// `vigil tsp FILE.tsp`: solves a TSPLIB instance with chained Lin-Kernighan (tsp/chained_lk)
+// and reports length, 1-tree lower bound, gap, time and kicks; optionally writes the tour.
+#include <cstdio>
+#include <string>
+
+#include "cli/cli_common.hpp"
+#include "tsp/chained_lk.hpp"
+#include "tsp/tsplib.hpp"
+
+namespace vigil::cli {
+
+int run_tsp(const Args& args) {
+  return guarded("tsp", [&]() {
+    po::options_description options("options");
+    options.add_options()("file", po::value<std::string>()->required(), "TSPLIB instance (TYPE: TSP)")(
+        "seed", po::value<unsigned long long>()->default_value(1), "random seed")(
+        "time-limit", po::value<double>()->default_value(0), "seconds for the search (0: no limit)")(
+        "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern)")(
+        "no-bound", "skip the 1-tree lower bound")("json", "print JSON (includes the tour)")(
+        "output,o", po::value<std::string>(), "write the tour as a TSPLIB .tour file");
+    po::positional_options_description positional;
+    positional.add("file", 1);
+    po::variables_map vm;
+    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T] [--kicks K] [--json] [-o TOUR]", options,
+                    positional, vm))
+      return 0;
+    const double time_limit = vm["time-limit"].as<double>();
+    if (!(time_limit >= 0)) throw UsageError("--time-limit: must be >= 0 seconds");
+    const long long kicks = vm["kicks"].as<long long>();
+    if (kicks < -1) throw UsageError("--kicks: must be >= 0 (or -1 for n)");
+
+    const std::string file = vm["file"].as<std::string>();
+    const tsp::TsplibInstance inst = tsp::read_tsplib(file);
+    tsp::LkOptions lk;
+    lk.seed = vm["seed"].as<unsigned long long>();
+    lk.time_limit = time_limit;
+    lk.kicks = kicks;
+    lk.lower_bound = vm.count("no-bound") == 0;
+    const tsp::TspResult r = tsp::solve_tsp(inst.cost, lk);
+    if (vm.count("output"))
+      tsp::write_tour(vm["output"].as<std::string>(), inst.name + ".tour", r.order,
+                      "length " + std::to_string(static_cast<long long>(r.length)) + ", vigil tsp seed " +
+                          std::to_string(lk.seed));
+    if (vm.count("json")) {
+      nlohmann::json j;
+      j["instance"] = inst.name;
+      j["n"] = inst.cost.size();
+      j["length"] = r.length;
+      j["lower_bound"] = r.lower_bound;
+      j["gap_percent"] = r.gap;
+      j["seconds"] = r.seconds;
+      j["bound_seconds"] = r.bound_seconds;
+      j["kicks"] = r.kicks;
+      j["exact"] = r.exact;
+      j["seed"] = lk.seed;
+      j["tour"] = r.order;
+      print_json(j);
+    } else {
+      std::printf("instance     %s (n = %d)\n", inst.name.c_str(), inst.cost.size());
+      std::printf("length       %.10g\n", r.length);
+      if (lk.lower_bound) {
+        std::printf("lower bound  %.10g (%s)\n", r.lower_bound, r.exact ? "exact, Held-Karp" : "1-tree");
+        std::printf("gap          %.3f %%\n", r.gap);
+      }
+      std::printf("time         %.3f s (bound %.3f s)\n", r.seconds, r.bound_seconds);
+      std::printf("kicks        %lld\n", r.kicks);
+    }
+    return 0;
+  });
+}
+
+}  // namespace vigil::cli

@@ -1,0 +1,148 @@
+// Chained LK against the Held-Karp oracle, tour validity, and the TSPLIB reference optima.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/random.hpp"
+#include "test_support.hpp"
+#include "tsp/chained_lk.hpp"
+#include "tsp/held_karp.hpp"
+#include "tsp/tsplib.hpp"
+
+namespace {
+
+using namespace vigil::tsp;
+
+DistanceMatrix random_euclidean(int n, vigil::Rng& rng) {
+  std::vector<Point> p(static_cast<std::size_t>(n));
+  for (auto& q : p) q = {rng.uniform(0, 100), rng.uniform(0, 100)};
+  DistanceMatrix m(n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) m.set(i, j, std::hypot(p[i].x - p[j].x, p[i].y - p[j].y));
+  return m;
+}
+
+// Metric-free random symmetric weights: LK must not rely on the triangle inequality.
+DistanceMatrix random_symmetric(int n, vigil::Rng& rng) {
+  DistanceMatrix m(n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) m.set(i, j, static_cast<double>(1 + rng.below(100)));
+  return m;
+}
+
+double brute_force(const CostFunction& c) {
+  const int n = c.size();
+  std::vector<int> perm;
+  for (int i = 1; i < n; ++i) perm.push_back(i);
+  double best = INFINITY;
+  do {
+    double len = c(0, perm.front()) + c(perm.back(), 0);
+    for (std::size_t k = 0; k + 1 < perm.size(); ++k) len += c(perm[k], perm[k + 1]);
+    best = std::min(best, len);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
+
+TEST(HeldKarp, MatchesBruteForceUpToNine) {
+  vigil::Rng rng(7);
+  for (int n = 4; n <= 9; ++n) {
+    const CostFunction c(random_symmetric(n, rng));
+    const ExactTour t = held_karp(c);
+    EXPECT_TRUE(is_permutation_of(t.order, n));
+    EXPECT_DOUBLE_EQ(t.length, tour_length(c, t.order));
+    EXPECT_DOUBLE_EQ(t.length, brute_force(c)) << "n=" << n;
+  }
+}
+
+TEST(ChainedLk, TinyInstances) {
+  EXPECT_EQ(solve_tsp(DistanceMatrix(0)).order.size(), 0u);
+  const TspResult one = solve_tsp(DistanceMatrix(1));
+  EXPECT_EQ(one.order, std::vector<int>{0});
+  EXPECT_EQ(one.length, 0.0);
+  DistanceMatrix two(2);
+  two.set(0, 1, 3.5);
+  EXPECT_DOUBLE_EQ(solve_tsp(two).length, 7.0);
+  DistanceMatrix three(3);
+  three.set(0, 1, 1), three.set(1, 2, 2), three.set(0, 2, 4);
+  EXPECT_DOUBLE_EQ(solve_tsp(three).length, 7.0);
+}
+
+// The LK engine itself (no Held-Karp shortcut: n >= 13) against the DP on 13..16 nodes.
+TEST(ChainedLk, EqualsHeldKarpJustAboveTheShortcut) {
+  vigil::Rng rng(11);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int n = 13 + trial % 4;
+    const CostFunction c(trial % 2 ? random_symmetric(n, rng) : random_euclidean(n, rng));
+    LkOptions o;
+    o.seed = static_cast<std::uint64_t>(trial + 1);
+    o.kicks = 200;
+    const TspResult r = solve_tsp(c, o);
+    EXPECT_FALSE(r.exact);
+    EXPECT_TRUE(is_permutation_of(r.order, n));
+    EXPECT_NEAR(r.length, held_karp(c).length, 1e-9) << "trial " << trial;
+    EXPECT_LE(r.lower_bound, r.length + 1e-9);
+  }
+}
+
+TEST(ChainedLk, SmallRandomEqualsHeldKarp) {
+  vigil::Rng rng(3);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 1 + trial % 12;
+    const CostFunction c(trial % 2 ? random_symmetric(n, rng) : random_euclidean(n, rng));
+    const TspResult r = solve_tsp(c);
+    EXPECT_TRUE(is_permutation_of(r.order, n));
+    EXPECT_NEAR(r.length, held_karp(c).length, 1e-9);
+    EXPECT_NEAR(r.length, tour_length(c, r.order), 1e-9);
+  }
+}
+
+TEST(ChainedLk, DeterministicAndValidOnRandomMatrix) {
+  vigil::Rng rng(5);
+  const DistanceMatrix m = random_euclidean(300, rng);
+  LkOptions o;
+  o.seed = 42;
+  const TspResult a = solve_tsp(m, o), b = solve_tsp(m, o);
+  EXPECT_EQ(a.order, b.order);
+  EXPECT_TRUE(is_permutation_of(a.order, 300));
+  EXPECT_EQ(a.order.front(), 0);
+  EXPECT_NEAR(a.length, tour_length(CostFunction(m), a.order), 1e-9);
+  EXPECT_EQ(a.kicks, 300);
+  EXPECT_GT(a.lower_bound, 0.97 * a.length);
+  EXPECT_LE(a.lower_bound, a.length);
+  EXPECT_NEAR(a.gap, 100 * (a.length - a.lower_bound) / a.lower_bound, 1e-9);
+}
+
+TEST(ChainedLk, TimeLimitStopsEarly) {
+  vigil::Rng rng(9);
+  const DistanceMatrix m = random_euclidean(400, rng);
+  LkOptions o;
+  o.kicks = 100000000;
+  o.time_limit = 0.2;
+  o.lower_bound = false;
+  const TspResult r = solve_tsp(m, o);
+  EXPECT_LT(r.seconds, 0.6);
+  EXPECT_LT(r.kicks, 100000000);
+  EXPECT_TRUE(is_permutation_of(r.order, 400));
+}
+
+class TsplibOptimum : public ::testing::TestWithParam<std::pair<const char*, double>> {};
+
+TEST_P(TsplibOptimum, ReachedWithDefaultBudget) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const auto [name, optimum] = GetParam();
+  const TsplibInstance inst = read_tsplib((shared / "tsplib" / (std::string(name) + ".tsp")).string());
+  LkOptions o;
+  o.seed = 1;
+  const TspResult r = solve_tsp(inst.cost, o);
+  EXPECT_TRUE(is_permutation_of(r.order, inst.cost.size()));
+  EXPECT_EQ(r.length, tour_length(inst.cost, r.order));
+  EXPECT_EQ(r.length, optimum);
+  EXPECT_LE(r.lower_bound, optimum);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tsplib, TsplibOptimum,
+                         ::testing::Values(std::make_pair("berlin52", 7542.0), std::make_pair("eil101", 629.0),
+                                           std::make_pair("rat195", 2323.0)),
+                         [](const auto& info) { return std::string(info.param.first); });
+
+}  // namespace
