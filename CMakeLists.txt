@@ -19,6 +19,8 @@ add_compile_options(-Wall -Wextra)
 
 add_subdirectory(tsp)
 add_subdirectory(geometry)
+add_subdirectory(distance)
+add_subdirectory(planners)
 add_subdirectory(cli)
 
 if(VIGIL_BUILD_TESTS)

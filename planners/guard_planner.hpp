@@ -1,0 +1,71 @@
+// The one interface every sensor-placement algorithm implements (ALGORITHMS.md §1: find guards
+// G ⊂ W such that every point of W is d-visible from some guard). A planner gets the workspace,
+// its visibility index, the range model, resolved parameters and a seed; it returns the guards
+// and its statistics. Run planners through plan_guards (registry.hpp), which verifies coverage.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/free_space/workspace.hpp"
+#include "geometry/visibility/range_model.hpp"
+#include "geometry/visibility/visibility.hpp"
+
+namespace vigil::planners {
+
+using geometry::Point;
+
+// Resolved parameters: a JSON object, every key a planner knows with its value (defaults merged
+// with what the caller set), so that a solution file records exactly what ran.
+using Params = nlohmann::json;
+
+struct PlannerInput {
+  const geometry::Workspace& workspace;
+  const geometry::VisibilityIndex& index;
+  geometry::RangeModel range;
+  Params params = Params::object();
+  std::uint64_t seed = 0;
+};
+
+struct Placement {
+  std::vector<Point> guards;
+  // Free-form per planner: guards per part, visibility queries, Boolean operations, retries and
+  // failures. Wall-clock times only ever live under a "timing_s" key, so that two runs with the
+  // same seed give identical stats once those keys are removed.
+  nlohmann::json stats = nlohmann::json::object();
+};
+
+// A wrong or unknown parameter (name or type); front ends report it as a usage error.
+struct ParamError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// A planner that could not finish (e.g. its retry cap was hit) or whose result failed coverage
+// verification. The message says why; `stats` holds what the planner had gathered.
+struct PlannerError : std::runtime_error {
+  PlannerError(const std::string& message, nlohmann::json stats_)
+      : std::runtime_error(message), stats(std::move(stats_)) {}
+  nlohmann::json stats;
+};
+
+class GuardPlanner {
+ public:
+  virtual ~GuardPlanner() = default;
+  // Every parameter with its default value; the registry rejects keys not listed here.
+  virtual Params default_params() const = 0;
+  // `input.params` holds every key of default_params() (already resolved).
+  virtual Placement place(const PlannerInput& input) const = 0;
+};
+
+// Counts the work a planner does, for its stats.
+struct WorkCounters {
+  std::uint64_t visibility_queries = 0;
+  std::uint64_t boolean_ops = 0;
+  nlohmann::json to_json() const { return {{"visibility_queries", visibility_queries}, {"boolean_ops", boolean_ops}}; }
+};
+
+}  // namespace vigil::planners

@@ -1,0 +1,148 @@
+#include "planners/rds/rds.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "common/random.hpp"
+#include "geometry/region/region.hpp"
+
+namespace vigil::planners {
+
+namespace {
+
+using geometry::Region;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+class RdsPlanner final : public GuardPlanner {
+ public:
+  Params default_params() const override {
+    return {{"samples", 25},  // m (Sect. 5: m = 25 in the comparisons)
+            // Option, not in the pseudo-code (§5 [ambiguity]): p_b is a candidate as well.
+            {"include_border_point", false},
+            // Consecutive iterations without a new guard before RDS gives up (§5 termination).
+            {"max_retries", 1000}};
+  }
+
+  Placement place(const PlannerInput& input) const override {
+    const int m = input.params["samples"].get<int>();
+    const bool with_border_point = input.params["include_border_point"].get<bool>();
+    const int max_retries = input.params["max_retries"].get<int>();
+    const double tolerance = input.params["area_tolerance"].get<double>();
+    if (m < 1) throw ParamError("samples must be at least 1");
+    if (max_retries < 0) throw ParamError("max_retries must be non-negative");
+
+    Rng rng(input.seed);  // one generator, consumed in a fixed order (§5 random streams)
+    WorkCounters work;
+    double visibility_s = 0, boolean_s = 0;
+    std::uint64_t iterations = 0, border_outside = 0, samples_outside = 0, geometry_failures = 0,
+                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0;
+
+    auto visible_region = [&](geometry::Point p) {
+      const auto start = Clock::now();
+      ++work.visibility_queries;
+      Region r = Region::from_ring(input.index.visible(p, input.range));
+      visibility_s += seconds_since(start);
+      return r;
+    };
+
+    Placement placement;
+    Region uncovered = input.workspace.region;  // U ← W
+    uncovered.drop_slivers(tolerance);
+    auto stats = [&] {
+      return nlohmann::json{{"iterations", iterations},
+                            {"guards", placement.guards.size()},
+                            {"border_points_outside_w", border_outside},
+                            {"samples_outside_w", samples_outside},
+                            {"geometry_failures", geometry_failures},
+                            {"no_gain_iterations", no_gain},
+                            {"retries", retries},
+                            {"max_consecutive_retries", max_consecutive},
+                            {"max_retries", max_retries},
+                            {"visibility_queries", work.visibility_queries},
+                            {"boolean_ops", work.boolean_ops},
+                            {"timing_s", {{"visibility", visibility_s}, {"boolean", boolean_s}}}};
+    };
+    auto fail = [&](std::uint64_t& counter) {
+      ++counter;
+      ++retries;
+      ++consecutive;
+      max_consecutive = std::max(max_consecutive, consecutive);
+      if (consecutive > static_cast<std::uint64_t>(max_retries)) {
+        auto s = stats();
+        s["uncovered_area"] = uncovered.area();
+        throw PlannerError("rds: retry cap hit (" + std::to_string(max_retries) +
+                               " consecutive failed iterations) with " + std::to_string(uncovered.area()) +
+                               " m^2 still uncovered",
+                           s);
+      }
+    };
+
+    while (uncovered.area() > tolerance) {
+      ++iterations;
+      // p_b on ∂U, uniform by arc length (§5 [interpretation]). ∂U lies in the closed W, but grid
+      // rounding may put p_b 0.5 nm outside W; such a p_b is redrawn and counted.
+      const geometry::Point border_point = uncovered.random_border_point(rng);
+      if (!input.index.contains(border_point)) {
+        fail(border_outside);
+        continue;
+      }
+      Region view;
+      try {
+        view = visible_region(border_point);
+      } catch (const std::exception&) {
+        fail(geometry_failures);  // Sect. 5.2: on a failed geometric operation draw again
+        continue;
+      }
+      std::vector<geometry::Point> candidates = view.random_interior_points(rng, static_cast<std::size_t>(m));
+      if (with_border_point) candidates.push_back(border_point);
+
+      double best_gain = 0;
+      geometry::Point best{};
+      Region best_region;
+      bool found = false;
+      for (const auto& candidate : candidates) {
+        if (!input.index.contains(candidate)) {
+          ++samples_outside;
+          continue;
+        }
+        Region seen;
+        try {
+          seen = visible_region(candidate);
+        } catch (const std::exception&) {
+          ++geometry_failures;
+          continue;
+        }
+        const auto start = Clock::now();
+        ++work.boolean_ops;
+        const double gain = (uncovered & seen).area();
+        boolean_s += seconds_since(start);
+        if (gain > best_gain) {  // strict: the first maximum in sampling order wins (§5 ties)
+          best_gain = gain;
+          best = candidate;
+          best_region = std::move(seen);
+          found = true;
+        }
+      }
+      if (!found || best_gain <= tolerance) {
+        fail(no_gain);
+        continue;
+      }
+      consecutive = 0;
+      placement.guards.push_back(best);
+      const auto start = Clock::now();
+      ++work.boolean_ops;
+      uncovered.subtract(best_region).drop_slivers(tolerance);  // U ← U \ visible(W, d, p*)
+      boolean_s += seconds_since(start);
+    }
+    placement.stats = stats();
+    return placement;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<GuardPlanner> make_rds_planner() { return std::make_unique<RdsPlanner>(); }
+
+}  // namespace vigil::planners

@@ -1,0 +1,127 @@
+#include "planners/registry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <sstream>
+
+#include "planners/cpp/cpp.hpp"
+#include "planners/rds/rds.hpp"
+#include "planners/reduce/reduce.hpp"
+
+namespace vigil::planners {
+
+namespace {
+
+// Adding an algorithm: one folder with its make_*_planner(), and one line here.
+const std::map<std::string, PlannerFactory>& table() {
+  static const std::map<std::string, PlannerFactory> factories = {
+      {"cpp", make_cpp_planner},
+      {"rds", make_rds_planner},
+  };
+  return factories;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool same_kind(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_number() && b.is_number()) return !(a.is_number_integer() && b.is_number_float());
+  return a.type() == b.type();
+}
+
+}  // namespace
+
+std::vector<std::string> planner_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : table()) names.push_back(entry.first);
+  return names;
+}
+
+std::unique_ptr<GuardPlanner> make_planner(const std::string& name) {
+  const auto it = table().find(name);
+  if (it == table().end()) {
+    std::string known;
+    for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
+    throw ParamError("unknown algorithm '" + name + "' (known: " + known + ")");
+  }
+  return it->second();
+}
+
+Params common_params() {
+  return {{"reduce", false},
+          {"reduce_rule0", false},
+          {"reduce_passes", 1},
+          {"area_tolerance", geometry::kDefaultAreaTolerance}};
+}
+
+Params resolve_params(const std::string& name, const Params& overrides) {
+  Params resolved = make_planner(name)->default_params();
+  for (const auto& [key, value] : common_params().items()) resolved[key] = value;
+  if (!overrides.is_null() && !overrides.is_object()) throw ParamError("parameters must be a JSON object");
+  if (overrides.is_null()) return resolved;
+  for (const auto& [key, value] : overrides.items()) {
+    if (!resolved.contains(key)) {
+      std::string known;
+      for (const auto& item : resolved.items()) known += (known.empty() ? "" : ", ") + item.key();
+      throw ParamError("algorithm '" + name + "' has no parameter '" + key + "' (known: " + known + ")");
+    }
+    if (!same_kind(value, resolved[key]))
+      throw ParamError("parameter '" + key + "' of '" + name + "' expects a value like " + resolved[key].dump() +
+                       ", got " + value.dump());
+    // Keep a float default a float, so that the solution file prints the same type.
+    resolved[key] = resolved[key].is_number_float() ? nlohmann::json(value.get<double>()) : value;
+  }
+  return resolved;
+}
+
+PlanResult plan_guards(const std::string& name, const PlannerInput& input) {
+  PlanResult result;
+  result.params = resolve_params(name, input.params);
+  const auto planner = make_planner(name);
+  PlannerInput resolved{input.workspace, input.index, input.range, result.params, input.seed};
+  const double tolerance = result.params["area_tolerance"].get<double>();
+  if (!(tolerance >= 0)) throw ParamError("area_tolerance must be non-negative");
+
+  nlohmann::json timing = nlohmann::json::object();
+  auto start = std::chrono::steady_clock::now();
+  Placement planned = planner->place(resolved);
+  timing["planner"] = seconds_since(start);
+  result.placement.guards = std::move(planned.guards);
+  result.placement.stats["planner"] = std::move(planned.stats);
+  result.placement.stats["guards_planned"] = result.placement.guards.size();
+
+  if (result.params["reduce"].get<bool>()) {
+    ReduceOptions options;
+    options.area_tolerance = tolerance;
+    options.rule0 = result.params["reduce_rule0"].get<bool>();
+    options.passes = result.params["reduce_passes"].get<int>();
+    if (options.passes < 1) throw ParamError("reduce_passes must be at least 1");
+    start = std::chrono::steady_clock::now();
+    auto reduced = reduce_guards(input.workspace, input.index, input.range, result.placement.guards, options);
+    timing["reduce"] = seconds_since(start);
+    result.placement.guards = std::move(reduced.guards);
+    result.placement.stats["reduce"] = std::move(reduced.stats);
+  }
+
+  // The source of truth (ALGORITHMS.md §1, "check coverage independently at the end").
+  start = std::chrono::steady_clock::now();
+  result.coverage =
+      geometry::verify_coverage(input.workspace, input.index, result.placement.guards, input.range, tolerance);
+  timing["verify"] = seconds_since(start);
+  result.placement.stats["guards"] = result.placement.guards.size();
+  result.placement.stats["timing_s"] = timing;
+  if (!result.coverage.complete()) {
+    std::ostringstream message;
+    message.precision(10);
+    message << "algorithm '" << name << "' left " << result.coverage.uncovered_pieces.size()
+            << " uncovered pieces, uncovered area " << result.coverage.uncovered_area << " m^2 of "
+            << result.coverage.workspace_area << " m^2 (seed " << input.seed << ", "
+            << result.placement.guards.size() << " guards)";
+    throw PlannerError(message.str(), result.placement.stats);
+  }
+  return result;
+}
+
+}  // namespace vigil::planners
