@@ -183,6 +183,7 @@ class ChainedLk {
   }
 
   static constexpr int kBreadth[] = {5, 3, 2};
+  static constexpr int kAlternateBreadth = 1;
 
   void search(int level, int t1, int t2, double gain, std::size_t mark) {
     const bool fwd = tour_.next(t1) == t2;
@@ -199,15 +200,17 @@ class ChainedLk {
       const int t3 = nb.node;
       if (t3 == t1 || t3 == t2_succ) continue;
       const int t4 = fwd ? tour_.prev(t3) : tour_.next(t3);
-      if (was_added(t3, t4)) continue;
       if (count < 32) alts[count++] = {t3, t4, g1 + d_(t3, t4)};
     }
-    if (count == 0) return;
     const int breadth = level <= 3 ? kBreadth[level - 1] : 1;
-    const int take = std::min(count, breadth);
-    std::partial_sort(alts, alts + take, alts + count, [](const Alt& a, const Alt& b) { return a.g > b.g; });
-    for (int k = 0; k < take; ++k) {
+    // Johnson-McGeoch order: largest g - d(t2,t3) + d(t3,t4) first. The tabu test (an edge
+    // added in this move may not be removed again) is done lazily, only on the ones tried.
+    std::sort(alts, alts + count, [](const Alt& a, const Alt& b) { return a.g > b.g; });
+    int tried = 0;
+    for (int k = 0; k < count && tried < breadth; ++k) {
       const Alt& a = alts[k];
+      if (was_added(a.t3, a.t4)) continue;
+      ++tried;
       if (fwd) flip(t2, a.t4);
       else flip(a.t4, t2);
       added_.push_back({t2, a.t3});
@@ -221,6 +224,79 @@ class ChainedLk {
       undo_last();
       added_.pop_back();
     }
+    if (level == 1) alternate_step(t1, t2, gain, mark);
+  }
+
+  // Reverses the tour segment x..y, where `anchor` is the tour neighbour of x outside it.
+  void reverse_away(int anchor, int x, int y) {
+    if (tour_.prev(x) == anchor) flip(x, y);
+    else flip(y, x);
+  }
+
+  // Lin-Kernighan's alternate first step: with t4 = succ(t3) one flip cannot close the tour,
+  // but a t5 on the segment t2..t3 gives the sequential 3-opt moves (segment insertion with
+  // or without reversal) that chains of 2-opt flips miss. The best (t3, t5, t6) by partial
+  // gain is applied and the ordinary chain continues from t6.
+  void alternate_step(int t1, int t2, double gain, std::size_t mark) {
+    const bool fwd = tour_.next(t1) == t2;
+    const auto succ = [&](int v) { return fwd ? tour_.next(v) : tour_.prev(v); };
+    const auto pred = [&](int v) { return fwd ? tour_.prev(v) : tour_.next(v); };
+    const auto steps = [&](int x, int y) {  // tour steps from x forward to y
+      int s = fwd ? tour_.pos(y) - tour_.pos(x) : tour_.pos(x) - tour_.pos(y);
+      return s < 0 ? s + n_ : s;
+    };
+    double best_g = -1;
+    int b3 = -1, b4 = -1, b5 = -1, b6 = -1;
+    bool b_exchange = false;
+    int tried3 = 0;
+    for (const Neighbour& nb3 : cand_[t2]) {
+      const double g1 = gain - nb3.cost;
+      if (g1 <= eps_) break;
+      const int t3 = nb3.node;
+      if (t3 == t1 || t3 == succ(t2)) continue;
+      const int t4 = succ(t3);
+      if (t4 == t1) continue;
+      if (++tried3 > kAlternateBreadth) break;
+      const double g1b = g1 + d_(t3, t4);
+      const int s23 = steps(t2, t3);
+      for (const Neighbour& nb5 : cand_[t4]) {
+        const double g2 = g1b - nb5.cost;
+        if (g2 <= eps_) break;
+        const int t5 = nb5.node;
+        if (t5 == t3 || steps(t2, t5) > s23) continue;  // t5 must lie on t2..t3
+        // t6 = succ(t5): segments t2..t5 and t6..t3 swap places (no reversal).
+        const int e6 = succ(t5);
+        const double ge = g2 + d_(t5, e6);
+        if (ge > best_g) best_g = ge, b3 = t3, b4 = t4, b5 = t5, b6 = e6, b_exchange = true;
+        if (t5 != t2) {  // t6 = pred(t5): both segments reversed
+          const int r6 = pred(t5);
+          const double gr = g2 + d_(t5, r6);
+          if (gr > best_g) best_g = gr, b3 = t3, b4 = t4, b5 = t5, b6 = r6, b_exchange = false;
+        }
+      }
+    }
+    if (b3 < 0) return;
+    const std::size_t before = log_.size();
+    if (b_exchange) {  // t1 [t2..t5][t6..t3] t4  ->  t1 [t6..t3][t2..t5] t4
+      reverse_away(t1, t2, b3);
+      reverse_away(t1, b3, b6);
+      reverse_away(b3, b5, t2);
+    } else {  // t1 [t2..t6][t5..t3] t4  ->  t1 [t6..t2][t3..t5] t4
+      reverse_away(t1, t2, b6);
+      reverse_away(t2, b5, b3);
+    }
+    added_.push_back({t2, b3});
+    added_.push_back({b4, b5});
+    const double close = best_g - d_(b6, t1);
+    if (close > best_gain_) {
+      best_gain_ = close;
+      best_size_ = log_.size();
+    }
+    if (max_depth_ > 3) search(3, t1, b6, best_g, mark);
+    if (best_size_ > mark) return;
+    while (log_.size() > before) undo_last();
+    added_.pop_back();
+    added_.pop_back();
   }
 
   bool was_added(int a, int b) const {
@@ -237,14 +313,6 @@ class ChainedLk {
       v = list[rng_.below(list.size())].node;
     }
     return v;
-  }
-
-  // Reverses the segment with end nodes x and y and `len` nodes, whichever array direction it has.
-  void reverse_segment(int x, int y, int len) {
-    int span = tour_.pos(y) - tour_.pos(x);
-    if (span < 0) span += n_;
-    if (span == len - 1) flip(x, y);
-    else flip(y, x);
   }
 
   // Double bridge A B C D -> A D C B on four nearby cut points, done as four flips.
@@ -267,19 +335,18 @@ class ChainedLk {
     const int a1 = tour_.at(p[0]), b1 = tour_.at((p[0] + 1) % n_), b2 = tour_.at(p[1]);
     const int c1 = tour_.at((p[1] + 1) % n_), c2 = tour_.at(p[2]), d1 = tour_.at((p[2] + 1) % n_);
     const int d2 = tour_.at(p[3]), a0 = tour_.at((p[3] + 1) % n_);
-    const int len_b = p[1] - p[0], len_c = p[2] - p[1], len_d = p[3] - p[2];
     const double delta = d_(a1, d1) + d_(d2, c1) + d_(c2, b1) + d_(b2, a0) - d_(a1, b1) - d_(b2, c1) - d_(c2, d1) -
                          d_(d2, a0);
     flip(b1, d2);  // A B C D -> A D^r C^r B^r
-    reverse_segment(d2, d1, len_d);
-    reverse_segment(c2, c1, len_c);
-    reverse_segment(b2, b1, len_b);
+    reverse_away(a1, d2, d1);  // -> A D C^r B^r
+    reverse_away(d2, c2, c1);  // -> A D C B^r
+    reverse_away(c2, b2, b1);  // -> A D C B
     length_ += delta;
     for (int v : {a1, b1, b2, c1, c2, d1, d2, a0}) push(v);
     return true;
   }
 
-  static constexpr int kWalkSteps = 8;
+  static constexpr int kWalkSteps = 50;
 
   const CostFunction& d_;
   const std::vector<std::vector<Neighbour>>& cand_;

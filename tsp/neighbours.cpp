@@ -1,6 +1,7 @@
 #include "tsp/neighbours.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <tuple>
 
@@ -42,32 +43,63 @@ std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, in
   std::vector<std::vector<Neighbour>> lists(static_cast<std::size_t>(n));
   k = std::min(k, n - 1);
   if (k <= 0) return lists;
-  const bool use_quadrants = quadrant > 0 && cost.has_coordinates();
+  const auto by_cost = [](const Neighbour& a, const Neighbour& b) { return std::tie(a.cost, a.node) < std::tie(b.cost, b.node); };
+  if (!cost.has_coordinates()) {
+    std::vector<Neighbour> nearest;
+    for (int i = 0; i < n; ++i) {
+      nearest.clear();
+      for (int j = 0; j < n; ++j)
+        if (j != i) keep_best(nearest, k, j, cost(i, j));
+      lists[i] = nearest;
+    }
+    return lists;
+  }
+  // Planar metrics are monotone in the squared Euclidean distance, so the selection runs on
+  // squared distances over an x-sorted sweep that stops once |dx| exceeds every list's worst
+  // entry; only the chosen neighbours are costed.
   const auto& pts = cost.points();
+  std::vector<int> by_x(static_cast<std::size_t>(n));
+  std::iota(by_x.begin(), by_x.end(), 0);
+  std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return std::tie(pts[a].x, a) < std::tie(pts[b].x, b); });
+  std::vector<int> rank(static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r) rank[by_x[r]] = r;
+  const int q = std::max(0, quadrant);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<Neighbour> nearest;
   std::vector<Neighbour> quad[4];
+  const auto worst = [](const std::vector<Neighbour>& v, int cap) { return static_cast<int>(v.size()) < cap ? kInf : v.back().cost; };
   for (int i = 0; i < n; ++i) {
     nearest.clear();
-    for (auto& q : quad) q.clear();
-    for (int j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const double c = cost(i, j);
-      keep_best(nearest, k, j, c);
-      if (use_quadrants) keep_best(quad[quadrant_of(pts[i], pts[j])], quadrant, j, c);
+    for (auto& qq : quad) qq.clear();
+    const auto consider = [&](int j) {
+      const double dx = pts[j].x - pts[i].x, dy = pts[j].y - pts[i].y;
+      const double d2 = dx * dx + dy * dy;
+      keep_best(nearest, k, j, d2);
+      if (q > 0) keep_best(quad[quadrant_of(pts[i], pts[j])], q, j, d2);
+    };
+    for (int r = rank[i] + 1; r < n; ++r) {
+      const double dx = pts[by_x[r]].x - pts[i].x;
+      const double limit = std::max({worst(nearest, k), q > 0 ? worst(quad[0], q) : 0.0, q > 0 ? worst(quad[1], q) : 0.0,
+                                     q > 0 && dx == 0 ? worst(quad[2], q) : 0.0});
+      if (dx * dx > limit) break;
+      consider(by_x[r]);
+    }
+    for (int r = rank[i] - 1; r >= 0; --r) {
+      const double dx = pts[i].x - pts[by_x[r]].x;
+      const double limit = std::max({worst(nearest, k), q > 0 ? worst(quad[2], q) : 0.0, q > 0 ? worst(quad[3], q) : 0.0,
+                                     q > 0 && dx == 0 ? worst(quad[0], q) : 0.0});
+      if (dx * dx > limit) break;
+      consider(by_x[r]);
     }
     std::vector<Neighbour>& out = lists[i];
-    if (use_quadrants) {
-      for (auto& q : quad) out.insert(out.end(), q.begin(), q.end());
-      // Fill up to k with the nearest not yet present; quadrant picks may push the list past k.
-      for (const Neighbour& nb : nearest) {
-        if (static_cast<int>(out.size()) >= k) break;
-        if (std::none_of(out.begin(), out.end(), [&](const Neighbour& o) { return o.node == nb.node; })) out.push_back(nb);
-      }
-      std::sort(out.begin(), out.end(),
-                [](const Neighbour& a, const Neighbour& b) { return std::tie(a.cost, a.node) < std::tie(b.cost, b.node); });
-    } else {
-      out = nearest;
+    for (auto& qq : quad) out.insert(out.end(), qq.begin(), qq.end());
+    // Fill up to k with the nearest not yet present; quadrant picks may push the list past k.
+    for (const Neighbour& nb : nearest) {
+      if (static_cast<int>(out.size()) >= k) break;
+      if (std::none_of(out.begin(), out.end(), [&](const Neighbour& o) { return o.node == nb.node; })) out.push_back(nb);
     }
+    for (Neighbour& nb : out) nb.cost = cost(i, nb.node);
+    std::sort(out.begin(), out.end(), by_cost);
   }
   return lists;
 }

@@ -17,7 +17,7 @@ struct Neighbour {
 // For every node, up to `k` candidates sorted by cost: with coordinates, the `quadrant` nearest
 // in each of the four quadrants around the node first, filled up with the nearest overall;
 // without coordinates, the k nearest. (j in list(i) does not imply i in list(j).)
-// O(n^2) cost evaluations (about 0.1 s at n = 4461), which keeps it free of a k-d tree.
+// With coordinates an x-sorted sweep with pruning (no k-d tree needed); otherwise O(n^2).
 std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, int k, int quadrant);
 
 // Greedy edge tour (shortest feasible edges first among the candidate edges, then fragments
