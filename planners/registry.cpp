@@ -58,7 +58,8 @@ Params common_params() {
 
 Params resolve_params(const std::string& name, const Params& overrides) {
   Params resolved = make_planner(name)->default_params();
-  for (const auto& [key, value] : common_params().items()) resolved[key] = value;
+  const Params common = common_params();  // named: items() must not outlive its object
+  for (const auto& [key, value] : common.items()) resolved[key] = value;
   if (!overrides.is_null() && !overrides.is_object()) throw ParamError("parameters must be a JSON object");
   if (overrides.is_null()) return resolved;
   for (const auto& [key, value] : overrides.items()) {

@@ -1,0 +1,161 @@
+// Properties of the placement algorithms on hand-made workspaces: convex rooms, the CPP split
+// rule, reduction invariants, parameter handling and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/map/map_source.hpp"
+#include "geometry/visibility/coverage.hpp"
+#include "planners/cpp/cpp.hpp"
+#include "planners/reduce/reduce.hpp"
+#include "planners/registry.hpp"
+#include "tests/geometry_fixtures.hpp"
+
+namespace vigil::planners {
+namespace {
+
+using geometry::Point;
+using geometry::RangeModel;
+using test::rect;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+PlanResult run(const std::string& name, const geometry::Workspace& w, double d, std::uint64_t seed = 1,
+               Params params = Params::object()) {
+  const geometry::VisibilityIndex index(w.polygons);
+  return plan_guards(name, {w, index, RangeModel{d, 24}, params, seed});
+}
+
+TEST(PlannersConvexRoom, UnlimitedRangeNeedsOneGuard) {
+  const auto room = test::workspace_of({{0, 0}, {7, 0}, {9, 4}, {3, 6}, {-1, 3}});
+  for (const std::string name : {"cpp", "rds"}) {
+    const auto result = run(name, room, kInf);
+    EXPECT_EQ(result.placement.guards.size(), 1u) << name;
+    EXPECT_TRUE(result.coverage.complete()) << name;
+  }
+}
+
+TEST(PlannersCpp, ConvexPartitionOfRectangleIsOnePiece) {
+  const auto room = test::workspace_of(rect(0, 0, 10, 4));
+  EXPECT_EQ(primal_convex_partition(room.polygons).size(), 1u);
+  EXPECT_EQ(primal_convex_partition(room.polygons, false).size(), 2u);
+}
+
+TEST(PlannersCpp, PartitionPiecesAreConvexAndTileTheWorkspace) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:office:1"), {0.05, 0});
+  const auto pieces = primal_convex_partition(w.polygons);
+  double total = 0;
+  for (const auto& piece : pieces) {
+    total += geometry::signed_area(piece);
+    for (std::size_t i = 0; i < piece.size(); ++i)
+      ASSERT_GE(geometry::orientation(piece[i], piece[(i + 1) % piece.size()], piece[(i + 2) % piece.size()]), 0);
+  }
+  EXPECT_NEAR(total, w.area, 1e-6 * w.area);
+  EXPECT_LT(pieces.size(), primal_convex_partition(w.polygons, false).size());
+}
+
+// Square of side 4: the diameter cut (across the other diagonal) leaves two right triangles of
+// the same circumradius, their cuts leave four with hypotenuse 4 (radius 2), then eight with
+// radius √2. So the guard counts jump 1 -> 4 -> 8 as d cos(π/24) drops below 2√2 and 2.
+TEST(PlannersCpp, SquareGuardCountFollowsTheSplitRule) {
+  const auto square = test::workspace_of(rect(0, 0, 4, 4));
+  const double c = std::cos(M_PI / 24);
+  struct Case {
+    double d;
+    std::size_t guards;
+  };
+  for (const Case k : {Case{2.9 / c, 1}, Case{2.7 / c, 4}, Case{2.1 / c, 4}, Case{1.9 / c, 8}, Case{1.5 / c, 8}}) {
+    const auto result = run("cpp", square, k.d);
+    EXPECT_EQ(result.placement.guards.size(), k.guards) << "d = " << k.d;
+    EXPECT_TRUE(result.coverage.complete());
+    EXPECT_EQ(result.placement.stats["planner"]["unplaceable_pieces"], 0);
+    EXPECT_EQ(result.placement.stats["planner"]["grid_fallbacks"], 0);
+  }
+}
+
+TEST(PlannersCpp, EveryGuardIsWithinTheInradiusOfItsPieceOnARangeLimitedRoom) {
+  const auto room = test::workspace_of({{0, 0}, {12, 0}, {14, 5}, {6, 9}, {-2, 4}});
+  for (double d : {5.0, 2.0, 1.0}) {
+    const auto result = run("cpp", room, d);
+    EXPECT_TRUE(result.coverage.complete());
+    // Lower bound: no piece of circumradius r has area above π r².
+    const double r = RangeModel{d, 24}.inradius();
+    EXPECT_GE(result.placement.guards.size(), static_cast<std::size_t>(room.area / (M_PI * r * r)));
+    EXPECT_EQ(result.placement.stats["planner"]["final_pieces"], result.placement.guards.size());
+  }
+}
+
+TEST(PlannersCpp, MinEnclosingCircle) {
+  const auto c = min_enclosing_circle({{0, 0}, {4, 0}, {2, 1}, {2, -1}});
+  EXPECT_NEAR(c.centre.x, 2, 1e-12);
+  EXPECT_NEAR(c.centre.y, 0, 1e-12);
+  EXPECT_NEAR(c.radius, 2, 1e-12);
+  const auto t = min_enclosing_circle({{0, 0}, {2, 0}, {1, 1.5}});
+  EXPECT_NEAR(geometry::distance(t.centre, {0, 0}), t.radius, 1e-12);
+  EXPECT_NEAR(geometry::distance(t.centre, {1, 1.5}), t.radius, 1e-12);
+}
+
+TEST(PlannersReduce, RemovesOneOfTwoCoincidentGuards) {
+  const auto room = test::workspace_of(rect(0, 0, 6, 4));
+  const geometry::VisibilityIndex index(room.polygons);
+  const auto reduced = reduce_guards(room, index, RangeModel{}, {{1, 1}, {1, 1}});
+  EXPECT_EQ(reduced.guards.size(), 1u);
+  EXPECT_TRUE(geometry::verify_coverage(room, index, reduced.guards, RangeModel{}).complete());
+}
+
+TEST(PlannersReduce, NeverIncreasesTheCountAndKeepsCoverage) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:office:2"), {0.05, 0});
+  const geometry::VisibilityIndex index(w.polygons);
+  for (double d : {kInf, 3.0}) {
+    const RangeModel range{d, 24};
+    const auto planned = plan_guards("cpp", {w, index, range, Params::object(), 1});
+    for (bool rule0 : {false, true}) {
+      ReduceOptions options;
+      options.rule0 = rule0;
+      options.passes = rule0 ? 3 : 1;
+      const auto reduced = reduce_guards(w, index, range, planned.placement.guards, options);
+      EXPECT_LE(reduced.guards.size(), planned.placement.guards.size());
+      EXPECT_TRUE(geometry::verify_coverage(w, index, reduced.guards, range).complete()) << d;
+    }
+  }
+}
+
+TEST(PlannersReduce, SegmentInWorkspace) {
+  const auto w = test::workspace_of(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)});
+  const geometry::VisibilityIndex index(w.polygons);
+  EXPECT_TRUE(segment_in_workspace(index, {1, 1}, {9, 1}));
+  EXPECT_FALSE(segment_in_workspace(index, {1, 1}, {9, 9}));
+  EXPECT_TRUE(segment_in_workspace(index, {4, 1}, {4, 9}));  // along the hole's wall: W is closed
+}
+
+TEST(PlannersRegistry, RejectsUnknownAlgorithmAndParameters) {
+  EXPECT_THROW(make_planner("nope"), ParamError);
+  EXPECT_THROW(resolve_params("rds", {{"sampels", 3}}), ParamError);
+  EXPECT_THROW(resolve_params("rds", {{"samples", "many"}}), ParamError);
+  const auto p = resolve_params("rds", {{"samples", 5}, {"reduce", true}});
+  EXPECT_EQ(p["samples"], 5);
+  EXPECT_EQ(p["reduce"], true);
+  EXPECT_TRUE(p.contains("area_tolerance"));
+}
+
+TEST(PlannersRds, SameSeedSameGuardsDifferentSeedsDifferentGuards) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:hall:3"), {0.05, 0});
+  const auto a = run("rds", w, 5.0, 7), b = run("rds", w, 5.0, 7), c = run("rds", w, 5.0, 8);
+  EXPECT_EQ(a.placement.guards, b.placement.guards);
+  EXPECT_NE(a.placement.guards, c.placement.guards);
+  auto strip = [](nlohmann::json s) {
+    s.erase("timing_s");
+    s["planner"].erase("timing_s");
+    return s;
+  };
+  EXPECT_EQ(strip(a.placement.stats), strip(b.placement.stats));
+}
+
+TEST(PlannersRds, OneSampleStillCovers) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:maze:1"), {0.05, 0});
+  const auto result = run("rds", w, 2.0, 3, {{"samples", 1}});
+  EXPECT_TRUE(result.coverage.complete());
+}
+
+}  // namespace
+}  // namespace vigil::planners
