@@ -16,6 +16,7 @@ int run_tsp(const Args& args) {
         "seed", po::value<unsigned long long>()->default_value(1), "random seed")(
         "time-limit", po::value<double>()->default_value(0), "seconds for the search (0: no limit)")(
         "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern)")(
+        "mak-morton", "also grow LK moves from the other end (slower, better tours)")(
         "no-bound", "skip the 1-tree lower bound")("json", "print JSON (includes the tour)")(
         "output,o", po::value<std::string>(), "write the tour as a TSPLIB .tour file");
     po::positional_options_description positional;
@@ -36,6 +37,7 @@ int run_tsp(const Args& args) {
     lk.time_limit = time_limit;
     lk.kicks = kicks;
     lk.lower_bound = vm.count("no-bound") == 0;
+    lk.mak_morton = vm.count("mak-morton") > 0;
     const tsp::TspResult r = tsp::solve_tsp(inst.cost, lk);
     if (vm.count("output"))
       tsp::write_tour(vm["output"].as<std::string>(), inst.name + ".tour", r.order,

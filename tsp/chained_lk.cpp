@@ -77,6 +77,7 @@ class ChainedLk {
         tour_(start),
         n_(cost.size()),
         max_depth_(std::max(1, options.max_depth)),
+        mak_morton_(options.mak_morton),
         rng_(options.seed),
         queued_(static_cast<std::size_t>(n_), 0) {
     length_ = tour_length(cost, start);
@@ -185,22 +186,30 @@ class ChainedLk {
   static constexpr int kBreadth[] = {5, 3, 2};
   static constexpr int kAlternateBreadth = 1;
 
+  // The state is symmetric in t1 and t2: `gain` already counts (t1, t2) as removed. The chain
+  // may therefore grow from either end; growing from t1 (base t2) is the Mak-Morton move that
+  // linkern also uses. Both ends compete for the breadth, from level 2 on (if enabled).
   void search(int level, int t1, int t2, double gain, std::size_t mark) {
-    const bool fwd = tour_.next(t1) == t2;
-    const int t2_succ = fwd ? tour_.next(t2) : tour_.prev(t2);
     struct Alt {
-      int t3, t4;
+      int base, end, t3, t4;
+      bool fwd;
       double g;
     };
-    Alt alts[32];
+    Alt alts[64];
     int count = 0;
-    for (const Neighbour& nb : cand_[t2]) {
-      const double g1 = gain - nb.cost;
-      if (g1 <= eps_) break;  // candidates are sorted: no later one has positive gain either
-      const int t3 = nb.node;
-      if (t3 == t1 || t3 == t2_succ) continue;
-      const int t4 = fwd ? tour_.prev(t3) : tour_.next(t3);
-      if (count < 32) alts[count++] = {t3, t4, g1 + d_(t3, t4)};
+    const int ends = level >= 2 && mak_morton_ ? 2 : 1;
+    for (int side = 0; side < ends; ++side) {
+      const int base = side == 0 ? t1 : t2, end = side == 0 ? t2 : t1;
+      const bool fwd = tour_.next(base) == end;
+      const int end_succ = fwd ? tour_.next(end) : tour_.prev(end);
+      for (const Neighbour& nb : cand_[end]) {
+        const double g1 = gain - nb.cost;
+        if (g1 <= eps_) break;  // candidates are sorted: no later one has positive gain either
+        const int t3 = nb.node;
+        if (t3 == base || t3 == end_succ) continue;
+        const int t4 = fwd ? tour_.prev(t3) : tour_.next(t3);
+        if (count < 64) alts[count++] = {base, end, t3, t4, fwd, g1 + d_(t3, t4)};
+      }
     }
     const int breadth = level <= 3 ? kBreadth[level - 1] : 1;
     // Johnson-McGeoch order: largest g - d(t2,t3) + d(t3,t4) first. The tabu test (an edge
@@ -211,15 +220,15 @@ class ChainedLk {
       const Alt& a = alts[k];
       if (was_added(a.t3, a.t4)) continue;
       ++tried;
-      if (fwd) flip(t2, a.t4);
-      else flip(a.t4, t2);
-      added_.push_back({t2, a.t3});
-      const double close = a.g - d_(a.t4, t1);
+      if (a.fwd) flip(a.end, a.t4);
+      else flip(a.t4, a.end);
+      added_.push_back({a.end, a.t3});
+      const double close = a.g - d_(a.t4, a.base);
       if (close > best_gain_) {
         best_gain_ = close;
         best_size_ = log_.size();
       }
-      if (level < max_depth_) search(level + 1, t1, a.t4, a.g, mark);
+      if (level < max_depth_) search(level + 1, a.base, a.t4, a.g, mark);
       if (best_size_ > mark) return;  // improvement found: stop backtracking, keep the chain
       undo_last();
       added_.pop_back();
@@ -353,6 +362,7 @@ class ChainedLk {
   ArrayTour tour_;
   int n_;
   int max_depth_;
+  bool mak_morton_;
   Rng rng_;
   double length_ = 0;
   double eps_ = 0;

@@ -17,6 +17,9 @@ struct LkOptions {
   int neighbours = 10;        // candidate list size
   int quadrant = 2;           // quadrant neighbours per quadrant (only with coordinates)
   int max_depth = 50;         // LK search depth (number of flips in one move)
+  // Also grow LK chains from the t1 end (Mak-Morton moves). Better tours (e.g. rat195 hits the
+  // optimum 7/10 seeds instead of 3/10) at about twice the time, hence off by default.
+  bool mak_morton = false;
   bool lower_bound = true;    // also compute the 1-tree bound (not part of `seconds`)
   double bound_time_limit = 1.0;
   std::vector<int> initial_tour;  // optional start tour (a permutation); greedy otherwise

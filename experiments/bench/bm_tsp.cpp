@@ -1,6 +1,6 @@
 // Benchmarks of the tsp/ stage on the TSPLIB set in $VIGIL_SHARED_DIR/tsplib (default
 // ../shared): one Google Benchmark per instance with length, gap and bound as counters, and a
-// `--quality-table [SEEDS]` mode that prints the README's markdown table (median over seeds).
+// `--quality-table [SEEDS [INSTANCE|all [mm]]]` mode that prints the README's markdown table (median over seeds).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -117,7 +117,7 @@ std::map<std::string, std::pair<double, double>> linkern_reference() {
   return ref;
 }
 
-int quality_table(int seeds, const std::string& only) {
+int quality_table(int seeds, const std::string& only, bool mak_morton) {
   const auto optima = read_optima();
   if (optima.empty()) {
     std::fprintf(stderr, "no %s (set VIGIL_SHARED_DIR)\n", (tsplib_dir() / "optima.csv").string().c_str());
@@ -137,6 +137,7 @@ int quality_table(int seeds, const std::string& only) {
       LkOptions o;
       o.seed = static_cast<std::uint64_t>(s);
       o.lower_bound = s == 1;  // the bound does not depend on the seed much; computed once
+      o.mak_morton = mak_morton;
       const TspResult r = solve_tsp(inst.cost, o);
       if (s == 1) bound = r.lower_bound;
       gaps.push_back(100.0 * (r.length - k.optimum) / k.optimum);
@@ -161,9 +162,11 @@ int quality_table(int seeds, const std::string& only) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // bm_tsp --quality-table [SEEDS [INSTANCE|all [mm]]]: mm turns on Mak-Morton moves.
   if (argc >= 2 && std::strcmp(argv[1], "--quality-table") == 0) {
     const int seeds = argc >= 3 ? std::atoi(argv[2]) : 5;
-    return quality_table(seeds > 0 ? seeds : 5, argc >= 4 ? argv[3] : "");
+    const std::string only = argc >= 4 && std::strcmp(argv[3], "all") != 0 ? argv[3] : "";
+    return quality_table(seeds > 0 ? seeds : 5, only, argc >= 5 && std::strcmp(argv[4], "mm") == 0);
   }
   for (const Known& k : read_optima()) {
     benchmark::RegisterBenchmark(("chained_lk/" + k.name).c_str(), bm_chained_lk, k)->Unit(benchmark::kMillisecond)->Iterations(3);
