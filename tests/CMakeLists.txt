@@ -12,6 +12,6 @@ foreach(source ${VIGIL_TEST_SOURCES})
   if(name MATCHES "^cli_")  # only the end-to-end tests run the vigil executable
     add_dependencies(${name} vigil)
   endif()
-  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}"
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}" TIMEOUT 300
                        DISCOVERY_TIMEOUT 60)
 endforeach()

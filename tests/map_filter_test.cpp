@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 
 #include "geometry/map/filter.hpp"
 #include "geometry/map/generate.hpp"
@@ -122,16 +121,15 @@ TEST(MapFilterShared, DenseAndPotholes) {
   }
 }
 
-TEST(MapFilterShared, FastOnLargeMaps) {
+// Timing of the filter on these maps is measured in experiments/bench/bm_map.cpp, not here.
+TEST(MapFilterShared, LargeMapsStayValidAndClose) {
   VIGIL_REQUIRE_SHARED(shared);
   for (const char* name : {"rus06_smoothed.txt", "endmaps_smoothed.txt", "4p03_smoothed.txt"}) {
     SCOPED_TRACE(name);
     const Map m = load_map(shared / "maps" / "ironharvest" / name);
-    const auto t0 = std::chrono::steady_clock::now();
     FilterReport report;
     const Map f = filter_map(m, {0.5}, &report);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(seconds, 1.0);
+    EXPECT_NO_THROW(validate_map(f, name));
     EXPECT_LT(report.vertices_after, report.vertices_before);
     EXPECT_LT(std::abs(report.area_after - report.area_before), 0.01 * report.area_before);
   }

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -377,21 +376,7 @@ TEST(MapShared, RoundTripIsExact) {
   }
 }
 
-TEST(MapShared, ValidationIsFast) {
-  VIGIL_REQUIRE_SHARED(shared);
-  double worst_ms = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(shared / "maps" / "ironharvest")) {
-    const Map m = load_map(entry.path());
-    const auto t0 = std::chrono::steady_clock::now();
-    validate_map(m, entry.path().string());
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    worst_ms = std::max(worst_ms, ms);
-  }
-  RecordProperty("worst_validation_ms", std::to_string(worst_ms));
-#ifdef NDEBUG
-  EXPECT_LT(worst_ms, 50.0);
-#endif
-}
+// Validation timing on the Iron Harvest maps is measured in experiments/bench/bm_map.cpp.
 
 }  // namespace
 }  // namespace vigil::geometry

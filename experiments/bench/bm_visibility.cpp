@@ -1,6 +1,9 @@
 // Google Benchmark: visibility queries (d = inf, 5, 2) and the RDS-style subtraction loop on the
 // shared maps (dense, potholes, Iron Harvest) found through VIGIL_SHARED_DIR (default ../shared),
 // or on generated maps when that folder is absent. Time is per query / per subtraction.
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -68,6 +71,46 @@ void subtraction_loop(benchmark::State& state, const Fixture* f, double range) {
                          benchmark::Counter::kIs1000);
 }
 
+// The same loop with CGAL's exact Polygon_set_2 (EPEC), the alternative region backend measured
+// for the README's comparison (vigil uses Clipper on an integer grid, geometry/region).
+void subtraction_loop_cgal(benchmark::State& state, const Fixture* f, double range) {
+  using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+  using Polygon = CGAL::Polygon_2<Epeck>;
+  auto to_polygon = [](const Ring& ring) {
+    Polygon polygon;
+    for (Point p : ring) polygon.push_back(Epeck::Point_2(p.x, p.y));
+    if (polygon.is_clockwise_oriented()) polygon.reverse_orientation();
+    return polygon;
+  };
+  CGAL::Polygon_set_2<Epeck> workspace;
+  for (const auto& part : f->workspace.polygons) {
+    CGAL::Polygon_with_holes_2<Epeck> pwh(to_polygon(part.outer));
+    for (const Ring& h : part.holes) {
+      Polygon hole = to_polygon(h);
+      hole.reverse_orientation();
+      pwh.add_hole(hole);
+    }
+    workspace.join(pwh);
+  }
+  const RangeModel model{range, 24};
+  std::vector<Polygon> regions;
+  for (Point p : f->queries) {
+    Polygon polygon = to_polygon(f->index->visible(p, model));
+    if (polygon.is_simple()) regions.push_back(polygon);
+  }
+  const auto count = static_cast<std::size_t>(state.range(0));
+  for (auto _ : state) {
+    auto uncovered = workspace;
+    for (std::size_t i = 0; i < count && i < regions.size(); ++i) uncovered.difference(regions[i]);
+    benchmark::DoNotOptimize(uncovered.number_of_polygons_with_holes());
+  }
+  state.counters["subtractions"] = static_cast<double>(std::min(count, regions.size()));
+  state.counters["us_per_subtraction"] =
+      benchmark::Counter(static_cast<double>(std::min(count, regions.size())),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert,
+                         benchmark::Counter::kIs1000);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -100,6 +143,12 @@ int main(int argc, char** argv) {
   for (const auto& f : fixtures)
     if (f->name == "potholes" || f->name == "dense" || f->name == "rus06_smoothed" || f->name == "office")
       benchmark::RegisterBenchmark(("subtract_loop/" + f->name + "/d=2").c_str(), subtraction_loop, f.get(), 2.0)
+          ->Unit(benchmark::kMillisecond);
+  for (const auto& f : fixtures)
+    if (f->name == "potholes" || f->name == "office")
+      benchmark::RegisterBenchmark(("subtract_loop_cgal_epec/" + f->name + "/d=2").c_str(), subtraction_loop_cgal,
+                                   f.get(), 2.0)
+          ->Arg(100)
           ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
