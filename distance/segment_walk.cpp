@@ -74,10 +74,18 @@ bool SegmentWalker::contains(const TriangleMesh::Location& where, Point a, Point
 bool SegmentWalker::walk(int v, int t, Point a, Point b) const {
   std::size_t steps = 0;
   const std::size_t limit = 2 * (mesh_.triangle_count() + offsets_.size()) + 8;
+  // In triangle mode: the edge of t through whose interior ab entered, or -1 at the start.
+  int entry = -1;
+  // Triangle n shares the edge (u, w) with its neighbour; as n is counter-clockwise that edge
+  // is n's (w, u) and starts at w, the end vertex of the neighbour's edge.
+  auto entry_index = [&](int n, int w) {
+    const auto& nt = mesh_.triangle(n);
+    return nt[0] == w ? 0 : nt[1] == w ? 1 : 2;
+  };
   while (steps++ < limit) {
     if (t < 0) {
       const Point pv = mesh_.vertex(v);
-      int next_vertex = -1, next_triangle = -1;
+      int next_vertex = -1, next_triangle = -1, entry_from_vertex = -1;
       bool found = false;
       for (const int* it = incident_begin(v); it != incident_end(v) && !found; ++it) {
         const auto& tri = mesh_.triangle(*it);
@@ -98,6 +106,7 @@ bool SegmentWalker::walk(int v, int t, Point a, Point b) const {
           if (orientation(w1, w2, b) >= 0) return true;  // b in this triangle
           next_triangle = mesh_.neighbor(*it, (k + 1) % 3);
           if (next_triangle < 0) return false;  // crosses a wall at an interior point
+          entry_from_vertex = entry_index(next_triangle, tri[(k + 2) % 3]);
           found = true;
         }
       }
@@ -106,30 +115,50 @@ bool SegmentWalker::walk(int v, int t, Point a, Point b) const {
         v = next_vertex;
       } else {
         t = next_triangle;
+        entry = entry_from_vertex;
       }
       continue;
     }
     // Triangle mode: the rest of ab enters closed triangle t.
     const auto& tri = mesh_.triangle(t);
     const Point p[3] = {mesh_.vertex(tri[0]), mesh_.vertex(tri[1]), mesh_.vertex(tri[2])};
-    if (orientation(p[0], p[1], b) >= 0 && orientation(p[1], p[2], b) >= 0 && orientation(p[2], p[0], b) >= 0)
-      return true;
-    const int o[3] = {orientation(a, b, p[0]), orientation(a, b, p[1]), orientation(a, b, p[2])};
     int exit_vertex = -1, exit_edge = -1;
-    for (int i = 0; i < 3; ++i) {
-      // A vertex on the line ahead of a can only be where ab leaves t (t is convex and the entry
-      // point is behind or at the current point).
-      if (o[i] == 0 && ahead(a, b, p[i])) exit_vertex = i;
-      // Leaving through the interior of edge (p[i], p[i+1]) of a CCW triangle: p[i] right of ab,
-      // p[i+1] left (the entry edge has the opposite pattern).
-      if (o[i] < 0 && o[(i + 1) % 3] > 0) exit_edge = i;
+    if (entry >= 0) {
+      // Entered through the interior of edge `entry` (its start left of ab, its end right): the
+      // third vertex r alone decides the exit, so a step costs two orientation tests.
+      const int r = (entry + 2) % 3;
+      const int o_r = orientation(a, b, p[r]);
+      if (o_r == 0) {
+        // b lies on the chord from the entry point to r: inside iff not beyond r.
+        if (orientation(p[(entry + 1) % 3], p[r], b) >= 0 && orientation(p[r], p[entry], b) >= 0) return true;
+        exit_vertex = r;
+      } else {
+        exit_edge = o_r < 0 ? r : (entry + 1) % 3;  // r right of ab: edge (r, p[entry]); else (p[entry+1], r)
+        if (orientation(p[exit_edge], p[(exit_edge + 1) % 3], b) >= 0) return true;  // b before the exit
+      }
+    } else {
+      // General start (a inside t or on one of its edges).
+      if (orientation(p[0], p[1], b) >= 0 && orientation(p[1], p[2], b) >= 0 && orientation(p[2], p[0], b) >= 0)
+        return true;
+      const int o[3] = {orientation(a, b, p[0]), orientation(a, b, p[1]), orientation(a, b, p[2])};
+      for (int i = 0; i < 3; ++i) {
+        // A vertex on the line ahead of a can only be where ab leaves t (t is convex and the
+        // entry point is behind or at a).
+        if (o[i] == 0 && ahead(a, b, p[i])) exit_vertex = i;
+        // Leaving through the interior of edge (p[i], p[i+1]) of a CCW triangle: p[i] right of
+        // ab, p[i+1] left (an entry edge has the opposite pattern).
+        if (o[i] < 0 && o[(i + 1) % 3] > 0) exit_edge = i;
+      }
     }
     if (exit_vertex >= 0) {
       v = tri[exit_vertex];
       t = -1;
+      entry = -1;
     } else if (exit_edge >= 0) {
-      t = mesh_.neighbor(t, exit_edge);
-      if (t < 0) return false;
+      const int n = mesh_.neighbor(t, exit_edge);
+      if (n < 0) return false;  // crosses a wall at an interior point
+      entry = entry_index(n, tri[(exit_edge + 1) % 3]);
+      t = n;
     } else {
       return false;  // cannot happen for a valid start; be conservative
     }
