@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -124,21 +126,26 @@ int quality_table(int seeds, const std::string& only, bool mak_morton) {
     return 1;
   }
   const auto ref = linkern_reference();
-  std::printf("| instance | n | optimum | median gap %% | max gap %% | median wall s | linkern median gap %% | linkern median wall s | wall ratio | 1-tree bound %% of opt |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| instance | n | optimum | median gap %% | max gap %% | median wall s | median cpu s | linkern median gap %% | linkern median wall s | wall ratio | 1-tree bound %% of opt |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Known& k : optima) {
     if (!only.empty() && k.name != only) continue;
     const auto t0 = std::chrono::steady_clock::now();
     const TsplibInstance inst = read_tsplib((tsplib_dir() / (k.name + ".tsp")).string());
     const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::vector<double> gaps, walls;
+    std::vector<double> gaps, walls, cpus;
     double bound = 0;
     for (int s = 1; s <= seeds; ++s) {
       LkOptions o;
       o.seed = static_cast<std::uint64_t>(s);
       o.lower_bound = s == 1;  // the bound does not depend on the seed much; computed once
       o.mak_morton = mak_morton;
+      const std::clock_t c0 = std::clock();
       const TspResult r = solve_tsp(inst.cost, o);
+      // CPU time of the search alone (the bound is computed after the clock is read for seed 1
+      // only, so subtract nothing for seeds > 1; for seed 1 r.bound_seconds is removed).
+      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC - (s == 1 ? r.bound_seconds : 0.0);
+      cpus.push_back(cpu);
       if (s == 1) bound = r.lower_bound;
       gaps.push_back(100.0 * (r.length - k.optimum) / k.optimum);
       walls.push_back(r.seconds + read_s);  // like linkern's wall: input + candidates + start + LK
@@ -151,8 +158,8 @@ int quality_table(int seeds, const std::string& only, bool mak_morton) {
       std::snprintf(lk_wall, sizeof lk_wall, "%.2f", it->second.second);
       std::snprintf(ratio, sizeof ratio, "%.2f", wall / std::max(it->second.second, 0.005));
     }
-    std::printf("| %s | %d | %.0f | %.3f | %.3f | %.3f | %s | %s | %s | %.2f |\n", k.name.c_str(), k.n, k.optimum,
-                median(gaps), *std::max_element(gaps.begin(), gaps.end()), wall, lk_gap, lk_wall, ratio,
+    std::printf("| %s | %d | %.0f | %.3f | %.3f | %.3f | %.3f | %s | %s | %s | %.2f |\n", k.name.c_str(), k.n, k.optimum,
+                median(gaps), *std::max_element(gaps.begin(), gaps.end()), wall, median(cpus), lk_gap, lk_wall, ratio,
                 100.0 * bound / k.optimum);
     std::fflush(stdout);
   }
