@@ -143,43 +143,57 @@ std::vector<Region::GridRing> Region::merged_rings() const {
 
 void Region::tile() {
   if (pieces_.size() != 1) return;
-  const std::vector<GridRing> rings = std::move(pieces_[0].rings);
+  std::vector<GridRing> rings = std::move(pieces_[0].rings);
   const GridBox box = pieces_[0].box;
-  const std::size_t n = vertex_count_of(rings);
-  // About 128 vertices per tile, square tiles over the bounding box.
-  const int per_side = std::max(1, static_cast<int>(std::ceil(std::sqrt(n / 128.0))));
-  const std::int64_t span = std::max(box.xmax - box.xmin, box.ymax - box.ymin);
-  const std::int64_t size = span / per_side + 1;
+  pieces_.clear();
   // Cuts avoid every vertex coordinate, so no true boundary edge can run along a cut.
   std::vector<std::int64_t> xs, ys;
   for (const auto& r : rings)
     for (const auto& g : r) xs.push_back(g.x), ys.push_back(g.y);
   std::sort(xs.begin(), xs.end());
   std::sort(ys.begin(), ys.end());
-  auto cuts = [&](std::int64_t lo, std::int64_t hi, const std::vector<std::int64_t>& taken) {
-    std::vector<std::int64_t> out;
-    for (std::int64_t c = lo + size; c < hi; c += size) {
-      std::int64_t cut = c;
-      while (std::binary_search(taken.begin(), taken.end(), cut)) ++cut;
-      out.push_back(cut);
-    }
-    return out;
+  auto free_coordinate = [](std::int64_t c, const std::vector<std::int64_t>& taken) {
+    while (std::binary_search(taken.begin(), taken.end(), c)) ++c;
+    return c;
   };
-  cuts_x_ = cuts(box.xmin, box.xmax, xs);
-  cuts_y_ = cuts(box.ymin, box.ymax, ys);
-  std::vector<std::int64_t> bx{box.xmin - 1}, by{box.ymin - 1};
-  bx.insert(bx.end(), cuts_x_.begin(), cuts_x_.end());
-  by.insert(by.end(), cuts_y_.begin(), cuts_y_.end());
-  bx.push_back(box.xmax + 1);
-  by.push_back(box.ymax + 1);
-  const cl::Paths subject = to_paths(rings);
-  pieces_.clear();
-  for (std::size_t i = 0; i + 1 < by.size(); ++i)
-    for (std::size_t j = 0; j + 1 < bx.size(); ++j) {
-      const cl::Path cell{{bx[j], by[i]}, {bx[j + 1], by[i]}, {bx[j + 1], by[i + 1]}, {bx[j], by[i + 1]}};
-      auto piece_rings = execute(cl::ctIntersection, subject, {cell});
-      if (!piece_rings.empty()) pieces_.push_back(make_piece(std::move(piece_rings)));
+  // Recursive bisection across the longer side until a piece has about 64 vertices: every level
+  // clips each vertex once, so tiling costs O(n log n) instead of one clip per tile.
+  constexpr std::size_t kTarget = 64;
+  struct Task {
+    std::vector<GridRing> rings;
+    GridBox box;
+  };
+  std::vector<Task> stack;
+  stack.push_back({std::move(rings), box});
+  while (!stack.empty()) {
+    Task task = std::move(stack.back());
+    stack.pop_back();
+    const std::int64_t w = task.box.xmax - task.box.xmin, h = task.box.ymax - task.box.ymin;
+    if (vertex_count_of(task.rings) <= kTarget || std::max(w, h) < 1000) {
+      pieces_.push_back(make_piece(std::move(task.rings)));
+      continue;
     }
+    const bool vertical = w >= h;
+    const std::int64_t cut = vertical ? free_coordinate(task.box.xmin + w / 2, xs)
+                                      : free_coordinate(task.box.ymin + h / 2, ys);
+    (vertical ? cuts_x_ : cuts_y_).push_back(cut);
+    const std::int64_t x0 = task.box.xmin - 1, y0 = task.box.ymin - 1, x1 = task.box.xmax + 1, y1 = task.box.ymax + 1;
+    const cl::Path low = vertical ? cl::Path{{x0, y0}, {cut, y0}, {cut, y1}, {x0, y1}}
+                                  : cl::Path{{x0, y0}, {x1, y0}, {x1, cut}, {x0, cut}};
+    const cl::Path high = vertical ? cl::Path{{cut, y0}, {x1, y0}, {x1, y1}, {cut, y1}}
+                                   : cl::Path{{x0, cut}, {x1, cut}, {x1, y1}, {x0, y1}};
+    const cl::Paths subject = to_paths(task.rings);
+    for (const cl::Path* half : {&high, &low}) {
+      auto part = execute(cl::ctIntersection, subject, {*half});
+      if (part.empty()) continue;
+      Piece piece = make_piece(std::move(part));
+      stack.push_back({std::move(piece.rings), piece.box});
+    }
+  }
+  std::sort(cuts_x_.begin(), cuts_x_.end());
+  std::sort(cuts_y_.begin(), cuts_y_.end());
+  cuts_x_.erase(std::unique(cuts_x_.begin(), cuts_x_.end()), cuts_x_.end());
+  cuts_y_.erase(std::unique(cuts_y_.begin(), cuts_y_.end()), cuts_y_.end());
 }
 
 bool Region::on_cut(const GridPoint& a, const GridPoint& b) const {

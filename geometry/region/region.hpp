@@ -97,7 +97,7 @@ class Region {
   Region& apply_piecewise(const Region& other, Op op, bool keep_disjoint);
 
   std::vector<Piece> pieces_;
-  // Tile cut lines, chosen so that no vertex of the region lay on one when it was tiled: an edge
+  // Coordinates of the tile cuts, chosen so that no vertex of the region lay on one when it was tiled: an edge
   // along a cut is then always an artefact of tiling, never part of the true boundary.
   std::vector<std::int64_t> cuts_x_, cuts_y_;
 };
