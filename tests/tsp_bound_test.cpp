@@ -47,12 +47,10 @@ TEST(OneTree, TsplibBoundsWithinTenPercent) {
     const TsplibInstance inst = read_tsplib((shared / "tsplib" / (name + ".tsp")).string());
     const auto t0 = std::chrono::steady_clock::now();
     OneTreeOptions o;
-    o.time_limit = 0.5;  // keeps the whole suite short; the default 1 s is only a bit tighter
     const OneTreeBound b = one_tree_bound(inst.cost, o);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_LE(b.bound, optimum) << name;
     EXPECT_GE(b.bound, 0.90 * optimum) << name;
-    EXPECT_LT(s, 3.0) << name;
     std::printf("%-10s bound %.0f = %.2f %% of %.0f (%d iterations, %.2f s)\n", name.c_str(), b.bound,
                 100 * b.bound / optimum, optimum, b.iterations, s);
     ++count;

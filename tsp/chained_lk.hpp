@@ -21,7 +21,7 @@ struct LkOptions {
   // optimum 7/10 seeds instead of 3/10) at about twice the time, hence off by default.
   bool mak_morton = false;
   bool lower_bound = true;    // also compute the 1-tree bound (not part of `seconds`)
-  double bound_time_limit = 1.0;
+  double bound_time_limit = 0;  // <= 0: the bound's deterministic iteration budget only
   std::vector<int> initial_tour;  // optional start tour (a permutation); greedy otherwise
 };
 

@@ -186,7 +186,9 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
   const int period = std::clamp(n / 20, 10, 40);
   int since_improvement = 0;
   bool first = true;
-  for (int iter = 0; iter < options.max_iterations; ++iter) {
+  const int max_iterations =
+      options.max_iterations > 0 ? options.max_iterations : std::clamp(3'000'000 / std::max(n, 1), 100, 3000);
+  for (int iter = 0; iter < max_iterations; ++iter) {
     const TreeValue tv = dense ? dense_one_tree(cost, pi, degree) : sparse_one_tree(graph, pi, degree);
     ++result.iterations;
     if (!tv.complete) break;  // cannot happen with tour edges in the graph; the exact check follows
@@ -205,7 +207,9 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
       break;
     }
     if (round_bound(cost, best_w) >= ub || lambda < 1e-5) break;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.time_limit) break;
+    if (options.time_limit > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.time_limit)
+      break;
     const double t = lambda * (ub - tv.w) / norm;
     for (int i = 0; i < n; ++i) {
       const double g = degree[i] - 2;

@@ -14,8 +14,10 @@ struct OneTreeOptions {
   double upper_bound = 0;
   // A known tour (optional): its edges join the sparse graph used for large n (keeps it connected).
   std::vector<int> tour;
-  int max_iterations = 3000;
-  double time_limit = 1.0;  // seconds for the subgradient iterations (the final check is extra)
+  // Subgradient iterations; <= 0 picks clamp(3e6 / n, 100, 3000), which bounds the work by the
+  // instance size rather than by the clock, so the same input always gives the same bound.
+  int max_iterations = 0;
+  double time_limit = 0;  // optional wall-clock cap in seconds (<= 0: none); makes the bound machine-dependent
 };
 
 struct OneTreeBound {
