@@ -96,6 +96,9 @@ int run_place(const Args& args) {
       result = planners::plan_guards(algorithm, {workspace, index, range, overrides, seed});
     } catch (const planners::ParamError& e) {
       throw UsageError(e.what());
+    } catch (const planners::PlannerError& e) {
+      std::cerr << "vigil place: planner stats so far: " << e.stats.dump() << "\n";
+      throw;
     }
     const double plan_s = seconds_since(start);
 

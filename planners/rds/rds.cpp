@@ -37,7 +37,8 @@ class RdsPlanner final : public GuardPlanner {
     WorkCounters work;
     double visibility_s = 0, boolean_s = 0;
     std::uint64_t iterations = 0, border_outside = 0, samples_outside = 0, geometry_failures = 0,
-                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0;
+                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0, u_repairs = 0;
+    double u_repair_area = 0;
 
     auto visible_region = [&](geometry::Point p) {
       const auto start = Clock::now();
@@ -60,6 +61,8 @@ class RdsPlanner final : public GuardPlanner {
                             {"retries", retries},
                             {"max_consecutive_retries", max_consecutive},
                             {"max_retries", max_retries},
+                            {"u_repairs", u_repairs},
+                            {"u_repair_area", u_repair_area},
                             {"visibility_queries", work.visibility_queries},
                             {"boolean_ops", work.boolean_ops},
                             {"timing_s", {{"visibility", visibility_s}, {"boolean", boolean_s}}}};
@@ -72,6 +75,14 @@ class RdsPlanner final : public GuardPlanner {
       if (consecutive > static_cast<std::uint64_t>(max_retries)) {
         auto s = stats();
         s["uncovered_area"] = uncovered.area();
+        // Where RDS got stuck: every uncovered component with its area and bounding box.
+        nlohmann::json pieces = nlohmann::json::array();
+        for (const auto& piece : uncovered.components()) {
+          const auto box = geometry::bbox(piece.outer);
+          pieces.push_back({{"area", geometry::area(piece)}, {"bbox", {box.xmin, box.ymin, box.xmax, box.ymax}},
+                            {"vertices", piece.outer.size()}, {"holes", piece.holes.size()}});
+        }
+        s["uncovered_pieces"] = pieces;
         throw PlannerError("rds: retry cap hit (" + std::to_string(max_retries) +
                                " consecutive failed iterations) with " + std::to_string(uncovered.area()) +
                                " m^2 still uncovered",
@@ -86,6 +97,16 @@ class RdsPlanner final : public GuardPlanner {
       const geometry::Point border_point = uncovered.random_border_point(rng);
       if (!input.index.contains(border_point)) {
         fail(border_outside);
+        // Many misses in a row mean U holds a piece outside W (seen on dense.txt: a component equal
+        // to one of W's holes, left by the Region's tiled subtraction). U ⊂ W by definition, so
+        // clip it back to W; counted in stats as u_repairs with the area removed.
+        if (consecutive % 16 == 0) {
+          const double before = uncovered.area();
+          ++work.boolean_ops;
+          uncovered.intersect(input.workspace.region).drop_slivers(tolerance);
+          ++u_repairs;
+          u_repair_area += before - uncovered.area();
+        }
         continue;
       }
       Region view;
