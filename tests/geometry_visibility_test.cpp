@@ -137,6 +137,25 @@ TEST(Visibility, RangeLimitedAgreesWithOracleAcrossManyPoints) {
   EXPECT_GT(checked, 30);
 }
 
+TEST(Visibility, WallSamplesAreNudgedIntoTheWorkspace) {
+  // Points interpolated on a slanted wall land a few ulps on either side of it.
+  const auto w = workspace_of({{0, 0}, {10, 0}, {10.3, 7.1}, {0.1, 9.7}});
+  const VisibilityIndex index(w.polygons);
+  const Point a{10, 0}, b{10.3, 7.1};
+  int outside = 0;
+  for (int i = 1; i < 200; ++i) {
+    const Point p = a + (i / 200.0) * (b - a);
+    if (!index.contains(p)) ++outside;
+    const auto q = index.nudge_into(p);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_TRUE(index.contains(*q));
+    EXPECT_LT(geometry::distance(p, *q), 1e-14);
+    EXPECT_GT(signed_area(index.visible(*q, {})), 0.0);
+  }
+  EXPECT_GT(outside, 0) << "the test needs points that start outside";
+  EXPECT_FALSE(index.nudge_into({20, 20}).has_value());
+}
+
 TEST(Visibility, PointOutsideIsRejected) {
   const auto w = workspace_of(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)});
   const VisibilityIndex index(w.polygons);

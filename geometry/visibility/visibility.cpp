@@ -1,6 +1,7 @@
 #include "geometry/visibility/visibility.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace vigil::geometry {
@@ -90,6 +91,26 @@ VisibilityIndex::VisibilityIndex(const std::vector<PolygonWithHoles>& workspace)
 
 bool VisibilityIndex::contains(Point p) const {
   return mesh_.locate(p).kind != TriangleMesh::Location::Kind::outside;
+}
+
+std::optional<Point> VisibilityIndex::nudge_into(Point p, int max_ulps) const {
+  if (contains(p)) return p;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int k = 1; k <= max_ulps; ++k) {
+    // Candidates k ulps away along each axis direction and diagonal, in a fixed order.
+    double xs[3] = {p.x, p.x, p.x}, ys[3] = {p.y, p.y, p.y};
+    for (int i = 0; i < k; ++i) {
+      xs[1] = std::nextafter(xs[1], inf), xs[2] = std::nextafter(xs[2], -inf);
+      ys[1] = std::nextafter(ys[1], inf), ys[2] = std::nextafter(ys[2], -inf);
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        if (a == 0 && b == 0) continue;
+        const Point q{xs[a], ys[b]};
+        if (contains(q)) return q;
+      }
+  }
+  return std::nullopt;
 }
 
 Ring VisibilityIndex::visible(Point p, const RangeModel& range) const {

@@ -4,6 +4,7 @@
 // because the visibility polygon is star-shaped from p and the k-gon is convex around p.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "geometry/polygon.hpp"
@@ -20,6 +21,11 @@ class VisibilityIndex {
 
   // True when p lies in W (interior or boundary).
   bool contains(Point p) const;
+
+  // A point sampled on a wall (a + t (b - a) in double) can land a few ulps outside W, which the
+  // exact location test then rejects. This returns p itself when it lies in W, otherwise the
+  // nearest point (in a spiral of up to `max_ulps` ulps per axis) that does, or nullopt.
+  std::optional<Point> nudge_into(Point p, int max_ulps = 16) const;
 
   // The range-limited visibility polygon of p, counter-clockwise. When p lies on the boundary of
   // W the polygon has p as a vertex. Throws std::invalid_argument when p is outside W.
