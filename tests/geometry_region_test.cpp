@@ -212,3 +212,25 @@ TEST(RegionTiling, ManySmallSubtractionsAgreeWithOneBigUnion) {
 
 }  // namespace
 }  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+TEST(Polylines, SubtractingRegionsCutsTheLines) {
+  auto lines = geometry::PolylineSet::from_rings({rect(0, 0, 4, 4)});
+  EXPECT_NEAR(lines.length(), 16.0, 1e-12);
+  lines.subtract(Region::from_ring(rect(-1, -1, 2, 5)));  // removes x < 2: 2 + 4 + 2 of 16
+  EXPECT_NEAR(lines.length(), 8.0, 1e-9);
+  Rng rng(2);
+  for (int i = 0; i < 200; ++i) {
+    const Point p = lines.random_point(rng);
+    EXPECT_GE(p.x, 2.0 - 1e-9);
+    const bool on_ring = std::abs(p.x - 4) < 1e-9 || std::abs(p.y) < 1e-9 || std::abs(p.y - 4) < 1e-9;
+    EXPECT_TRUE(on_ring) << p.x << "," << p.y;
+  }
+  lines.subtract(Region::from_ring(rect(3.99, -1, 5, 5))).drop_shorter_than(2.5);  // leaves two 1.99 m pieces
+  EXPECT_TRUE(lines.empty());
+}
+
+}  // namespace
+}  // namespace vigil::test

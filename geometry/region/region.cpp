@@ -386,6 +386,17 @@ struct BorderEdge {
   Point a, b;
 };
 
+// A point uniform by arc length on `edges`, whose running lengths are `cumulative`.
+Point pick_by_length(const std::vector<BorderEdge>& edges, const std::vector<double>& cumulative, Rng& rng) {
+  const double s = rng.uniform01() * cumulative.back();
+  const std::size_t e = std::min<std::size_t>(
+      std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin(), edges.size() - 1);
+  const double start = e == 0 ? 0.0 : cumulative[e - 1];
+  const double length = cumulative[e] - start;
+  const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
+  return edges[e].a + t * (edges[e].b - edges[e].a);
+}
+
 }  // namespace
 
 double Region::border_length() const {
@@ -416,13 +427,8 @@ Point Region::random_border_point(Rng& rng) const {
         edges.push_back({a, b});
         cumulative.push_back(total);
       }
-  const double s = rng.uniform01() * total;
-  const std::size_t e = std::min<std::size_t>(
-      std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin(), edges.size() - 1);
-  const double start = e == 0 ? 0.0 : cumulative[e - 1];
-  const double length = cumulative[e] - start;
-  const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
-  return edges[e].a + t * (edges[e].b - edges[e].a);
+  if (edges.empty()) throw std::logic_error("no border to sample");
+  return pick_by_length(edges, cumulative, rng);
 }
 
 std::vector<Point> Region::random_interior_points(Rng& rng, std::size_t count) const {
@@ -461,6 +467,74 @@ std::vector<Point> Region::random_interior_points(Rng& rng, std::size_t count) c
 std::vector<Ring> Region::rings() const {
   std::vector<Ring> out;
   for (const auto& r : merged_rings()) out.push_back(to_ring(r));
+  return out;
+}
+
+PolylineSet PolylineSet::from_rings(const std::vector<Ring>& rings) {
+  PolylineSet set;
+  for (const Ring& ring : rings) {
+    const cl::Path path = ring_to_path(ring);
+    if (path.size() < 2) continue;
+    Region::GridRing line = from_path(path);
+    line.push_back(line.front());
+    set.lines_.push_back(std::move(line));
+  }
+  return set;
+}
+
+PolylineSet& PolylineSet::subtract(const Region& region) {
+  if (lines_.empty() || region.empty()) return *this;
+  cl::Clipper clipper;
+  for (const auto& line : lines_) clipper.AddPath(to_path(line), cl::ptSubject, false);
+  for (const auto& ring : region.merged_rings()) clipper.AddPath(to_path(ring), cl::ptClip, true);
+  cl::PolyTree tree;
+  if (!clipper.Execute(cl::ctDifference, tree, cl::pftNonZero, cl::pftNonZero))
+    throw std::runtime_error("polyline clipping failed");
+  cl::Paths open;
+  cl::OpenPathsFromPolyTree(tree, open);
+  lines_.clear();
+  for (const auto& path : open)
+    if (path.size() >= 2) lines_.push_back(from_path(path));
+  return *this;
+}
+
+PolylineSet& PolylineSet::drop_shorter_than(double min_length) {
+  std::erase_if(lines_, [&](const Region::GridRing& line) {
+    double length = 0;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+      length += distance(Region::from_grid(line[i]), Region::from_grid(line[i + 1]));
+    return length < min_length;
+  });
+  return *this;
+}
+
+double PolylineSet::length() const {
+  double length = 0;
+  for (const auto& line : lines_)
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+      length += distance(Region::from_grid(line[i]), Region::from_grid(line[i + 1]));
+  return length;
+}
+
+Point PolylineSet::random_point(Rng& rng) const {
+  if (lines_.empty()) throw std::logic_error("random_point on an empty polyline set");
+  std::vector<BorderEdge> edges;
+  std::vector<double> cumulative;
+  double total = 0;
+  for (const auto& line : lines_)
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const Point a = Region::from_grid(line[i]), b = Region::from_grid(line[i + 1]);
+      total += distance(a, b);
+      edges.push_back({a, b});
+      cumulative.push_back(total);
+    }
+  if (edges.empty()) throw std::logic_error("no border to sample");
+  return pick_by_length(edges, cumulative, rng);
+}
+
+std::vector<std::vector<Point>> PolylineSet::polylines() const {
+  std::vector<std::vector<Point>> out;
+  for (const auto& line : lines_) out.push_back(to_ring(line));
   return out;
 }
 

@@ -78,6 +78,7 @@ class Region {
   static Point from_grid(GridPoint g);
 
  private:
+  friend class PolylineSet;
   struct GridBox {
     std::int64_t xmin = INT64_MAX, ymin = INT64_MAX, xmax = INT64_MIN, ymax = INT64_MIN;
     bool overlaps(const GridBox& o) const { return !(o.xmin > xmax || o.xmax < xmin || o.ymin > ymax || o.ymax < ymin); }
@@ -100,6 +101,28 @@ class Region {
   // Coordinates of the tile cuts, chosen so that no vertex of the region lay on one when it was tiled: an edge
   // along a cut is then always an artefact of tiling, never part of the true boundary.
   std::vector<std::int64_t> cuts_x_, cuts_y_;
+};
+
+// Open polylines on the same grid: BP's boundary δB (ALGORITHMS.md §6.1), from which the parts seen
+// by each new guard are cut away.
+class PolylineSet {
+ public:
+  PolylineSet() = default;
+  // Every ring becomes one closed polyline (first vertex repeated at the end).
+  static PolylineSet from_rings(const std::vector<Ring>& rings);
+
+  // Removes the parts inside or on the boundary of `region`.
+  PolylineSet& subtract(const Region& region);
+  // Drops polylines shorter than `min_length` (the length tolerance ε_L).
+  PolylineSet& drop_shorter_than(double min_length);
+
+  bool empty() const { return lines_.empty(); }
+  double length() const;
+  Point random_point(Rng& rng) const;  // uniform by arc length
+  std::vector<std::vector<Point>> polylines() const;
+
+ private:
+  std::vector<Region::GridRing> lines_;
 };
 
 }  // namespace vigil::geometry
