@@ -9,7 +9,9 @@
 #include "planners/cpp/cpp.hpp"
 #include "planners/reduce/reduce.hpp"
 #include "planners/registry.hpp"
+#include "planners/region_tools.hpp"
 #include "tests/geometry_fixtures.hpp"
+#include "tests/test_support.hpp"
 
 namespace vigil::planners {
 namespace {
@@ -155,6 +157,20 @@ TEST(PlannersRds, OneSampleStillCovers) {
   const auto w = geometry::make_workspace(geometry::resolve_map("generated:maze:1"), {0.05, 0});
   const auto result = run("rds", w, 2.0, 3, {{"samples", 1}});
   EXPECT_TRUE(result.coverage.complete());
+}
+
+// Regression: on dense.txt the first RDS subtraction followed by Region::drop_slivers filled one
+// of W's holes (1.51 m^2 outside W); dropping slivers by subtraction keeps U ⊂ W.
+TEST(PlannersRegionTools, DroppingSliversNeverAddsArea) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const auto w = geometry::make_workspace(geometry::resolve_map((shared / "maps" / "dense.txt").string()), {0.05, 0});
+  const geometry::VisibilityIndex index(w.polygons);
+  geometry::Region u = w.region;
+  u.subtract(geometry::Region::from_ring(index.visible({5.5792996825226115, 8.6679230491110584}, RangeModel{4, 24})));
+  const double before = u.area();
+  drop_slivers_by_subtraction(u, geometry::kDefaultAreaTolerance);
+  EXPECT_LE(u.area(), before);
+  EXPECT_LE((u - w.region).area(), 1e-8);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
+#include "planners/region_tools.hpp"
 
 namespace vigil::planners {
 
@@ -37,7 +38,7 @@ class RdsPlanner final : public GuardPlanner {
     WorkCounters work;
     double visibility_s = 0, boolean_s = 0;
     std::uint64_t iterations = 0, border_outside = 0, samples_outside = 0, geometry_failures = 0,
-                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0, u_repairs = 0;
+                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0, u_repairs = 0, border_nudged = 0;
     double u_repair_area = 0;
 
     auto visible_region = [&](geometry::Point p) {
@@ -50,11 +51,12 @@ class RdsPlanner final : public GuardPlanner {
 
     Placement placement;
     Region uncovered = input.workspace.region;  // U ← W
-    uncovered.drop_slivers(tolerance);
+    drop_slivers_by_subtraction(uncovered, tolerance);
     auto stats = [&] {
       return nlohmann::json{{"iterations", iterations},
                             {"guards", placement.guards.size()},
                             {"border_points_outside_w", border_outside},
+                            {"border_points_nudged", border_nudged},
                             {"samples_outside_w", samples_outside},
                             {"geometry_failures", geometry_failures},
                             {"no_gain_iterations", no_gain},
@@ -94,16 +96,25 @@ class RdsPlanner final : public GuardPlanner {
       ++iterations;
       // p_b on ∂U, uniform by arc length (§5 [interpretation]). ∂U lies in the closed W, but grid
       // rounding may put p_b 0.5 nm outside W; such a p_b is redrawn and counted.
-      const geometry::Point border_point = uncovered.random_border_point(rng);
+      geometry::Point border_point = uncovered.random_border_point(rng);
+      if (!input.index.contains(border_point)) {
+        // Grid rounding: try the points 10 nm away along the axes before redrawing.
+        for (const geometry::Point step : {geometry::Point{1e-8, 0}, {-1e-8, 0}, {0, 1e-8}, {0, -1e-8}})
+          if (input.index.contains(border_point + step)) {
+            border_point = border_point + step;
+            ++border_nudged;
+            break;
+          }
+      }
       if (!input.index.contains(border_point)) {
         fail(border_outside);
-        // Many misses in a row mean U holds a piece outside W (seen on dense.txt: a component equal
-        // to one of W's holes, left by the Region's tiled subtraction). U ⊂ W by definition, so
-        // clip it back to W; counted in stats as u_repairs with the area removed.
+        // Many misses in a row mean U may hold a piece outside W (seen on dense.txt when slivers
+        // were dropped with Region::drop_slivers: a hole of W became filled). U ⊂ W by definition,
+        // so clip it back to W; counted in stats as u_repairs with the area removed.
         if (consecutive % 16 == 0) {
           const double before = uncovered.area();
           ++work.boolean_ops;
-          uncovered.intersect(input.workspace.region).drop_slivers(tolerance);
+          drop_slivers_by_subtraction(uncovered.intersect(input.workspace.region), tolerance);
           ++u_repairs;
           u_repair_area += before - uncovered.area();
         }
@@ -154,7 +165,7 @@ class RdsPlanner final : public GuardPlanner {
       placement.guards.push_back(best);
       const auto start = Clock::now();
       ++work.boolean_ops;
-      uncovered.subtract(best_region).drop_slivers(tolerance);  // U ← U \ visible(W, d, p*)
+      drop_slivers_by_subtraction(uncovered.subtract(best_region), tolerance);  // U ← U \ visible(W, d, p*)
       boolean_s += seconds_since(start);
     }
     placement.stats = stats();
