@@ -234,3 +234,34 @@ TEST(Polylines, SubtractingRegionsCutsTheLines) {
 
 }  // namespace
 }  // namespace vigil::test
+
+#include "geometry/map/map.hpp"
+#include "geometry/visibility/visibility.hpp"
+#include "test_support.hpp"
+
+namespace vigil::test {
+namespace {
+
+// Regression: Clipper's strictly-simple PolyTree reported a hole of dense.txt (filtered at 5 cm)
+// as an outer ring after one d = 4 subtraction, and drop_slivers then filled the hole.
+TEST(RegionRegression, DropSliversNeverFillsAHoleOfW) {
+  VIGIL_REQUIRE_SHARED(shared);
+  geometry::FreeSpaceOptions options;
+  options.relevance = 0.05;
+  const auto w = geometry::make_workspace(geometry::load_map(shared / "maps/dense.txt"), options);
+  const geometry::VisibilityIndex index(w.polygons);
+  Rng rng(1);
+  for (int i = 0; i < 300; ++i) {
+    const auto q = index.nudge_into(w.region.random_border_point(rng));
+    if (!q) continue;
+    Region u = w.region;
+    u.subtract(Region::from_ring(index.visible(*q, {4.0, 24})));
+    const double before = u.area();
+    u.drop_slivers(1e-6);
+    ASSERT_LE(u.area(), before + 1e-9) << "at " << q->x << "," << q->y;
+    ASSERT_LE((u - w.region).area(), 1e-6) << "at " << q->x << "," << q->y;
+  }
+}
+
+}  // namespace
+}  // namespace vigil::test

@@ -70,24 +70,65 @@ std::vector<Region::GridRing> execute(cl::ClipType type, const cl::Paths& subjec
   return rings;
 }
 
-void collect_components(const cl::PolyNode& node, std::vector<std::vector<Region::GridRing>>& out) {
-  // `node` is an outer ring: its children are its holes, their children nested outer rings.
-  std::vector<Region::GridRing> component{from_path(node.Contour)};
-  for (const cl::PolyNode* hole : node.Childs) {
-    component.push_back(from_path(hole->Contour));
-    for (const cl::PolyNode* inner : hole->Childs) collect_components(*inner, out);
-  }
-  out.push_back(std::move(component));
-}
-
+// Connected components: outer rings (positive area) with the holes (negative area) they contain.
+// Nesting is computed here rather than taken from Clipper's PolyTree, whose strictly-simple mode
+// was seen to report a hole of W as a top-level outer (filling that hole in drop_slivers).
 std::vector<std::vector<Region::GridRing>> grid_components(const std::vector<Region::GridRing>& rings) {
   cl::Clipper clipper;
   clipper.AddPaths(to_paths(rings), cl::ptSubject, true);
-  cl::PolyTree tree;
   clipper.StrictlySimple(true);
-  clipper.Execute(cl::ctUnion, tree, cl::pftNonZero, cl::pftNonZero);
-  std::vector<std::vector<Region::GridRing>> out;
-  for (const cl::PolyNode* outer : tree.Childs) collect_components(*outer, out);
+  cl::Paths solution;
+  clipper.Execute(cl::ctUnion, solution, cl::pftNonZero, cl::pftNonZero);
+  struct Outer {
+    const cl::Path* path;
+    double area;
+    cl::cInt xmin, ymin, xmax, ymax;
+  };
+  std::vector<Outer> outers;
+  std::vector<const cl::Path*> holes;
+  for (const auto& path : solution) {
+    if (path.size() < 3) continue;
+    const double a = cl::Area(path);
+    if (a > 0) {
+      Outer o{&path, a, path[0].X, path[0].Y, path[0].X, path[0].Y};
+      for (const auto& q : path) {
+        o.xmin = std::min(o.xmin, q.X), o.xmax = std::max(o.xmax, q.X);
+        o.ymin = std::min(o.ymin, q.Y), o.ymax = std::max(o.ymax, q.Y);
+      }
+      outers.push_back(o);
+    } else if (a < 0) {
+      holes.push_back(&path);
+    }
+  }
+  // Smallest outers first, so that the first outer containing a hole is its innermost one.
+  std::stable_sort(outers.begin(), outers.end(), [](const Outer& x, const Outer& y) { return x.area < y.area; });
+  std::vector<std::vector<Region::GridRing>> out(outers.size());
+  for (std::size_t i = 0; i < outers.size(); ++i) out[i].push_back(from_path(*outers[i].path));
+  for (const cl::Path* hole : holes) {
+    for (std::size_t i = 0; i < outers.size(); ++i) {
+      const Outer& o = outers[i];
+      // A hole may touch its outer ring at vertices: decide with the first vertex that is not on
+      // the ring, or, when all are, with the midpoint of the first edge.
+      int inside = -1;
+      for (const auto& q : *hole) {
+        if (q.X < o.xmin || q.X > o.xmax || q.Y < o.ymin || q.Y > o.ymax) {
+          inside = 0;
+          break;
+        }
+        inside = cl::PointInPolygon(q, *o.path);
+        if (inside != -1) break;
+      }
+      if (inside == -1) {
+        const auto& a0 = (*hole)[0];
+        const auto& a1 = (*hole)[1];
+        inside = cl::PointInPolygon(cl::IntPoint(a0.X + (a1.X - a0.X) / 2, a0.Y + (a1.Y - a0.Y) / 2), *o.path) != 0;
+      }
+      if (inside == 1) {
+        out[i].push_back(from_path(*hole));
+        break;
+      }
+    }
+  }
   return out;
 }
 
