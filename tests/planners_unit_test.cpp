@@ -87,6 +87,14 @@ TEST(PlannersCpp, EveryGuardIsWithinTheInradiusOfItsPieceOnARangeLimitedRoom) {
   }
 }
 
+TEST(PlannersCpp, GridFallbackCovers) {
+  const auto room = test::workspace_of({{0, 0}, {12, 0}, {14, 5}, {6, 9}, {-2, 4}});
+  const auto result = run("cpp", room, 2.0, 1, {{"max_depth", 0}});
+  EXPECT_TRUE(result.coverage.complete());
+  EXPECT_EQ(result.placement.stats["planner"]["grid_fallbacks"], 1);
+  EXPECT_EQ(result.placement.stats["planner"]["unplaceable_pieces"], 0);
+}
+
 TEST(PlannersCpp, MinEnclosingCircle) {
   const auto c = min_enclosing_circle({{0, 0}, {4, 0}, {2, 1}, {2, -1}});
   EXPECT_NEAR(c.centre.x, 2, 1e-12);
@@ -151,6 +159,11 @@ TEST(PlannersRds, SameSeedSameGuardsDifferentSeedsDifferentGuards) {
     return s;
   };
   EXPECT_EQ(strip(a.placement.stats), strip(b.placement.stats));
+}
+
+TEST(PlannersRds, ComponentAreaBorderSamplingCovers) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:office:4"), {0.05, 0});
+  EXPECT_TRUE(run("rds", w, 3.0, 2, {{"border_sampling", "component_area"}}).coverage.complete());
 }
 
 TEST(PlannersRds, OneSampleStillCovers) {

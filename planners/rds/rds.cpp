@@ -22,6 +22,9 @@ class RdsPlanner final : public GuardPlanner {
     return {{"samples", 25},  // m (Sect. 5: m = 25 in the comparisons)
             // Option, not in the pseudo-code (§5 [ambiguity]): p_b is a candidate as well.
             {"include_border_point", false},
+            // "arc_length": p_b uniform by length over all of ∂U (§5 [interpretation]);
+            // "component_area": a component of U with probability ∝ its area, then its border.
+            {"border_sampling", "arc_length"},
             // Consecutive iterations without a new guard before RDS gives up (§5 termination).
             {"max_retries", 1000}};
   }
@@ -30,6 +33,9 @@ class RdsPlanner final : public GuardPlanner {
     const int m = input.params["samples"].get<int>();
     const bool with_border_point = input.params["include_border_point"].get<bool>();
     const int max_retries = input.params["max_retries"].get<int>();
+    const std::string border_sampling = input.params["border_sampling"].get<std::string>();
+    if (border_sampling != "arc_length" && border_sampling != "component_area")
+      throw ParamError("border_sampling must be 'arc_length' or 'component_area'");
     const double tolerance = input.params["area_tolerance"].get<double>();
     if (m < 1) throw ParamError("samples must be at least 1");
     if (max_retries < 0) throw ParamError("max_retries must be non-negative");
@@ -96,7 +102,18 @@ class RdsPlanner final : public GuardPlanner {
       ++iterations;
       // p_b on ∂U, uniform by arc length (§5 [interpretation]). ∂U lies in the closed W, but grid
       // rounding may put p_b 0.5 nm outside W; such a p_b is redrawn and counted.
-      geometry::Point border_point = uncovered.random_border_point(rng);
+      geometry::Point border_point;
+      if (border_sampling == "arc_length") {
+        border_point = uncovered.random_border_point(rng);
+      } else {
+        const auto components = uncovered.component_regions();
+        double total = 0;
+        for (const auto& c : components) total += c.area();
+        double pick = rng.uniform(0, total);
+        std::size_t k = 0;
+        while (k + 1 < components.size() && pick >= components[k].area()) pick -= components[k++].area();
+        border_point = components[k].random_border_point(rng);
+      }
       if (!input.index.contains(border_point)) {
         // Grid rounding: try the points 10 nm away along the axes before redrawing.
         for (const geometry::Point step : {geometry::Point{1e-8, 0}, {-1e-8, 0}, {0, 1e-8}, {0, -1e-8}})
