@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "planners/bp/bp.hpp"
 #include "planners/cpp/cpp.hpp"
 #include "planners/rds/rds.hpp"
 #include "planners/reduce/reduce.hpp"
@@ -16,6 +17,7 @@ namespace {
 // Adding an algorithm: one folder with its make_*_planner(), and one line here.
 const std::map<std::string, PlannerFactory>& table() {
   static const std::map<std::string, PlannerFactory> factories = {
+      {"bp", make_bp_planner},
       {"cpp", make_cpp_planner},
       {"rds", make_rds_planner},
   };
@@ -56,10 +58,21 @@ Params common_params() {
           {"area_tolerance", geometry::kDefaultAreaTolerance}};
 }
 
+namespace {
+Params resolve_against(const Params& defaults, const std::string& name, const Params& overrides);
+}
+
 Params resolve_params(const std::string& name, const Params& overrides) {
-  Params resolved = make_planner(name)->default_params();
+  return resolve_against(make_planner(name)->default_params(), name, overrides);
+}
+
+namespace {
+Params resolve_against(const Params& defaults, const std::string& name, const Params& overrides) {
+  Params resolved = defaults;
   const Params common = common_params();  // named: items() must not outlive its object
-  for (const auto& [key, value] : common.items()) resolved[key] = value;
+  // A planner may override a common default (BP reduces by default, ALGORITHMS.md §6.8).
+  for (const auto& [key, value] : common.items())
+    if (!resolved.contains(key)) resolved[key] = value;
   if (!overrides.is_null() && !overrides.is_object()) throw ParamError("parameters must be a JSON object");
   if (overrides.is_null()) return resolved;
   for (const auto& [key, value] : overrides.items()) {
@@ -76,18 +89,22 @@ Params resolve_params(const std::string& name, const Params& overrides) {
   }
   return resolved;
 }
+}  // namespace
 
 PlanResult plan_guards(const std::string& name, const PlannerInput& input) {
+  return plan_guards(*make_planner(name), name, input);
+}
+
+PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, const PlannerInput& input) {
   PlanResult result;
-  result.params = resolve_params(name, input.params);
-  const auto planner = make_planner(name);
+  result.params = resolve_against(planner.default_params(), name, input.params);
   PlannerInput resolved{input.workspace, input.index, input.range, result.params, input.seed};
   const double tolerance = result.params["area_tolerance"].get<double>();
   if (!(tolerance >= 0)) throw ParamError("area_tolerance must be non-negative");
 
   nlohmann::json timing = nlohmann::json::object();
   auto start = std::chrono::steady_clock::now();
-  Placement planned = planner->place(resolved);
+  Placement planned = planner.place(resolved);
   timing["planner"] = seconds_since(start);
   result.placement.guards = std::move(planned.guards);
   result.placement.stats["planner"] = std::move(planned.stats);

@@ -40,5 +40,8 @@ struct PlanResult {
 // with geometry::verify_coverage and throws PlannerError (naming the uncovered area) unless it
 // is complete. stats = {"planner": ..., "reduce": ..., "timing_s": {...}}.
 PlanResult plan_guards(const std::string& name, const PlannerInput& input);
+// The same with a planner object that need not be registered (tests, experiments); `name` is
+// used in messages and params are resolved against planner.default_params().
+PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, const PlannerInput& input);
 
 }  // namespace vigil::planners

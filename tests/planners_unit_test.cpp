@@ -148,6 +148,23 @@ TEST(PlannersRegistry, RejectsUnknownAlgorithmAndParameters) {
   EXPECT_TRUE(p.contains("area_tolerance"));
 }
 
+// A planner that forgets part of an L-shaped room: plan_guards must refuse its result.
+struct OneCornerPlanner final : GuardPlanner {
+  Params default_params() const override { return Params::object(); }
+  Placement place(const PlannerInput&) const override { return {{{0.5, 0.5}}, {}}; }
+};
+
+TEST(PlannersRegistry, IncompleteCoverageIsAnErrorNamingTheUncoveredArea) {
+  const auto room = test::workspace_of({{0, 0}, {10, 0}, {10, 2}, {2, 2}, {2, 10}, {0, 10}});
+  const geometry::VisibilityIndex index(room.polygons);
+  try {
+    plan_guards(OneCornerPlanner{}, "one-corner", {room, index, RangeModel{3.0, 24}, Params::object(), 1});
+    FAIL() << "expected PlannerError";
+  } catch (const PlannerError& e) {
+    EXPECT_NE(std::string(e.what()).find("uncovered area"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PlannersRds, SameSeedSameGuardsDifferentSeedsDifferentGuards) {
   const auto w = geometry::make_workspace(geometry::resolve_map("generated:hall:3"), {0.05, 0});
   const auto a = run("rds", w, 5.0, 7), b = run("rds", w, 5.0, 7), c = run("rds", w, 5.0, 8);
