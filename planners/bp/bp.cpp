@@ -1,0 +1,393 @@
+#include "planners/bp/bp.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "common/random.hpp"
+#include "geometry/region/region.hpp"
+
+namespace vigil::planners {
+
+namespace {
+
+using geometry::Point;
+using geometry::Region;
+using geometry::Ring;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Which edges of an uncovered region run along ∂W (ALGORITHMS.md §6.2, §6.4): a bucket grid of
+// W's edges. Region vertices on walls are rounded to the 1 nm grid, so "on the wall" allows a
+// distance of kWallTolerance, far below any edge of a real map.
+class WallIndex {
+ public:
+  static constexpr double kWallTolerance = 1e-6;
+
+  explicit WallIndex(const geometry::Workspace& w) {
+    for (const auto& polygon : w.polygons) {
+      add_ring(polygon.outer);
+      for (const Ring& h : polygon.holes) add_ring(h);
+    }
+    for (const auto& [a, b] : edges_) box_.add(a), box_.add(b);
+    const double span = std::max({box_.width(), box_.height(), 1e-3});
+    cells_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(edges_.size()))), 1, 512);
+    cell_ = span / cells_ * (1 + 1e-9);
+    buckets_.assign(static_cast<std::size_t>(cells_) * cells_, {});
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      const auto [a, b] = edges_[e];
+      const int x0 = cell_x(std::min(a.x, b.x) - kWallTolerance), x1 = cell_x(std::max(a.x, b.x) + kWallTolerance);
+      const int y0 = cell_y(std::min(a.y, b.y) - kWallTolerance), y1 = cell_y(std::max(a.y, b.y) + kWallTolerance);
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) buckets_[static_cast<std::size_t>(y) * cells_ + x].push_back(e);
+    }
+  }
+
+  // True when the segment ab lies along a wall: both ends and the midpoint within tolerance.
+  bool on_wall(Point a, Point b) const {
+    const Point m = 0.5 * (a + b);
+    for (std::size_t e : buckets_[static_cast<std::size_t>(cell_y(m.y)) * cells_ + cell_x(m.x)]) {
+      const auto [p, q] = edges_[e];
+      if (near(m, p, q) && near(a, p, q) && near(b, p, q)) return true;
+    }
+    return false;
+  }
+
+ private:
+  void add_ring(const Ring& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) edges_.emplace_back(r[i], r[(i + 1) % r.size()]);
+  }
+  static bool near(Point x, Point p, Point q) {
+    const Point pq = q - p;
+    const double len2 = geometry::dot(pq, pq);
+    const double t = len2 > 0 ? std::clamp(geometry::dot(x - p, pq) / len2, 0.0, 1.0) : 0.0;
+    return geometry::distance(x, p + t * pq) <= kWallTolerance;
+  }
+  int cell_x(double x) const { return std::clamp(static_cast<int>((x - box_.xmin) / cell_), 0, cells_ - 1); }
+  int cell_y(double y) const { return std::clamp(static_cast<int>((y - box_.ymin) / cell_), 0, cells_ - 1); }
+
+  std::vector<std::pair<Point, Point>> edges_;
+  geometry::BBox box_;
+  int cells_ = 1;
+  double cell_ = 1;
+  std::vector<std::vector<std::size_t>> buckets_;
+};
+
+// One uncovered component with the parts of its border a point may be drawn from.
+struct Component {
+  Region region;
+  std::vector<std::pair<Point, Point>> frontier;  // border edges not on ∂W
+  std::vector<std::pair<Point, Point>> border;    // all border edges
+  double frontier_length = 0, border_length = 0;
+};
+
+std::vector<Component> split_components(const Region& uncovered, const WallIndex& walls) {
+  std::vector<Component> out;
+  for (Region& r : uncovered.component_regions()) {
+    Component c;
+    for (const Ring& ring : r.rings())
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Point a = ring[i], b = ring[(i + 1) % ring.size()];
+        const double length = geometry::distance(a, b);
+        if (length == 0) continue;
+        c.border.emplace_back(a, b);
+        c.border_length += length;
+        if (!walls.on_wall(a, b)) {
+          c.frontier.emplace_back(a, b);
+          c.frontier_length += length;
+        }
+      }
+    c.region = std::move(r);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// A point uniform by arc length over `edges` of total `length`.
+Point point_on(const std::vector<std::pair<Point, Point>>& edges, double length, Rng& rng) {
+  double s = rng.uniform01() * length;
+  for (const auto& [a, b] : edges) {
+    const double l = geometry::distance(a, b);
+    if (s <= l) return a + (l > 0 ? s / l : 0.0) * (b - a);
+    s -= l;
+  }
+  return edges.back().second;
+}
+
+class BpRun {
+ public:
+  BpRun(const PlannerInput& input)
+      : in_(input),
+        walls_(input.workspace),
+        rng_(input.seed),
+        tolerance_(input.params["area_tolerance"].get<double>()),
+        uncovered_(input.workspace.region) {}
+
+  Placement run() {
+    const double d = in_.range.range;
+    double b = in_.params["boundary"].get<double>();
+    if (!(b > 0)) b = std::min(d, 1.0);  // §6.0 default for maps without a table; d = inf -> 1 m
+    const double mu_i = in_.params["mu_interior"].get<double>();
+    const double mu_e = in_.params["mu_exterior"].get<double>();
+    const double length_tolerance = in_.params["length_tolerance"].get<double>();
+    max_failures_ = in_.params["max_failures"].get<int>();
+    if (mu_i < 0 || mu_e < 0) throw ParamError("mu_interior and mu_exterior must be non-negative");
+    if (!(length_tolerance > 0)) throw ParamError("length_tolerance must be positive");
+    if (max_failures_ < 0) throw ParamError("max_failures must be non-negative");
+
+    // Part I (§6.1): cover δB = ∂(W ⊖ disk(b)), cutting away what each new guard sees.
+    auto start = Clock::now();
+    geometry::PolylineSet boundary =
+        geometry::PolylineSet::from_rings(in_.workspace.region.eroded(b).rings());
+    boundary.drop_shorter_than(length_tolerance);
+    const double boundary_length = boundary.length();
+    while (!boundary.empty() && boundary.length() > length_tolerance) {
+      const auto g = in_.index.nudge_into(boundary.random_point(rng_));
+      if (!g) {
+        fail("a point of the boundary δB outside W");
+        continue;
+      }
+      const Region seen = visible(*g);
+      boundary.subtract(seen).drop_shorter_than(length_tolerance);
+      add_guard(*g, seen);
+      ++part_guards_[0];
+    }
+    timing_["part1"] = seconds_since(start);
+    uncovered_.drop_slivers(tolerance_);
+
+    // Part II (§6.3): the interior components, those with no stretch of wall on their border.
+    start = Clock::now();
+    Region interior;
+    for (const Component& c : split_components(uncovered_, walls_))
+      if (c.border_length > 0 && c.frontier_length >= c.border_length * (1 - 1e-12)) interior.unite(c.region);
+    while (interior.area() > tolerance_) {
+      auto parts = split_components(interior, walls_);
+      double total = 0;
+      for (const auto& c : parts) total += c.border_length;
+      const Component& chosen = pick(parts, total, [](const Component& c) { return c.border_length; });
+      const Point p = point_on(chosen.border, chosen.border_length, rng_);
+      const auto g = cover(p, chosen.region, mu_i);
+      if (!g) continue;
+      const Region seen = visible(*g);
+      interior.subtract(seen).drop_slivers(tolerance_);
+      add_guard(*g, seen);
+      ++part_guards_[1];
+    }
+    timing_["part2"] = seconds_since(start);
+
+    // Part III (§6.4): what is left, sampled on its frontier (∂E \ ∂W).
+    start = Clock::now();
+    while (uncovered_.drop_slivers(tolerance_).area() > tolerance_) {
+      auto parts = split_components(uncovered_, walls_);
+      double frontier = 0, border = 0;
+      for (const auto& c : parts) frontier += c.frontier_length, border += c.border_length;
+      Point p;
+      const Component* chosen;
+      if (frontier > 0) {
+        chosen = &pick(parts, frontier, [](const Component& c) { return c.frontier_length; });
+        p = point_on(chosen->frontier, chosen->frontier_length, rng_);
+      } else {  // no frontier at all: a part of W that Part I never touched (§6.4)
+        ++no_frontier_;
+        chosen = &pick(parts, border, [](const Component& c) { return c.border_length; });
+        p = point_on(chosen->border, chosen->border_length, rng_);
+      }
+      const auto g = cover(p, chosen->region, mu_e);
+      if (!g) continue;
+      add_guard(*g, visible(*g));
+      ++part_guards_[2];
+    }
+    timing_["part3"] = seconds_since(start);
+
+    Placement placement;
+    placement.guards = guards_;
+    placement.stats = {{"boundary", b},
+                       {"boundary_length", boundary_length},
+                       {"guards_part1", part_guards_[0]},
+                       {"guards_part2", part_guards_[1]},
+                       {"guards_part3", part_guards_[2]},
+                       {"large_region", large_},
+                       {"large_region_fallbacks", large_fallbacks_},
+                       {"small_region_at_p", small_at_p_},
+                       {"small_region_shifted", small_shifted_},
+                       {"no_frontier_components", no_frontier_},
+                       {"failures", failures_},
+                       {"visibility_queries", queries_},
+                       {"boolean_ops", boolean_ops_},
+                       {"timing_s", timing_}};
+    return placement;
+  }
+
+ private:
+  Region visible(Point p, bool unlimited = false) {
+    ++queries_;
+    return Region::from_ring(in_.index.visible(p, unlimited ? geometry::RangeModel{} : in_.range));
+  }
+
+  void add_guard(Point g, const Region& seen) {
+    guards_.push_back(g);
+    ++boolean_ops_;
+    uncovered_.subtract(seen);
+    failures_in_a_row_ = 0;
+  }
+
+  void fail(const std::string& why) {
+    ++failures_;
+    if (++failures_in_a_row_ > max_failures_)
+      throw PlannerError("bp: " + std::to_string(max_failures_) + " failed iterations in a row (last: " + why +
+                             "), " + std::to_string(uncovered_.area()) + " m^2 uncovered",
+                         {{"guards", guards_.size()}, {"failures", failures_}});
+  }
+
+  template <class Weight>
+  const Component& pick(const std::vector<Component>& parts, double total, Weight weight) {
+    double s = rng_.uniform01() * total;
+    for (const auto& c : parts) {
+      if (s < weight(c)) return c;
+      s -= weight(c);
+    }
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it)
+      if (weight(*it) > 0) return *it;
+    return parts.back();
+  }
+
+  // Eq. 2: the large region strategy for a component of at least μπd², else the small one.
+  std::optional<Point> cover(Point sample, const Region& component, double mu) {
+    const auto p = in_.index.nudge_into(sample);
+    if (!p) {
+      fail("a border point outside W");
+      return std::nullopt;
+    }
+    const double d = in_.range.range;
+    if (!in_.range.unlimited() && component.area() >= mu * M_PI * d * d) {
+      if (const auto g = large_region(*p, component)) {
+        ++large_;
+        return g;
+      }
+      ++large_fallbacks_;
+    }
+    return small_region(*p, component);
+  }
+
+  // §6.6: the midpoint between p and the middle of the longest run of the radius-2d k-gon's
+  // vertices that lie in the component.
+  std::optional<Point> large_region(Point p, const Region& component) {
+    const int k = in_.range.disk_vertices;
+    const geometry::RangeModel circle{2 * in_.range.range, k};
+    std::vector<bool> inside(static_cast<std::size_t>(k));
+    int count = 0;
+    for (int j = 0; j < k; ++j) count += (inside[j] = component.locate(circle.vertex(p, j)) >= 0);
+    if (count == 0) return std::nullopt;
+    double angle_index = 0;  // the whole circle inside: c at angle 0
+    if (count < k) {
+      int best_start = 0, best_length = 0;
+      for (int s = 0; s < k; ++s) {
+        if (!inside[s] || inside[(s + k - 1) % k]) continue;  // runs start after an outside vertex
+        int length = 0;
+        while (length < k && inside[(s + length) % k]) ++length;
+        if (length > best_length) best_start = s, best_length = length;
+      }
+      angle_index = best_start + (best_length - 1) / 2.0;  // middle vertex, or halfway between two
+    }
+    const double angle = 2 * M_PI * angle_index / k;
+    const Point c{p.x + 2 * in_.range.range * std::cos(angle), p.y + 2 * in_.range.range * std::sin(angle)};
+    const Point g = 0.5 * (p + c);
+    if (!in_.index.contains(g)) return std::nullopt;
+    ++boolean_ops_;
+    if ((component & visible(g)).area() <= tolerance_) return std::nullopt;
+    return g;
+  }
+
+  // §6.7: move the nearest guard that sees p towards p until it covers what p would cover of
+  // the component; p itself when no guard sees p.
+  std::optional<Point> small_region(Point p, const Region& component) {
+    const Ring view = in_.index.visible(p, geometry::RangeModel{});
+    ++queries_;
+    int nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < guards_.size(); ++i) {
+      const double dist = geometry::distance(guards_[i], p);
+      if (dist < best && geometry::locate_in_ring(view, guards_[i]) >= 0) best = dist, nearest = static_cast<int>(i);
+    }
+    if (nearest < 0) {
+      ++small_at_p_;
+      return p;
+    }
+    ++boolean_ops_;
+    const Region target = component & visible(p);
+    if (target.area() <= tolerance_) {
+      // p sees nothing of the component: a degenerate sample, draw again.
+      fail("a border point that sees none of its component");
+      return std::nullopt;
+    }
+    const Point g = guards_[nearest];
+    const double length = geometry::distance(g, p);
+    double farthest = 0;  // |g v| for the vertex v of the component farthest from g
+    for (const Ring& ring : component.rings())
+      for (const Point& v : ring) farthest = std::max(farthest, geometry::distance(g, v));
+    const double d = in_.range.range;
+    const double s0 = in_.range.unlimited() ? 0.0 : std::clamp(farthest - d, 0.0, length);
+    auto at = [&](double s) { return length > 0 ? g + (s / length) * (p - g) : p; };
+    auto covers = [&](double s) {
+      const auto q = in_.index.nudge_into(at(s));
+      if (!q) return false;
+      ++boolean_ops_;
+      return (target - visible(*q)).area() <= tolerance_;
+    };
+    double chosen = length;
+    if (covers(s0)) {
+      chosen = s0;
+    } else {
+      double lo = s0, hi = length;
+      for (int step = 0; step < 10; ++step) {
+        const double mid = 0.5 * (lo + hi);
+        (covers(mid) ? hi : lo) = mid;
+      }
+      chosen = hi;
+    }
+    if (chosen >= length) {
+      ++small_at_p_;
+      return p;
+    }
+    const auto shifted = in_.index.nudge_into(at(chosen));
+    if (!shifted) {
+      ++small_at_p_;
+      return p;
+    }
+    ++small_shifted_;
+    return shifted;
+  }
+
+  const PlannerInput& in_;
+  WallIndex walls_;
+  Rng rng_;
+  double tolerance_;
+  Region uncovered_;  // W minus everything the guards placed so far see
+  std::vector<Point> guards_;
+  int part_guards_[3] = {0, 0, 0};
+  std::uint64_t large_ = 0, large_fallbacks_ = 0, small_at_p_ = 0, small_shifted_ = 0, no_frontier_ = 0;
+  std::uint64_t failures_ = 0, queries_ = 0, boolean_ops_ = 0;
+  int failures_in_a_row_ = 0, max_failures_ = 1000;
+  nlohmann::json timing_ = nlohmann::json::object();
+};
+
+class BpPlanner final : public GuardPlanner {
+ public:
+  Params default_params() const override {
+    return {{"boundary", 0.0},  // b; <= 0: min(d, 1 m) (§6.0, maps without a Table 4 entry)
+            {"mu_interior", 0.66},
+            {"mu_exterior", 0.66},
+            {"length_tolerance", 1e-6},
+            {"max_failures", 1000},
+            {"reduce", true}};  // Part IV; false gives BP-notopt
+  }
+
+  Placement place(const PlannerInput& input) const override { return BpRun(input).run(); }
+};
+
+}  // namespace
+
+std::unique_ptr<GuardPlanner> make_bp_planner() { return std::make_unique<BpPlanner>(); }
+
+}  // namespace vigil::planners

@@ -1,0 +1,125 @@
+// BP (Algorithm 3): complete coverage with and without Part IV, Part I guards on δB, the
+// convex-room case, determinism, and the BP statistics.
+#include <gtest/gtest.h>
+
+#include "geometry/map/map_source.hpp"
+#include "geometry/visibility/coverage.hpp"
+#include "planners/registry.hpp"
+#include "tests/geometry_fixtures.hpp"
+#include "tests/test_support.hpp"
+
+namespace vigil::planners {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Run {
+  PlanResult result;
+  bool ok = false;
+};
+
+Run run_bp(const geometry::Workspace& w, const geometry::VisibilityIndex& index, double d, std::uint64_t seed,
+           Params params = Params::object()) {
+  Run run;
+  try {
+    run.result = plan_guards("bp", {w, index, {d, 24}, params, seed});
+    run.ok = true;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << w.name << " d=" << d << " seed=" << seed << ": " << e.what();
+  }
+  return run;
+}
+
+void expect_complete(const geometry::Workspace& w, double d, std::uint64_t seed, Params params = Params::object()) {
+  const geometry::VisibilityIndex index(w.polygons);
+  const auto run = run_bp(w, index, d, seed, params);
+  if (!run.ok) return;
+  const auto report = geometry::verify_coverage(w, index, run.result.placement.guards, {d, 24});
+  EXPECT_TRUE(report.complete()) << w.name << " d=" << d << " seed=" << seed;
+  const auto& stats = run.result.placement.stats["planner"];
+  EXPECT_EQ(stats["guards_part1"].get<int>() + stats["guards_part2"].get<int>() + stats["guards_part3"].get<int>(),
+            run.result.placement.stats["guards_planned"].get<int>());
+  EXPECT_LE(run.result.placement.guards.size(), run.result.placement.stats["guards_planned"].get<std::size_t>());
+}
+
+TEST(PlannersBp, CoversGeneratedMapsWithAndWithoutReduction) {
+  for (const std::string spec : {"generated:office:1", "generated:hall:2", "generated:maze:3"}) {
+    const auto w = geometry::make_workspace(geometry::resolve_map(spec), {0.05, 0});
+    for (double d : {kInf, 5.0, 2.0})
+      for (std::uint64_t seed : {1, 2}) expect_complete(w, d, seed, {{"reduce", seed == 1}});
+  }
+}
+
+TEST(PlannersBp, CoversTheSharedMaps) {
+  VIGIL_REQUIRE_SHARED(shared);
+  // The paper's Appendix B settings (dense d = 4, b = 0.5; potholes d = 2, b = 1) and others.
+  const auto dense = geometry::make_workspace(geometry::load_map(shared / "maps/dense.txt"), {0.05, 0});
+  const auto potholes = geometry::make_workspace(geometry::load_map(shared / "maps/potholes.txt"), {0.05, 0});
+  expect_complete(dense, 4.0, 1, {{"boundary", 0.5}, {"reduce", false}});
+  expect_complete(potholes, 2.0, 1, {{"boundary", 1.0}, {"reduce", false}});
+  for (double d : {kInf, 5.0, 1.0}) {
+    expect_complete(dense, d, 2, {{"reduce", false}});
+    expect_complete(potholes, d, 2, {{"reduce", false}});
+  }
+}
+
+TEST(PlannersBp, ConvexRoomUnlimitedNeedsOneGuard) {
+  const auto w = vigil::test::workspace_of(vigil::test::rect(0, 0, 8, 5));
+  const geometry::VisibilityIndex index(w.polygons);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const auto run = run_bp(w, index, kInf, seed);
+    ASSERT_TRUE(run.ok);
+    EXPECT_EQ(run.result.placement.guards.size(), 1u);
+  }
+}
+
+TEST(PlannersBp, PartOneGuardsLieOnTheShrunkBoundary) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:hall:5"));
+  const geometry::VisibilityIndex index(w.polygons);
+  const double b = 1.5;
+  const auto run = run_bp(w, index, 4.0, 7, {{"boundary", b}, {"reduce", false}});
+  ASSERT_TRUE(run.ok);
+  const int part1 = run.result.placement.stats["planner"]["guards_part1"].get<int>();
+  ASSERT_GT(part1, 0);
+  // δB = ∂(W ⊖ disk(b)): a Part I guard is within rounding of that boundary, i.e. at distance b
+  // (up to the erosion's arc tolerance) from the walls of W.
+  std::vector<std::pair<geometry::Point, geometry::Point>> walls;
+  for (const auto& polygon : w.polygons) {
+    auto add = [&](const geometry::Ring& r) {
+      for (std::size_t i = 0; i < r.size(); ++i) walls.emplace_back(r[i], r[(i + 1) % r.size()]);
+    };
+    add(polygon.outer);
+    for (const auto& h : polygon.holes) add(h);
+  }
+  for (int i = 0; i < part1; ++i) {
+    const geometry::Point g = run.result.placement.guards[i];
+    double nearest = kInf;
+    for (const auto& [a, c] : walls) {
+      const geometry::Point ac = c - a;
+      const double t = std::clamp(geometry::dot(g - a, ac) / geometry::dot(ac, ac), 0.0, 1.0);
+      nearest = std::min(nearest, geometry::distance(g, a + t * ac));
+    }
+    EXPECT_NEAR(nearest, b, 2e-4) << "guard " << i;
+  }
+}
+
+TEST(PlannersBp, DeterministicPerSeed) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:office:2"));
+  const geometry::VisibilityIndex index(w.polygons);
+  const auto a = run_bp(w, index, 3.0, 11), b = run_bp(w, index, 3.0, 11), c = run_bp(w, index, 3.0, 12);
+  ASSERT_TRUE(a.ok && b.ok && c.ok);
+  EXPECT_EQ(a.result.placement.guards, b.result.placement.guards);
+  EXPECT_NE(a.result.placement.guards, c.result.placement.guards);
+}
+
+TEST(PlannersBp, ReductionIsOnByDefaultAndRejectsBadParameters) {
+  EXPECT_TRUE(resolve_params("bp", Params::object())["reduce"].get<bool>());
+  EXPECT_FALSE(resolve_params("rds", Params::object())["reduce"].get<bool>());
+  const auto w = vigil::test::workspace_of(vigil::test::rect(0, 0, 8, 5));
+  const geometry::VisibilityIndex index(w.polygons);
+  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"mu_interior", -1.0}}, 1}), ParamError);
+  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"samples", 3}}, 1}), ParamError);
+}
+
+}  // namespace
+}  // namespace vigil::planners
