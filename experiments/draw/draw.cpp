@@ -1,0 +1,264 @@
+#include "experiments/draw/draw.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace vigil::experiments::draw {
+
+namespace {
+
+using geometry::Point;
+using geometry::Ring;
+
+// A Cairo surface of the format the file name asks for, written out by finish().
+class Canvas {
+ public:
+  Canvas(const std::filesystem::path& out, int width, int height) : out_(out), format_(format_of(out)) {
+    switch (format_) {
+      case ImageFormat::svg:
+        surface_ = cairo_svg_surface_create(out.c_str(), width, height);
+        break;
+      case ImageFormat::pdf:
+        surface_ = cairo_pdf_surface_create(out.c_str(), width, height);
+        break;
+      case ImageFormat::png:
+        surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
+        break;
+    }
+    check(cairo_surface_status(surface_));
+    cr_ = cairo_create(surface_);
+    check(cairo_status(cr_));
+    cairo_set_source_rgb(cr_, 1, 1, 1);
+    cairo_paint(cr_);
+  }
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+  ~Canvas() {
+    if (cr_) cairo_destroy(cr_);
+    if (surface_) cairo_surface_destroy(surface_);
+  }
+  cairo_t* cr() const { return cr_; }
+
+  void finish() {
+    check(cairo_status(cr_));
+    if (format_ == ImageFormat::png) check(cairo_surface_write_to_png(surface_, out_.c_str()));
+    cairo_surface_finish(surface_);  // vector surfaces write their file here
+    check(cairo_surface_status(surface_));
+  }
+
+ private:
+  void check(cairo_status_t status) const {
+    if (status != CAIRO_STATUS_SUCCESS)
+      throw std::runtime_error("cannot write " + out_.string() + ": " + cairo_status_to_string(status));
+  }
+  std::filesystem::path out_;
+  ImageFormat format_;
+  cairo_surface_t* surface_ = nullptr;
+  cairo_t* cr_ = nullptr;
+};
+
+void set(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align = 0.0, bool bold = false) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, x - align * e.x_advance, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+// World (metres, y up) to device (y down).
+struct View {
+  double xmin, ymax, scale, pad;
+  double x(Point p) const { return pad + (p.x - xmin) * scale; }
+  double y(Point p) const { return pad + (ymax - p.y) * scale; }
+};
+
+void ring_path(cairo_t* cr, const View& v, const Ring& ring) {
+  if (ring.empty()) return;
+  cairo_move_to(cr, v.x(ring[0]), v.y(ring[0]));
+  for (std::size_t i = 1; i < ring.size(); ++i) cairo_line_to(cr, v.x(ring[i]), v.y(ring[i]));
+  cairo_close_path(cr);
+}
+
+void polygon_path(cairo_t* cr, const View& v, const geometry::PolygonWithHoles& p) {
+  ring_path(cr, v, p.outer);
+  for (const auto& h : p.holes) ring_path(cr, v, h);
+}
+
+const Rgb kObstacle{0.62, 0.62, 0.62};
+const Rgb kWall{0.1, 0.1, 0.1};
+const Rgb kVisibility{0.2, 0.55, 1.0};
+const Rgb kUncovered{1.0, 0.55, 0.0};
+const Rgb kTour{0.05, 0.3, 0.75};
+const Rgb kText{0.0, 0.0, 0.0};
+const std::vector<Rgb> kSeries = {{0.35, 0.35, 0.35}, {0.12, 0.47, 0.71}, {0.17, 0.63, 0.17},
+                                  {1.0, 0.5, 0.05},   {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.09, 0.75, 0.81}};
+
+}  // namespace
+
+ImageFormat format_of(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".svg") return ImageFormat::svg;
+  if (ext == ".png") return ImageFormat::png;
+  if (ext == ".pdf") return ImageFormat::pdf;
+  throw std::invalid_argument("cannot tell the image format of " + file.string() + ": use .svg, .png or .pdf");
+}
+
+void draw_map(const MapScene& scene, const std::filesystem::path& out, int width_px) {
+  if (width_px < 64 || width_px > 20000) throw std::invalid_argument("image width must lie in [64, 20000]");
+  geometry::BBox box;
+  for (const auto& p : scene.workspace)
+    for (const auto& q : p.outer) box.add(q);
+  for (const auto& g : scene.guards) box.add(g);
+  if (box.empty() || box.width() <= 0 || box.height() <= 0) throw std::invalid_argument("nothing to draw: the workspace is empty");
+  const double pad = std::max(8.0, width_px * 0.03);
+  const double scale = (width_px - 2 * pad) / box.width();
+  const double caption_h = scene.caption.empty() ? 0.0 : std::max(14.0, width_px * 0.025);
+  const int height_px = static_cast<int>(std::ceil(box.height() * scale + 2 * pad + caption_h));
+  const View v{box.xmin, box.ymax, scale, pad};
+  Canvas canvas(out, width_px, height_px);
+  cairo_t* cr = canvas.cr();
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+
+  // Obstacles: everything in the bounding frame outside W (even-odd over W's rings).
+  cairo_rectangle(cr, pad * 0.5, pad * 0.5, width_px - pad, box.height() * scale + pad);
+  for (const auto& p : scene.workspace) polygon_path(cr, v, p);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  set(cr, kObstacle);
+  cairo_fill(cr);
+
+  for (const auto& region : scene.visibility) {
+    ring_path(cr, v, region);
+    set(cr, kVisibility, 0.12);
+    cairo_fill_preserve(cr);
+    set(cr, kVisibility, 0.5);
+    cairo_set_line_width(cr, 0.5);
+    cairo_stroke(cr);
+  }
+  for (const auto& piece : scene.uncovered) {
+    polygon_path(cr, v, piece);
+    set(cr, kUncovered, 0.85);
+    cairo_fill(cr);
+  }
+
+  for (const auto& p : scene.workspace) polygon_path(cr, v, p);
+  set(cr, kWall);
+  cairo_set_line_width(cr, std::max(0.8, width_px / 1000.0));
+  cairo_stroke(cr);
+
+  if (scene.tour.size() >= 2) {
+    cairo_move_to(cr, v.x(scene.tour[0]), v.y(scene.tour[0]));
+    for (std::size_t i = 1; i < scene.tour.size(); ++i) cairo_line_to(cr, v.x(scene.tour[i]), v.y(scene.tour[i]));
+    cairo_close_path(cr);
+    set(cr, kTour, 0.9);
+    cairo_set_line_width(cr, std::max(1.0, width_px / 600.0));
+    cairo_stroke(cr);
+  }
+
+  // One fill per guard: the SVG then holds exactly one kGuardFill path per guard.
+  const double radius = std::max(2.0, width_px / 300.0);
+  set(cr, kGuardFill);
+  for (const auto& g : scene.guards) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, v.x(g), v.y(g), radius, 0, 2 * M_PI);
+    cairo_fill(cr);
+  }
+
+  if (!scene.caption.empty()) {
+    set(cr, kText);
+    text(cr, pad, height_px - pad * 0.5, scene.caption, caption_h * 0.8);
+  }
+  canvas.finish();
+}
+
+void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int width_px, int height_px) {
+  if (chart.categories.empty() || chart.series.empty()) throw std::invalid_argument("bar chart without data: " + out.string());
+  double top = 0;
+  for (const auto& s : chart.series)
+    for (std::size_t i = 0; i < s.values.size(); ++i)
+      if (s.values[i]) top = std::max(top, *s.values[i] + (i < s.errors.size() && s.errors[i] ? *s.errors[i] : 0.0));
+  // Ratios live in [0, ~1.2]: a tick every 0.2 keeps the paper's look.
+  const double step = top <= 1.5 ? 0.2 : std::pow(10.0, std::floor(std::log10(top)));
+  const double y_max = std::max(step, std::ceil(top / step - 1e-9) * step);
+
+  Canvas canvas(out, width_px, height_px);
+  cairo_t* cr = canvas.cr();
+  const double left = 70, right = 20 + 120, top_margin = 40, bottom = 60;
+  const double plot_w = width_px - left - right, plot_h = height_px - top_margin - bottom;
+  auto y_of = [&](double value) { return top_margin + plot_h * (1.0 - value / y_max); };
+
+  set(cr, kText);
+  text(cr, width_px / 2.0, 24, chart.title, 16, 0.5, true);
+  cairo_set_line_width(cr, 1.0);
+  for (int k = 0; k * step <= y_max + 1e-9; ++k) {
+    const double value = k * step, y = std::round(y_of(value)) + 0.5;
+    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, left, y);
+    cairo_line_to(cr, left + plot_w, y);
+    cairo_stroke(cr);
+    char label[32];
+    std::snprintf(label, sizeof label, step < 1 ? "%.1f" : "%.0f", value);
+    set(cr, kText);
+    text(cr, left - 8, y + 4, label, 11, 1.0);
+  }
+  const std::size_t n_cat = chart.categories.size(), n_ser = chart.series.size();
+  const double group_w = plot_w / n_cat, bar_w = group_w * 0.8 / n_ser;
+  for (std::size_t c = 0; c < n_cat; ++c) {
+    const double x0 = left + c * group_w + group_w * 0.1;
+    for (std::size_t s = 0; s < n_ser; ++s) {
+      const auto& series = chart.series[s];
+      if (c >= series.values.size() || !series.values[c]) continue;
+      const double value = *series.values[c], x = x0 + s * bar_w;
+      set(cr, kSeries[s % kSeries.size()]);
+      cairo_rectangle(cr, x, y_of(value), bar_w * 0.92, y_of(0) - y_of(value));
+      cairo_fill(cr);
+      if (c < series.errors.size() && series.errors[c] && *series.errors[c] > 0) {
+        const double e = *series.errors[c], xm = x + bar_w * 0.46;
+        set(cr, kText);
+        cairo_move_to(cr, xm, y_of(std::max(0.0, value - e)));
+        cairo_line_to(cr, xm, y_of(value + e));
+        cairo_move_to(cr, xm - bar_w * 0.2, y_of(value + e));
+        cairo_line_to(cr, xm + bar_w * 0.2, y_of(value + e));
+        cairo_move_to(cr, xm - bar_w * 0.2, y_of(std::max(0.0, value - e)));
+        cairo_line_to(cr, xm + bar_w * 0.2, y_of(std::max(0.0, value - e)));
+        cairo_stroke(cr);
+      }
+    }
+    set(cr, kText);
+    text(cr, left + (c + 0.5) * group_w, top_margin + plot_h + 18, chart.categories[c], 12, 0.5);
+  }
+  set(cr, kText);
+  cairo_move_to(cr, left, top_margin);
+  cairo_line_to(cr, left, top_margin + plot_h);
+  cairo_line_to(cr, left + plot_w, top_margin + plot_h);
+  cairo_stroke(cr);
+  text(cr, left + plot_w / 2, height_px - 14, chart.x_label, 12, 0.5);
+  cairo_save(cr);
+  cairo_translate(cr, 20, top_margin + plot_h / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text(cr, 0, 0, chart.y_label, 12, 0.5);
+  cairo_restore(cr);
+  for (std::size_t s = 0; s < n_ser; ++s) {
+    const double y = top_margin + 10 + s * 20;
+    set(cr, kSeries[s % kSeries.size()]);
+    cairo_rectangle(cr, left + plot_w + 15, y - 10, 14, 14);
+    cairo_fill(cr);
+    set(cr, kText);
+    text(cr, left + plot_w + 35, y + 2, chart.series[s].label, 12);
+  }
+  canvas.finish();
+}
+
+}  // namespace vigil::experiments::draw

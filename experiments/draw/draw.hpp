@@ -1,0 +1,52 @@
+// Pictures of plans, like the paper's Figs. 1, 6 and 11-14 (the workspace W with its holes, the
+// guards, optionally their range-limited visibility regions or the uncovered pieces, the tour),
+// and the GR/LR bar charts of Fig. 8. Cairo renders them; the format follows the file extension.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/polygon.hpp"
+
+namespace vigil::experiments::draw {
+
+enum class ImageFormat { svg, png, pdf };
+// By extension (.svg, .png, .pdf, any case); throws std::invalid_argument otherwise.
+ImageFormat format_of(const std::filesystem::path& file);
+
+struct Rgb {
+  double r, g, b;
+};
+// Guard markers use this fill and nothing else does, so a picture's guards can be counted.
+inline constexpr Rgb kGuardFill{0.8, 0.0, 0.0};
+
+struct MapScene {
+  std::vector<geometry::PolygonWithHoles> workspace;
+  std::vector<geometry::Point> guards;
+  std::vector<geometry::Ring> visibility;             // one region per guard, drawn translucent
+  std::vector<geometry::PolygonWithHoles> uncovered;  // pieces of W no guard sees
+  std::vector<geometry::Point> tour;                  // closed path through the guards; may be empty
+  std::string caption;                                // one line under the map
+};
+
+// `width_px`: image width (PNG pixels, SVG/PDF points); the height follows the map's aspect.
+// Throws std::runtime_error when the file cannot be written.
+void draw_map(const MapScene& scene, const std::filesystem::path& out, int width_px = 1000);
+
+// Fig. 8: one group of bars per category (visibility range), one bar per series (algorithm),
+// whiskers of ± one sample SD where given.
+struct BarSeries {
+  std::string label;
+  std::vector<std::optional<double>> values;  // one per category; nullopt = no bar
+  std::vector<std::optional<double>> errors;  // same size, or empty
+};
+struct BarChart {
+  std::string title, y_label, x_label;
+  std::vector<std::string> categories;
+  std::vector<BarSeries> series;
+};
+void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int width_px = 900, int height_px = 500);
+
+}  // namespace vigil::experiments::draw

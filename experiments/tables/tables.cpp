@@ -1,0 +1,710 @@
+#include "experiments/tables/tables.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <set>
+#include <tuple>
+
+namespace vigil::experiments::tables {
+
+namespace {
+
+// The paper's method names (Table 6), in its order.
+const std::vector<std::string>& paper_labels() {
+  static const std::vector<std::string> labels = {"CPP", "RDS", "BP", "CPP-opt", "RDS-opt", "BP-notopt"};
+  return labels;
+}
+
+constexpr int kRatioDecimals = 2;     // as printed in Tables 3, 5, 6
+constexpr int kCoverageDecimals = 2;  // Tables 7, 8
+constexpr int kValueDecimals = 1;     // guards and lengths averaged over runs (Tables 9-11)
+
+std::string sanitize(const std::string& label) {
+  std::string out;
+  for (char c : label) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return out;
+}
+
+std::string json_cell(const nlohmann::json& v) {
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return fixed(v.get<double>(), 2);
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+std::string percent_label(double fraction) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "d%g%%", fraction * 100.0);
+  return buffer;
+}
+
+std::string count_range(const std::set<int>& counts) {
+  if (counts.empty()) return "";
+  if (counts.size() == 1) return std::to_string(*counts.begin());
+  return std::to_string(*counts.begin()) + "-" + std::to_string(*counts.rbegin());
+}
+
+std::size_t algorithm_rank(const std::vector<std::string>& order, const std::string& label) {
+  return static_cast<std::size_t>(std::find(order.begin(), order.end(), label) - order.begin());
+}
+
+std::vector<double> ranges_of(const std::vector<JobRecord>& records) {
+  std::set<double> set;
+  for (const auto& r : records) set.insert(r.range);
+  std::vector<double> out(set.begin(), set.end());
+  std::sort(out.begin(), out.end(), range_before);
+  return out;
+}
+
+std::string reference_note(const Ratios& ratios) {
+  std::string note =
+      "GR = guards / guards(CPP), LR = length / length(CPP), CPP (planner cpp, reduce off) on the same map and range; "
+      "mean and sample SD (n - 1) of the per-instance ratios (NOTES.md §3).";
+  if (ratios.several_reference_seeds)
+    note += " Several CPP seeds exist for some instances: CPP is deterministic, the lowest seed is the reference.";
+  return note;
+}
+
+// Paper values ---------------------------------------------------------------------------------
+
+bool same_number(const std::string& cell, double value) {
+  const auto n = paper_number(cell);
+  return n && (*n == value || std::fabs(*n - value) < 1e-9);
+}
+
+// The first row of `table` whose cells in `columns` satisfy `match`.
+const std::vector<std::string>* paper_row(const CsvTable* table,
+                                          const std::function<bool(const std::vector<std::string>&)>& match) {
+  if (table == nullptr) return nullptr;
+  for (const auto& row : table->rows)
+    if (match(row)) return &row;
+  return nullptr;
+}
+
+std::string paper_cell(const CsvTable* table, const std::vector<std::string>* row, const std::string& column) {
+  if (table == nullptr || row == nullptr) return "-";
+  const auto& cell = (*row)[table->column(column)];
+  return cell.empty() ? "(garbled)" : cell;
+}
+
+// ours - paper at the printed precision, or "" when either is missing.
+std::string delta(const std::string& ours, const std::string& paper, int decimals) {
+  const auto a = paper_number(ours), b = paper_number(paper);
+  if (!a || !b || std::isinf(*a) || std::isinf(*b)) return "";
+  const std::string text = fixed(*a - *b, decimals);
+  return (text[0] == '-' || text.find_first_not_of("0.") == std::string::npos) ? text : "+" + text;
+}
+
+}  // namespace
+
+InstanceKey instance_of(const JobRecord& r) { return {r.map_label, r.range, r.disk_vertices}; }
+
+bool range_before(double a, double b) { return a > b; }
+
+std::vector<std::string> algorithm_order(const std::vector<JobRecord>& records) {
+  std::set<std::string> present;
+  for (const auto& r : records) present.insert(r.algorithm);
+  std::vector<std::string> order;
+  for (const auto& label : paper_labels())
+    if (present.erase(label)) order.push_back(label);
+  order.insert(order.end(), present.begin(), present.end());
+  return order;
+}
+
+Ratios compute_ratios(const std::vector<JobRecord>& records) {
+  Ratios ratios;
+  std::map<InstanceKey, int> reference_count;
+  for (const auto& r : records) {
+    if (!r.ok || !is_cpp_reference(r)) continue;
+    ++reference_count[instance_of(r)];
+    auto& best = ratios.references[instance_of(r)];
+    // Records are sorted by job id, so ties in the seed resolve the same way every time.
+    if (best == nullptr || r.seed < best->seed) best = &r;
+  }
+  for (const auto& [key, count] : reference_count) ratios.several_reference_seeds |= count > 1;
+  for (const auto& r : records) {
+    if (!r.ok) continue;
+    const auto it = ratios.references.find(instance_of(r));
+    if (it == ratios.references.end()) {
+      ratios.without_reference.push_back(&r);
+      continue;
+    }
+    const JobRecord& ref = *it->second;
+    RatioSample sample{&r, ref.guards > 0 ? static_cast<double>(r.guards) / ref.guards : NAN, std::nullopt};
+    if (&r == &ref) sample.gr = 1.0;  // exactly, whatever the division would round to
+    if (r.tour_length && ref.tour_length && *ref.tour_length > 0) sample.lr = *r.tour_length / *ref.tour_length;
+    if (&r == &ref && sample.lr) sample.lr = 1.0;
+    ratios.samples.push_back(sample);
+  }
+  return ratios;
+}
+
+std::vector<RatioRow> ratios_by_range(const std::vector<JobRecord>& records, const Ratios& ratios) {
+  const auto order = algorithm_order(records);
+  std::map<std::tuple<double, std::size_t>, std::pair<std::vector<double>, std::vector<double>>> groups;
+  for (const auto& s : ratios.samples) {
+    auto& g = groups[{-s.record->range, algorithm_rank(order, s.record->algorithm)}];
+    g.first.push_back(s.gr);
+    if (s.lr) g.second.push_back(*s.lr);
+  }
+  std::vector<RatioRow> rows;
+  for (const auto& [key, values] : groups)
+    rows.push_back({-std::get<0>(key), order[std::get<1>(key)], summarize(values.first), summarize(values.second)});
+  return rows;
+}
+
+namespace {
+
+// Table 2 -------------------------------------------------------------------------------------
+Table map_properties_table(const std::vector<JobRecord>& records) {
+  Table t{"table2_map_properties", "Table 2: map properties", {}, {}, {}};
+  std::map<std::string, const JobRecord*> first;
+  std::set<std::string> keys;
+  for (const auto& r : records) {
+    if (!r.map_properties.is_object()) continue;
+    auto [it, inserted] = first.emplace(r.map_label, &r);
+    if (!inserted && it->second->map_properties != r.map_properties)
+      t.notes.push_back("map " + r.map_label + ": " + r.job + " reports other properties than " + it->second->job + "; the first is shown");
+    for (const auto& [key, value] : r.map_properties.items()) keys.insert(key);
+  }
+  const std::vector<std::pair<std::string, std::string>> known = {
+      {"width", "width [m]"}, {"height", "height [m]"}, {"holes", "holes"}, {"vertices", "vertices"}, {"free_area", "free area [m²]"}};
+  std::vector<std::string> ordered;
+  t.columns = {"map", "spec"};
+  for (const auto& [key, heading] : known)
+    if (keys.erase(key)) ordered.push_back(key), t.columns.push_back(heading);
+  for (const auto& key : keys) ordered.push_back(key), t.columns.push_back(key);
+  for (const auto& [label, r] : first) {
+    std::vector<std::string> row = {label, r->map};
+    for (const auto& key : ordered) row.push_back(r->map_properties.contains(key) ? json_cell(r->map_properties[key]) : "");
+    t.rows.push_back(std::move(row));
+  }
+  t.notes.push_back("Properties of the workspace as the sweep loaded it (after the polygon filter the config sets).");
+  return t;
+}
+
+// Table 3 -------------------------------------------------------------------------------------
+std::optional<Table> rds_samples_table(const std::vector<JobRecord>& records, std::vector<std::string>& skipped) {
+  // Reference: the mean of the m = 1 runs on the same instance (ALGORITHMS.md §5, "reference
+  // for m = 1"); RDS is random, so pairing single runs would compare noise with noise.
+  std::map<InstanceKey, std::pair<std::vector<double>, std::vector<double>>> reference;
+  std::map<std::string, int> samples_of;
+  for (const auto& r : records) {
+    const auto m = rds_samples(r);
+    if (!m || !r.ok) continue;
+    samples_of[r.algorithm] = *m;
+    if (*m != 1) continue;
+    auto& ref = reference[instance_of(r)];
+    ref.first.push_back(r.guards);
+    if (r.tour_length) ref.second.push_back(*r.tour_length);
+  }
+  if (samples_of.empty()) {
+    skipped.push_back("table3_rds_samples: no successful plain RDS records");
+    return std::nullopt;
+  }
+  if (reference.empty()) {
+    skipped.push_back("table3_rds_samples: no RDS run with samples m = 1 (the reference)");
+    return std::nullopt;
+  }
+  Table t{"table3_rds_samples", "Table 3: RDS guards and length ratio against m = 1", {"algorithm", "m", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}};
+  std::map<std::pair<int, std::string>, std::pair<std::vector<double>, std::vector<double>>> groups;
+  int unreferenced = 0;
+  for (const auto& r : records) {
+    const auto m = rds_samples(r);
+    if (!m || !r.ok) continue;
+    const auto it = reference.find(instance_of(r));
+    if (it == reference.end()) {
+      ++unreferenced;
+      continue;
+    }
+    auto& g = groups[{*m, r.algorithm}];
+    g.first.push_back(r.guards / summarize(it->second.first).mean);
+    const double ref_length = summarize(it->second.second).mean;
+    if (r.tour_length && !it->second.second.empty() && ref_length > 0) g.second.push_back(*r.tour_length / ref_length);
+  }
+  for (const auto& [key, values] : groups) {
+    const auto gr = summarize(values.first), lr = summarize(values.second);
+    t.rows.push_back({key.second, std::to_string(key.first), std::to_string(gr.n), fixed(gr.mean, kRatioDecimals),
+                      fixed(gr.sd, kRatioDecimals), lr.n ? fixed(lr.mean, kRatioDecimals) : "n/a", fixed(lr.sd, kRatioDecimals)});
+  }
+  t.notes.push_back("Plain RDS records (reduce off) by their samples parameter m. Per-instance ratio = value / mean of the m = 1 runs on the same map and range; mean and sample SD over instances.");
+  if (unreferenced > 0)
+    t.notes.push_back(std::to_string(unreferenced) + " RDS record(s) left out: no m = 1 run on their map and range.");
+  return t;
+}
+
+// Tables 5 and 6 ------------------------------------------------------------------------------
+Table ratios_by_range_table(const std::vector<RatioRow>& rows, const Ratios& ratios) {
+  Table t{"table5_ratios_by_range", "Table 5: GR and LR per visibility range", {"d [m]", "algorithm", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}};
+  bool partial_lr = false;
+  for (const auto& row : rows) {
+    partial_lr |= row.lr.n != row.gr.n;
+    t.rows.push_back({range_text(row.range), row.algorithm, std::to_string(row.gr.n), fixed(row.gr.mean, kRatioDecimals),
+                      fixed(row.gr.sd, kRatioDecimals), row.lr.n ? fixed(row.lr.mean, kRatioDecimals) : "n/a",
+                      fixed(row.lr.sd, kRatioDecimals)});
+  }
+  t.notes.push_back(reference_note(ratios));
+  if (partial_lr) t.notes.push_back("Some LR cells average fewer instances than n: records without a tour, or a CPP tour of length 0.");
+  if (!ratios.without_reference.empty())
+    t.notes.push_back(std::to_string(ratios.without_reference.size()) + " successful record(s) have no CPP reference on their map and range and are not in this table (see missing_references).");
+  return t;
+}
+
+Table overall_ratios_table(const std::vector<JobRecord>& records, const Ratios& ratios) {
+  Table t{"table6_overall", "Table 6: overall GR and LR", {"algorithm", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}};
+  const auto order = algorithm_order(records);
+  std::map<std::size_t, std::pair<std::vector<double>, std::vector<double>>> groups;
+  for (const auto& s : ratios.samples) {
+    auto& g = groups[algorithm_rank(order, s.record->algorithm)];
+    g.first.push_back(s.gr);
+    if (s.lr) g.second.push_back(*s.lr);
+  }
+  for (const auto& [rank, values] : groups) {
+    const auto gr = summarize(values.first), lr = summarize(values.second);
+    t.rows.push_back({order[rank], std::to_string(gr.n), fixed(gr.mean, kRatioDecimals), fixed(gr.sd, kRatioDecimals),
+                      lr.n ? fixed(lr.mean, kRatioDecimals) : "n/a", fixed(lr.sd, kRatioDecimals)});
+  }
+  t.notes.push_back(reference_note(ratios) + " Pooled over every map and range.");
+  t.notes.push_back("The paper prints Table 6 as GR, LR, σ_LR, σ_GR; here σ follows its mean.");
+  return t;
+}
+
+// Tables 9-11 ---------------------------------------------------------------------------------
+std::vector<Table> per_map_tables(const std::vector<JobRecord>& records) {
+  std::vector<Table> out;
+  const auto order = algorithm_order(records);
+  std::map<std::string, std::vector<const JobRecord*>> by_map;
+  for (const auto& r : records)
+    if (r.ok) by_map[r.map_label].push_back(&r);
+  for (const auto& [label, list] : by_map) {
+    std::vector<JobRecord> copy;
+    for (const auto* r : list) copy.push_back(*r);
+    const auto algorithms = algorithm_order(copy);
+    const auto ranges = ranges_of(copy);
+    Table t{"table9_11_" + sanitize(label), "Tables 9-11: guards and tour length on " + label + " (means over runs)", {"d [m]"}, {}, {}};
+    for (const auto& a : algorithms) t.columns.push_back(a + " guards");
+    for (const auto& a : algorithms) t.columns.push_back(a + " length [m]");
+    std::map<std::pair<double, std::string>, std::pair<std::vector<double>, std::vector<double>>> cells;
+    std::map<std::string, std::set<int>> runs;
+    for (const auto* r : list) {
+      auto& c = cells[{r->range, r->algorithm}];
+      c.first.push_back(r->guards);
+      if (r->tour_length) c.second.push_back(*r->tour_length);
+    }
+    for (double d : ranges) {
+      std::vector<std::string> row = {range_text(d)}, lengths;
+      for (const auto& a : algorithms) {
+        const auto it = cells.find({d, a});
+        if (it == cells.end()) {
+          row.push_back(""), lengths.push_back("");
+          continue;
+        }
+        runs[a].insert(static_cast<int>(it->second.first.size()));
+        row.push_back(fixed(summarize(it->second.first).mean, kValueDecimals));
+        lengths.push_back(it->second.second.empty() ? "n/a" : fixed(summarize(it->second.second).mean, kValueDecimals));
+      }
+      row.insert(row.end(), lengths.begin(), lengths.end());
+      t.rows.push_back(std::move(row));
+    }
+    std::string note = "Successful runs per cell:";
+    for (const auto& a : algorithms) note += " " + a + " " + count_range(runs[a]) + (a == algorithms.back() ? "." : ",");
+    t.notes.push_back(note);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+// Table 7 -------------------------------------------------------------------------------------
+std::optional<Table> position_table(const std::vector<JobRecord>& records, const Ratios& ratios, std::vector<std::string>& skipped) {
+  const auto order = algorithm_order(records);
+  std::map<const JobRecord*, const RatioSample*> sample_of;
+  for (const auto& s : ratios.samples) sample_of[s.record] = &s;
+  struct Cell {
+    std::vector<double> coverage, within_sd, gr, lr;
+    std::set<int> repetitions;
+    long moved = 0;
+  };
+  std::map<std::tuple<double, double, std::string, std::size_t, double>, Cell> cells;
+  for (const auto& r : records) {
+    if (!r.ok) continue;
+    for (const auto& p : r.position) {
+      auto& c = cells[{p.sigma_a, p.sigma_r, p.mode, algorithm_rank(order, r.algorithm), -r.range}];
+      c.coverage.push_back(p.coverage_pct_mean);
+      c.within_sd.push_back(p.coverage_pct_sd);
+      c.repetitions.insert(p.repetitions);
+      c.moved += p.moved_into_w;
+      if (const auto it = sample_of.find(&r); it != sample_of.end()) {
+        c.gr.push_back(it->second->gr);
+        if (it->second->lr) c.lr.push_back(*it->second->lr);
+      }
+    }
+  }
+  if (cells.empty()) {
+    skipped.push_back("table7_position_disturbance: no record has disturbance.position results");
+    return std::nullopt;
+  }
+  Table t{"table7_position_disturbance", "Table 7: coverage under position disturbance",
+          {"σ_a [cm]", "σ_r [cm]", "mode", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "GR", "LR"}, {}, {}};
+  for (const auto& [key, c] : cells) {
+    const auto cov = summarize(c.coverage);
+    t.rows.push_back({fixed(std::get<0>(key) * 100, 1), fixed(std::get<1>(key) * 100, 1), std::get<2>(key), order[std::get<3>(key)],
+                      range_text(-std::get<4>(key)), std::to_string(cov.n), count_range(c.repetitions),
+                      fixed(cov.mean, kCoverageDecimals), fixed(cov.sd, kCoverageDecimals),
+                      fixed(summarize(c.within_sd).mean, kCoverageDecimals), std::to_string(c.moved),
+                      c.gr.empty() ? "n/a" : fixed(summarize(c.gr).mean, kRatioDecimals),
+                      c.lr.empty() ? "n/a" : fixed(summarize(c.lr).mean, kRatioDecimals)});
+  }
+  t.notes.push_back("coverage = mean over solutions of each solution's mean %coverage over its repetitions (ALGORITHMS.md §8.1).");
+  t.notes.push_back("moved into W: perturbed guards that fell outside W and were moved to the nearest free point, summed over solutions and repetitions.");
+  t.notes.push_back("GR and LR are those of the unperturbed solutions (the paper's Table 7 LR column is not reproduced, ALGORITHMS.md §8.1).");
+  return t;
+}
+
+// Table 8 -------------------------------------------------------------------------------------
+std::optional<Table> range_reduction_table(const std::vector<JobRecord>& records, std::vector<std::string>& skipped) {
+  const auto order = algorithm_order(records);
+  std::map<std::tuple<std::size_t, double, double>, std::pair<std::vector<double>, double>> cells;
+  for (const auto& r : records) {
+    if (!r.ok) continue;
+    for (const auto& x : r.range_reduction) {
+      auto& c = cells[{algorithm_rank(order, r.algorithm), -r.range, -x.fraction}];
+      c.first.push_back(x.coverage_pct);
+      c.second = x.range > 0 ? x.range : x.fraction * r.range;
+    }
+  }
+  if (cells.empty()) {
+    skipped.push_back("table8_range_disturbance: no record has disturbance.range results");
+    return std::nullopt;
+  }
+  Table t{"table8_range_disturbance", "Table 8: coverage with the visibility range reduced to f·d",
+          {"algorithm", "d [m]", "reduced", "d' [m]", "solutions", "coverage [%]", "σ"}, {}, {}};
+  for (const auto& [key, c] : cells) {
+    const auto cov = summarize(c.first);
+    t.rows.push_back({order[std::get<0>(key)], range_text(-std::get<1>(key)), percent_label(-std::get<2>(key)),
+                      range_text(c.second), std::to_string(cov.n), fixed(cov.mean, kCoverageDecimals), fixed(cov.sd, kCoverageDecimals)});
+  }
+  t.notes.push_back("dX% = range reduced to X % of d with the guards unchanged (ALGORITHMS.md §8.2); mean and sample SD over solutions.");
+  return t;
+}
+
+// Fig. 10 data (wall clock) -------------------------------------------------------------------
+std::optional<double> seconds(const nlohmann::json& timing, const char* key) {
+  if (!timing.is_object() || !timing.contains(key)) return std::nullopt;
+  const auto& v = timing[key];
+  if (v.is_number()) return v.get<double>();
+  if (v.is_object() && v.contains("total") && v["total"].is_number()) return v["total"].get<double>();
+  return std::nullopt;
+}
+
+Table timing_table(const std::vector<JobRecord>& records) {
+  Table t{"fig10_time_vs_guards", "Fig. 10 data: computing time against the number of guards",
+          {"job", "algorithm", "map", "d [m]", "seed", "guards", "plan [s]", "tour [s]", "total [s]"}, {}, {}};
+  for (const auto& r : records) {
+    if (!r.ok) continue;
+    auto cell = [&](const char* key) {
+      const auto s = seconds(r.timing, key);
+      return s ? fixed(*s, 3) : std::string();
+    };
+    t.rows.push_back({r.job, r.algorithm, r.map_label, range_text(r.range), std::to_string(r.seed), std::to_string(r.guards),
+                      cell("plan"), cell("tour"), cell("total")});
+  }
+  t.notes.push_back("Wall-clock seconds: the only content that differs between identical runs. plan = guard placement (with reduction and verification), tour = distance matrix and TSP.");
+  return t;
+}
+
+// Failures and missing references -------------------------------------------------------------
+Table failures_table(const std::vector<JobRecord>& records) {
+  Table t{"failures", "Failed jobs", {"job", "map", "d [m]", "algorithm", "seed", "error", "record"}, {}, {}};
+  for (const auto& r : records)
+    if (!r.ok) t.rows.push_back({r.job, r.map_label, range_text(r.range), r.algorithm, std::to_string(r.seed), r.error, r.source});
+  t.notes.push_back(std::to_string(t.rows.size()) + " of " + std::to_string(records.size()) +
+                    " records failed; failed records are in no other table (never averaged).");
+  return t;
+}
+
+Table missing_references_table(const Ratios& ratios) {
+  Table t{"missing_references", "Instances without a CPP reference (no GR/LR)", {"map", "d [m]", "disk vertices", "records", "algorithms"}, {}, {}};
+  std::map<InstanceKey, std::pair<int, std::set<std::string>>> groups;
+  for (const auto* r : ratios.without_reference) {
+    auto& g = groups[instance_of(*r)];
+    ++g.first;
+    g.second.insert(r->algorithm);
+  }
+  for (const auto& [key, g] : groups) {
+    std::string algorithms;
+    for (const auto& a : g.second) algorithms += (algorithms.empty() ? "" : ", ") + a;
+    t.rows.push_back({key.map_label, range_text(key.range), std::to_string(key.disk_vertices), std::to_string(g.first), algorithms});
+  }
+  t.notes.push_back("GR and LR need a successful CPP run (planner cpp, reduce off) on the same map and range; these records are left out of Tables 5-7 instead of being divided by nothing.");
+  return t;
+}
+
+// Comparison sheet ----------------------------------------------------------------------------
+struct Means {
+  Summary guards, length;
+};
+std::map<std::tuple<std::string, double, std::string>, Means> value_means(const std::vector<JobRecord>& records) {
+  std::map<std::tuple<std::string, double, std::string>, std::pair<std::vector<double>, std::vector<double>>> groups;
+  for (const auto& r : records) {
+    if (!r.ok) continue;
+    auto& g = groups[{r.map_label, r.range, r.algorithm}];
+    g.first.push_back(r.guards);
+    if (r.tour_length) g.second.push_back(*r.tour_length);
+  }
+  std::map<std::tuple<std::string, double, std::string>, Means> out;
+  for (const auto& [key, g] : groups) out[key] = {summarize(g.first), summarize(g.second)};
+  return out;
+}
+
+bool is_paper_label(const std::string& label) {
+  return std::find(paper_labels().begin(), paper_labels().end(), label) != paper_labels().end();
+}
+
+// Appendix B (Figs. 11-14) and Tables 9-11: absolute guards and lengths on the paper's maps.
+Table compare_values(const std::string& id, const std::string& title, const CsvTable* paper_table,
+                     const std::vector<std::tuple<std::string, double, std::string, const std::vector<std::string>*>>& keys,
+                     const std::map<std::tuple<std::string, double, std::string>, Means>& means, const std::string& guards_column,
+                     const std::string& length_column) {
+  const bool with_paper = paper_table != nullptr;
+  Table t{id, title, {"map", "d [m]", "algorithm", "runs"}, {}, {}};
+  if (with_paper) t.columns.insert(t.columns.end(), {"guards (paper)", "guards (ours)", "Δ guards", "length [m] (paper)", "length [m] (ours)", "Δ length"});
+  else t.columns.insert(t.columns.end(), {"guards (ours)", "length [m] (ours)"});
+  for (const auto& [map, d, algorithm, row] : keys) {
+    const auto it = means.find({map, d, algorithm});
+    if (it == means.end()) continue;
+    const std::string guards = fixed(it->second.guards.mean, kValueDecimals);
+    const std::string length = it->second.length.n ? fixed(it->second.length.mean, kValueDecimals) : "n/a";
+    std::vector<std::string> cells = {map, range_text(d), algorithm, std::to_string(it->second.guards.n)};
+    if (with_paper) {
+      const std::string pg = row ? (*row)[paper_table->column(guards_column)] : "-";
+      const std::string pl = row ? (*row)[paper_table->column(length_column)] : "-";
+      cells.insert(cells.end(), {pg, guards, delta(guards, pg, kValueDecimals), pl, length, delta(length, pl, kValueDecimals)});
+    } else {
+      cells.insert(cells.end(), {guards, length});
+    }
+    t.rows.push_back(std::move(cells));
+  }
+  return t;
+}
+
+std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, const Ratios& ratios, const std::vector<RatioRow>& by_range,
+                                     const std::optional<Table>& table3, const PaperTables* paper) {
+  std::vector<Table> out;
+  const auto means = value_means(records);
+  auto find = [&](const char* stem) { return paper ? paper->find(stem) : nullptr; };
+
+  // Appendix B: dense (d = 4) and potholes (d = 2), CPP / RDS / BP.
+  {
+    const CsvTable* csv = find("appendixB_examples");
+    std::vector<std::tuple<std::string, double, std::string, const std::vector<std::string>*>> keys;
+    if (csv) {
+      for (const auto& row : csv->rows) {
+        const auto d = paper_number(row[csv->column("d")]);
+        if (d) keys.emplace_back(row[csv->column("map")], *d, row[csv->column("method")], &row);
+      }
+    } else {
+      for (const auto& [key, m] : means)
+        if ((std::get<0>(key) == "dense" || std::get<0>(key) == "potholes") && is_paper_label(std::get<2>(key)))
+          keys.emplace_back(std::get<0>(key), std::get<1>(key), std::get<2>(key), nullptr);
+    }
+    auto t = compare_values("comparison_appendixB", "Appendix B (Figs. 11-14): guards and tour length", csv, keys, means, "guards", "length_m");
+    t.notes.push_back("Maps matched by label (dense, potholes, ...), algorithms by label (CPP, RDS, BP), at the paper's d. The paper's BP uses b = 0.5 m on dense and 1 m on potholes; compare the BP row only if the config sets the same b.");
+    t.notes.push_back("Figs. 13 and 14 print identical guard counts for two maps (NOTES.md: a likely copy-paste error); do not read their guard columns as targets.");
+    out.push_back(std::move(t));
+  }
+
+  // Table 3.
+  if (table3) {
+    const CsvTable* csv = find("table3_rds_samples");
+    Table t{"comparison_table3", "Table 3: RDS samples, ratios against m = 1", {"algorithm", "m"}, {}, {}};
+    if (csv) t.columns.insert(t.columns.end(), {"GR (paper)", "GR (ours)", "LR (paper)", "LR (ours)"});
+    else t.columns.insert(t.columns.end(), {"GR (ours)", "LR (ours)"});
+    for (const auto& row : table3->rows) {
+      const double m = std::stod(row[1]);
+      const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("m")], m); });
+      if (csv) t.rows.push_back({row[0], row[1], paper_cell(csv, p, "guards_ratio"), row[3], paper_cell(csv, p, "length_ratio"), row[5]});
+      else t.rows.push_back({row[0], row[1], row[3], row[5]});
+    }
+    t.notes.push_back("The paper's m = 5, m = 10 and the GR at m = 100 are garbled in print (NOTES.md, Table 3).");
+    out.push_back(std::move(t));
+  }
+
+  // Table 5: RDS and BP per range.
+  {
+    const CsvTable* csv = find("table5_rds_bp_by_range");
+    Table t{"comparison_table5", "Table 5: GR and LR per range (RDS, BP)", {"d [m]", "algorithm", "n"}, {}, {}};
+    const std::vector<std::string> stats = {"GR", "σ_GR", "LR", "σ_LR"};
+    const std::vector<std::string> suffix = {"gr", "sigma_gr", "lr", "sigma_lr"};
+    for (const auto& s : stats) {
+      if (csv) t.columns.push_back(s + " (paper)");
+      t.columns.push_back(s + " (ours)");
+    }
+    for (const auto& row : by_range) {
+      if (row.algorithm != "RDS" && row.algorithm != "BP") continue;
+      const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("d")], row.range); });
+      const std::vector<std::string> ours = {fixed(row.gr.mean, kRatioDecimals), fixed(row.gr.sd, kRatioDecimals),
+                                             row.lr.n ? fixed(row.lr.mean, kRatioDecimals) : "n/a", fixed(row.lr.sd, kRatioDecimals)};
+      std::vector<std::string> cells = {range_text(row.range), row.algorithm, std::to_string(row.gr.n)};
+      const std::string prefix = row.algorithm == "RDS" ? "rds_" : "bp_";
+      for (std::size_t i = 0; i < stats.size(); ++i) {
+        if (csv) cells.push_back(paper_cell(csv, p, prefix + suffix[i]));
+        cells.push_back(ours[i]);
+      }
+      t.rows.push_back(std::move(cells));
+    }
+    t.notes.push_back(reference_note(ratios));
+    out.push_back(std::move(t));
+  }
+
+  // Table 6.
+  {
+    const CsvTable* csv = find("table6_overall");
+    Table t{"comparison_table6", "Table 6: overall GR and LR", {"algorithm", "n"}, {}, {}};
+    const std::vector<std::pair<std::string, std::string>> stats = {{"GR", "gr"}, {"σ_GR", "sigma_gr"}, {"LR", "lr"}, {"σ_LR", "sigma_lr"}};
+    for (const auto& s : stats) {
+      if (csv) t.columns.push_back(s.first + " (paper)");
+      t.columns.push_back(s.first + " (ours)");
+    }
+    const auto order = algorithm_order(records);
+    std::map<std::size_t, std::pair<std::vector<double>, std::vector<double>>> groups;
+    for (const auto& s : ratios.samples) {
+      if (!is_paper_label(s.record->algorithm)) continue;
+      auto& g = groups[algorithm_rank(order, s.record->algorithm)];
+      g.first.push_back(s.gr);
+      if (s.lr) g.second.push_back(*s.lr);
+    }
+    for (const auto& [rank, values] : groups) {
+      const auto gr = summarize(values.first), lr = summarize(values.second);
+      const auto* p = paper_row(csv, [&](const auto& r) { return r[csv->column("method")] == order[rank]; });
+      const std::vector<std::string> ours = {fixed(gr.mean, kRatioDecimals), fixed(gr.sd, kRatioDecimals),
+                                             lr.n ? fixed(lr.mean, kRatioDecimals) : "n/a", fixed(lr.sd, kRatioDecimals)};
+      std::vector<std::string> cells = {order[rank], std::to_string(gr.n)};
+      for (std::size_t i = 0; i < stats.size(); ++i) {
+        if (csv) cells.push_back(paper_cell(csv, p, stats[i].second));
+        cells.push_back(ours[i]);
+      }
+      t.rows.push_back(std::move(cells));
+    }
+    t.notes.push_back("The paper pools 3 maps x 8 ranges x 20 runs; ours pools whatever the sweep ran.");
+    out.push_back(std::move(t));
+  }
+
+  // Table 7 (per-guard and per-solution modes are separate rows).
+  {
+    const CsvTable* csv = find("table7_position_disturbance");
+    std::vector<std::string> ignored;
+    const auto ours = position_table(records, ratios, ignored);
+    if (ours) {
+      Table t{"comparison_table7", "Table 7: %coverage under position disturbance", {"σ_a [cm]", "σ_r [cm]", "mode", "algorithm", "d [m]", "solutions"}, {}, {}};
+      if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
+      else t.columns.push_back("coverage [%] (ours)");
+      for (const auto& row : ours->rows) {
+        if (!is_paper_label(row[3])) continue;
+        const double sa = std::stod(row[0]), sr = std::stod(row[1]);
+        const double d = paper_number(row[4]).value_or(NAN);
+        const auto* p = paper_row(csv, [&](const auto& r) {
+          return same_number(r[csv->column("sigma_a_cm")], sa) && same_number(r[csv->column("sigma_r_cm")], sr) &&
+                 r[csv->column("method")] == row[3] && same_number(r[csv->column("d")], d);
+        });
+        std::vector<std::string> cells = {row[0], row[1], row[2], row[3], row[4], row[5]};
+        if (csv) {
+          const auto pc = paper_cell(csv, p, "coverage_pct");
+          cells.insert(cells.end(), {pc, row[7], delta(row[7], pc, kCoverageDecimals)});
+        } else {
+          cells.push_back(row[7]);
+        }
+        t.rows.push_back(std::move(cells));
+      }
+      t.notes.push_back("The paper does not say whether the accuracy error is drawn per guard or per solution (ALGORITHMS.md §8.1); both modes are compared with the same paper column.");
+      out.push_back(std::move(t));
+    }
+  }
+
+  // Table 8.
+  {
+    const CsvTable* csv = find("table8_range_disturbance");
+    std::vector<std::string> ignored;
+    const auto ours = range_reduction_table(records, ignored);
+    if (ours) {
+      Table t{"comparison_table8", "Table 8: %coverage with a reduced range", {"algorithm", "d [m]", "reduced", "solutions"}, {}, {}};
+      if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
+      else t.columns.push_back("coverage [%] (ours)");
+      for (const auto& row : ours->rows) {
+        if (!is_paper_label(row[0])) continue;
+        const double d = paper_number(row[1]).value_or(NAN);
+        const auto* p = paper_row(csv, [&](const auto& r) {
+          return r[csv->column("method")] == row[0] && same_number(r[csv->column("d")], d) && r[csv->column("reduced_d_label")] == row[2];
+        });
+        std::vector<std::string> cells = {row[0], row[1], row[2], row[4]};
+        if (csv) {
+          const auto pc = paper_cell(csv, p, "coverage_pct");
+          cells.insert(cells.end(), {pc, row[5], delta(row[5], pc, kCoverageDecimals)});
+        } else {
+          cells.push_back(row[5]);
+        }
+        t.rows.push_back(std::move(cells));
+      }
+      out.push_back(std::move(t));
+    }
+  }
+
+  // Tables 9-11, only when the sweep ran maps labelled jh, ta or pb.
+  for (const auto& [label, stem] : std::vector<std::pair<std::string, std::string>>{{"jh", "table9_jh"}, {"ta", "table10_ta"}, {"pb", "table11_pb"}}) {
+    bool present = false;
+    for (const auto& [key, m] : means) present |= std::get<0>(key) == label;
+    if (!present) continue;
+    const CsvTable* csv = find(stem.c_str());
+    std::vector<std::tuple<std::string, double, std::string, const std::vector<std::string>*>> keys;
+    for (const auto& [key, m] : means) {
+      if (std::get<0>(key) != label || !is_paper_label(std::get<2>(key))) continue;
+      const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("d")], std::get<1>(key)); });
+      keys.emplace_back(label, std::get<1>(key), std::get<2>(key), p);
+    }
+    // Paper columns are per method: cpp_guards, rds_guards, ... ; split the rows by method.
+    Table merged{"comparison_" + stem, "Table " + stem.substr(5, stem.find('_') - 5) + ": guards and length on " + label, {}, {}, {}};
+    for (const std::string method : {"CPP", "RDS", "BP"}) {
+      std::vector<std::tuple<std::string, double, std::string, const std::vector<std::string>*>> subset;
+      for (const auto& k : keys)
+        if (std::get<2>(k) == method) subset.push_back(k);
+      std::string lower = method;
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      auto t = compare_values("", "", csv, subset, means, lower + "_guards", lower + "_length_m");
+      merged.columns = t.columns;
+      merged.rows.insert(merged.rows.end(), t.rows.begin(), t.rows.end());
+    }
+    if (!merged.rows.empty()) out.push_back(std::move(merged));
+  }
+  return out;
+}
+
+}  // namespace
+
+TableSet build_tables(const std::vector<JobRecord>& records, const PaperTables* paper, const std::string& paper_note) {
+  TableSet set;
+  const auto ratios = compute_ratios(records);
+  const auto by_range = ratios_by_range(records, ratios);
+  set.tables.push_back(map_properties_table(records));
+  const auto table3 = rds_samples_table(records, set.skipped);
+  if (table3) set.tables.push_back(*table3);
+  set.tables.push_back(ratios_by_range_table(by_range, ratios));
+  set.tables.push_back(overall_ratios_table(records, ratios));
+  if (auto t = position_table(records, ratios, set.skipped)) set.tables.push_back(std::move(*t));
+  if (auto t = range_reduction_table(records, set.skipped)) set.tables.push_back(std::move(*t));
+  for (auto& t : per_map_tables(records)) set.tables.push_back(std::move(t));
+  set.tables.push_back(failures_table(records));
+  set.tables.push_back(missing_references_table(ratios));
+  set.timing.push_back(timing_table(records));
+  set.comparison = comparison_tables(records, ratios, by_range, table3, paper);
+  if (paper == nullptr) {
+    set.comparison_notes.push_back("Paper columns skipped: " + (paper_note.empty() ? std::string("no paper tables given") : paper_note) + ".");
+  } else {
+    set.comparison_notes.push_back("Paper values from " + paper->dir.string() + " (as printed; NOTES.md lists the doubtful cells).");
+    if (!paper_note.empty()) set.comparison_notes.push_back(paper_note);
+  }
+  return set;
+}
+
+}  // namespace vigil::experiments::tables
