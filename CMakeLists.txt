@@ -21,6 +21,7 @@ add_subdirectory(tsp)
 add_subdirectory(geometry)
 add_subdirectory(distance)
 add_subdirectory(planners)
+add_subdirectory(experiments/pipeline)
 add_subdirectory(cli)
 
 if(VIGIL_BUILD_TESTS)

@@ -53,14 +53,19 @@ void add_workspace_options(po::options_description& options, po::positional_opti
   positional.add("map", 1);
 }
 
-geometry::Workspace load_workspace(const po::variables_map& vm) {
+geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, double default_relevance) {
   geometry::FreeSpaceOptions options;
-  options.relevance = vm["relevance"].as<double>();
+  options.relevance = vm["relevance"].defaulted() ? default_relevance : vm["relevance"].as<double>();
   options.robot_radius = vm["robot-radius"].as<double>();
   if (!(options.relevance >= 0) || !std::isfinite(options.relevance))
     throw UsageError("--relevance must be a non-negative number of metres");
   if (!(options.robot_radius >= 0) || !std::isfinite(options.robot_radius))
     throw UsageError("--robot-radius must be a non-negative number of metres");
+  return options;
+}
+
+geometry::Workspace load_workspace(const po::variables_map& vm) {
+  const auto options = free_space_options(vm, 0.0);
   geometry::LoadReport report;
   const auto map = geometry::resolve_map(vm["map"].as<std::string>(), vm["maps-dir"].as<std::string>(), &report);
   for (const auto& w : report.warnings) std::cerr << "warning: " << w << "\n";

@@ -13,6 +13,7 @@ int run_map(const Args& args);         // map info | filter | generate   (cmd_ma
 int run_visibility(const Args& args);  // cmd_visibility.cpp
 int run_coverage(const Args& args);    // cmd_coverage.cpp
 int run_place(const Args& args);       // cmd_place.cpp
+int run_plan(const Args& args);        // cmd_plan.cpp
 int run_tsp(const Args& args);         // cmd_tsp.cpp
 int run_tour(const Args& args);        // cmd_tour.cpp
 

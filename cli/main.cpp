@@ -13,7 +13,8 @@ const std::map<std::string, std::pair<int (*)(const vigil::cli::Args&), const ch
       {"map", {run_map, "map info | filter | generate: inspect, simplify or create maps"}},
       {"visibility", {run_visibility, "range-d visibility region of one point"}},
       {"coverage", {run_coverage, "exact coverage of a map by a guard set"}},
-      {"place", {run_place, "place guards: cpp | rds [--reduce] -> SOLUTION.json"}},
+      {"place", {run_place, "place guards: bp | cpp | rds [--reduce|--no-reduce] -> SOLUTION.json"}},
+      {"plan", {run_plan, "place guards and plan the inspection tour over them -> SOLUTION.json"}},
       {"tour", {run_tour, "inspection tour over the guards of a solution (shortest paths in W + TSP)"}},
       {"tsp", {run_tsp, "solve a TSPLIB instance with chained Lin-Kernighan"}},
   };

@@ -1,0 +1,117 @@
+#include "cli/job_options.hpp"
+
+#include <fstream>
+
+#include "common/input_error.hpp"
+#include "planners/registry.hpp"
+
+namespace vigil::cli {
+
+namespace {
+
+// KEY=VALUE, VALUE read as JSON when it parses (5, true, "x"), else as a plain string.
+void add_param(nlohmann::json& params, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw UsageError("--param expects KEY=VALUE, got '" + text + "'");
+  const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+  nlohmann::json parsed = nlohmann::json::parse(value, nullptr, false);
+  params[key] = parsed.is_discarded() ? nlohmann::json(value) : parsed;
+}
+
+std::string planner_list() {
+  std::string names;
+  for (const auto& n : planners::planner_names()) names += (names.empty() ? "" : "|") + n;
+  return names;
+}
+
+}  // namespace
+
+void add_placement_options(po::options_description& options) {
+  options.add_options()("algorithm,a", po::value<std::string>()->required(), ("placement algorithm: " + planner_list()).c_str())(
+      "seed", po::value<std::uint64_t>()->default_value(1), "random seed of the placement (RDS, BP)")(
+      "samples", po::value<int>(), "RDS: samples m (default 25)")(
+      "boundary", po::value<double>(), "BP: boundary distance b in metres (default min(d, 1 m))")(
+      "mu-interior", po::value<double>(), "BP: mu_I of the interior part (default 0.66)")(
+      "mu-exterior", po::value<double>(), "BP: mu_E of the exterior part (default 0.66)")(
+      "reduce", po::bool_switch(), "run Part IV guard reduction (CPP-opt, RDS-opt; BP's default)")(
+      "no-reduce", po::bool_switch(), "no guard reduction (CPP's and RDS's default; BP-notopt)")(
+      "param", po::value<std::vector<std::string>>()->composing(), "planner parameter KEY=VALUE (repeatable)");
+}
+
+experiments::PlacementSpec placement_spec(const po::variables_map& vm) {
+  experiments::PlacementSpec spec;
+  spec.algorithm = vm["algorithm"].as<std::string>();
+  spec.range = range_model(vm);
+  spec.seed = vm["seed"].as<std::uint64_t>();
+  if (vm["reduce"].as<bool>() && vm["no-reduce"].as<bool>()) throw UsageError("--reduce and --no-reduce conflict");
+  auto& overrides = spec.overrides;
+  if (vm.count("param"))
+    for (const auto& p : vm["param"].as<std::vector<std::string>>()) add_param(overrides, p);
+  if (vm.count("samples")) overrides["samples"] = vm["samples"].as<int>();
+  if (vm.count("boundary")) overrides["boundary"] = vm["boundary"].as<double>();
+  if (vm.count("mu-interior")) overrides["mu_interior"] = vm["mu-interior"].as<double>();
+  if (vm.count("mu-exterior")) overrides["mu_exterior"] = vm["mu-exterior"].as<double>();
+  if (vm["reduce"].as<bool>()) overrides["reduce"] = true;
+  if (vm["no-reduce"].as<bool>()) overrides["reduce"] = false;
+  try {
+    planners::resolve_params(spec.algorithm, overrides);  // unknown names and keys, wrong types
+  } catch (const planners::ParamError& e) {
+    throw UsageError(e.what());
+  }
+  return spec;
+}
+
+void add_tour_options(po::options_description& options, const std::string& seed_option) {
+  options.add_options()(seed_option.c_str(), po::value<std::uint64_t>()->default_value(1), "random seed of the TSP solver")(
+      "time-limit", po::value<double>()->default_value(0),
+      "seconds for the TSP search (0: none; a limit makes the tour depend on the machine)")(
+      "kicks", po::value<long long>()->default_value(-1), "chained-LK kicks (< 0: one per guard, linkern's default)")(
+      "no-pruning", po::bool_switch(), "keep non-tangent roadmap edges (slower, same distances)");
+}
+
+experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& seed_option) {
+  experiments::TourSpec spec;
+  spec.lk.seed = vm[seed_option].as<std::uint64_t>();
+  spec.lk.time_limit = vm["time-limit"].as<double>();
+  spec.lk.kicks = vm["kicks"].as<long long>();
+  if (!(spec.lk.time_limit >= 0)) throw UsageError("--time-limit: must be >= 0 seconds");
+  spec.tangent_pruning = !vm["no-pruning"].as<bool>();
+  return spec;
+}
+
+experiments::Environment load_environment(const po::variables_map& vm, const geometry::FreeSpaceOptions& free_space) {
+  auto env = experiments::load_environment(vm["map"].as<std::string>(), vm["maps-dir"].as<std::string>(), free_space);
+  for (const auto& w : env.warnings) std::cerr << "warning: " << w << "\n";
+  return env;
+}
+
+nlohmann::json place_or_explain(const experiments::Environment& env, const experiments::PlacementSpec& spec) {
+  try {
+    return experiments::place_guards(env, spec);
+  } catch (const planners::ParamError& e) {
+    throw UsageError(e.what());
+  } catch (const planners::PlannerError& e) {
+    std::cerr << "vigil: planner stats so far: " << e.stats.dump() << "\n";
+    throw;
+  }
+}
+
+void write_solution(const po::variables_map& vm, const nlohmann::json& solution) {
+  if (!vm.count("output")) {
+    print_json(solution);
+    return;
+  }
+  const std::string path = vm["output"].as<std::string>();
+  std::ofstream out(path);
+  if (!out) throw InputError(path, 0, "cannot open for writing");
+  out << solution.dump(2) << "\n";
+  if (!out) throw InputError(path, 0, "write failed");
+  std::cout << solution.value("algorithm", "guards") << ": " << solution["guards"].size() << " guards";
+  if (solution.contains("coverage")) std::cout << ", covered fraction " << solution["coverage"]["covered_fraction"].get<double>();
+  if (solution.contains("tour"))
+    std::cout << ", tour " << solution["tour"]["length"].get<double>() << " m (lower bound "
+              << solution["tour"]["lower_bound"].get<double>() << ")";
+  std::cout << " -> " << path << "\n";
+}
+
+}  // namespace vigil::cli

@@ -1,0 +1,66 @@
+// One inspection-planning job end to end, the same code behind `vigil place`, `vigil tour`,
+// `vigil plan` and the sweep runner: map -> free space -> visibility index -> guards (verified)
+// -> distance matrix -> tour -> solution JSON (ALGORITHMS.md §1-§7).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "geometry/free_space/workspace.hpp"
+#include "geometry/visibility/range_model.hpp"
+#include "geometry/visibility/visibility.hpp"
+#include "tsp/chained_lk.hpp"
+
+namespace vigil::experiments {
+
+// The paper filters every map with r = 5 cm before placing guards (Sect. 5, ALGORITHMS.md §2).
+constexpr double kPaperRelevance = 0.05;
+
+// A loaded map, ready for visibility queries.
+struct Environment {
+  std::string map_spec;  // as given: a path or "generated:KIND:SEED"
+  geometry::FreeSpaceOptions free_space;
+  geometry::Workspace workspace;
+  std::unique_ptr<geometry::VisibilityIndex> index;
+  std::vector<std::string> warnings;  // from the map loader (cleaned vertices)
+  double load_s = 0, index_s = 0;
+};
+// Throws InputError for a bad map file.
+Environment load_environment(const std::string& map_spec, const std::filesystem::path& maps_dir,
+                             const geometry::FreeSpaceOptions& free_space);
+
+struct PlacementSpec {
+  std::string algorithm;
+  geometry::RangeModel range;
+  nlohmann::json overrides = nlohmann::json::object();  // planner parameters the caller set
+  std::uint64_t seed = 1;
+};
+// Places and verifies guards (planners::plan_guards) and returns the solution document: map,
+// workspace, range, disk_vertices, algorithm, params (resolved), seed, guards, coverage, stats,
+// timing_s, version. Throws planners::ParamError / planners::PlannerError.
+nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec);
+
+struct TourSpec {
+  tsp::LkOptions lk;            // seed, time limit, kicks of the TSP solver
+  bool tangent_pruning = true;  // roadmap pruning (same distances, fewer edges)
+};
+// Adds "tour" {order, length, lower_bound, exact, roadmap_nodes, roadmap_edges, path} and
+// timing_s.tour to `solution`, whose "guards" must lie in env's workspace. Throws
+// std::invalid_argument naming a guard outside W or guards in different parts of W.
+void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec);
+
+// The guards of a solution document, validated ([[x, y], ...] of finite numbers); `source` names
+// the document in InputError messages.
+std::vector<geometry::Point> solution_guards(const nlohmann::json& solution, const std::string& source);
+
+// The solution with every wall-clock field ("timing_s" objects at any depth) removed: the part
+// that must be identical for equal inputs and seeds.
+nlohmann::json without_timings(nlohmann::json solution);
+
+const char* version();
+
+}  // namespace vigil::experiments
