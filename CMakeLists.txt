@@ -22,6 +22,8 @@ add_subdirectory(geometry)
 add_subdirectory(distance)
 add_subdirectory(planners)
 add_subdirectory(experiments/pipeline)
+add_subdirectory(experiments/tables)
+add_subdirectory(experiments/draw)
 add_subdirectory(cli)
 
 if(VIGIL_BUILD_TESTS)

@@ -16,5 +16,7 @@ int run_place(const Args& args);       // cmd_place.cpp
 int run_plan(const Args& args);        // cmd_plan.cpp
 int run_tsp(const Args& args);         // cmd_tsp.cpp
 int run_tour(const Args& args);        // cmd_tour.cpp
+int run_tables(const Args& args);      // cmd_tables.cpp
+int run_draw(const Args& args);        // cmd_draw.cpp
 
 }  // namespace vigil::cli

@@ -5,6 +5,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Clipper 6 (libpolyclipping-dev): integer polygon clipping behind geometry/region (see README).
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+# Cairo (libcairo2-dev): SVG, PNG and PDF figures of experiments/draw (vigil draw, vigil tables).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(VIGIL_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -417,9 +417,10 @@ Table timing_table(const std::vector<JobRecord>& records) {
 
 // Failures and missing references -------------------------------------------------------------
 Table failures_table(const std::vector<JobRecord>& records) {
-  Table t{"failures", "Failed jobs", {"job", "map", "d [m]", "algorithm", "seed", "error", "record"}, {}, {}};
+  // No line numbers here: they depend on which worker finished first.
+  Table t{"failures", "Failed jobs", {"job", "map", "d [m]", "algorithm", "seed", "error"}, {}, {}};
   for (const auto& r : records)
-    if (!r.ok) t.rows.push_back({r.job, r.map_label, range_text(r.range), r.algorithm, std::to_string(r.seed), r.error, r.source});
+    if (!r.ok) t.rows.push_back({r.job, r.map_label, range_text(r.range), r.algorithm, std::to_string(r.seed), r.error});
   t.notes.push_back(std::to_string(t.rows.size()) + " of " + std::to_string(records.size()) +
                     " records failed; failed records are in no other table (never averaged).");
   return t;

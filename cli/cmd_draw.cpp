@@ -1,0 +1,149 @@
+// vigil draw MAP [--solution SOLUTION.json] [--coverage] [--visibility] [--width PX] -o OUT
+// A picture of the workspace, the guards, their visibility regions or the uncovered pieces, and
+// the tour, like the paper's Figs. 1, 6 and 11-14. The format follows OUT's extension.
+#include <fstream>
+#include <sstream>
+
+#include "cli/job_options.hpp"
+#include "common/input_error.hpp"
+#include "experiments/draw/draw.hpp"
+#include "geometry/visibility/coverage.hpp"
+
+namespace vigil::cli {
+
+namespace {
+
+nlohmann::json read_solution(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto upto = std::min<std::size_t>(e.byte, text.size());
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
+    throw InputError(path, line, std::string("invalid JSON: ") + e.what());
+  }
+}
+
+geometry::RangeModel solution_range(const nlohmann::json& s, const std::string& path) {
+  geometry::RangeModel range;
+  if (!s.contains("range")) throw InputError(path, 0, "no \"range\" (needed for --visibility and --coverage)");
+  const auto& d = s["range"];
+  if (d.is_string() && d.get<std::string>() == "inf") range.range = std::numeric_limits<double>::infinity();
+  else if (d.is_number() && d.get<double>() > 0) range.range = d.get<double>();
+  else throw InputError(path, 0, "\"range\" must be a positive number or \"inf\", got " + d.dump());
+  if (s.contains("disk_vertices")) {
+    if (!s["disk_vertices"].is_number_integer() || s["disk_vertices"].get<int>() < 3)
+      throw InputError(path, 0, "\"disk_vertices\" must be an integer >= 3");
+    range.disk_vertices = s["disk_vertices"].get<int>();
+  }
+  return range;
+}
+
+std::vector<geometry::Point> tour_path(const nlohmann::json& s, const std::string& path) {
+  std::vector<geometry::Point> points;
+  if (!s.contains("tour") || !s["tour"].is_object() || !s["tour"].contains("path")) return points;
+  const auto& p = s["tour"]["path"];
+  if (!p.is_array()) throw InputError(path, 0, "\"tour.path\" must be an array of [x, y] pairs");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p[i].is_array() || p[i].size() != 2 || !p[i][0].is_number() || !p[i][1].is_number())
+      throw InputError(path, 0, "tour.path[" + std::to_string(i) + "] must be a pair of numbers");
+    points.push_back({p[i][0].get<double>(), p[i][1].get<double>()});
+  }
+  return points;
+}
+
+std::string metres(double x) {
+  std::ostringstream out;
+  out.precision(4);
+  out << x;
+  return out.str();
+}
+
+}  // namespace
+
+int run_draw(const Args& args) {
+  return guarded("draw", [&] {
+    po::options_description options("vigil draw");
+    po::positional_options_description positional;
+    add_workspace_options(options, positional);
+    options.add_options()("solution", po::value<std::string>(), "solution JSON (vigil place / plan / sweep): guards, tour, range")(
+        "visibility", po::bool_switch(), "shade each guard's range-limited visibility region")(
+        "coverage", po::bool_switch(), "shade the pieces of W that no guard sees (exact verification)")(
+        "width", po::value<int>()->default_value(1000), "image width in pixels (PNG) or points (SVG, PDF)")(
+        "output,o", po::value<std::string>()->required(), "OUT.svg, OUT.png or OUT.pdf");
+    po::variables_map vm;
+    if (!parse_args(args,
+                    "vigil draw MAP [--maps-dir D] [--solution SOLUTION.json] [--visibility] [--coverage] [--width PX]\n"
+                    "           -o OUT.svg|.png|.pdf\nThe free-space options default to the solution's (else the paper's r = 5 cm).",
+                    options, positional, vm))
+      return 0;
+    const std::string out = vm["output"].as<std::string>();
+    try {
+      experiments::draw::format_of(out);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    const int width = vm["width"].as<int>();
+    if (width < 64 || width > 20000) throw UsageError("--width must lie in [64, 20000]");
+    const bool visibility = vm["visibility"].as<bool>(), coverage = vm["coverage"].as<bool>();
+    if ((visibility || coverage) && !vm.count("solution")) throw UsageError("--visibility and --coverage need --solution");
+
+    nlohmann::json solution;
+    std::string solution_path;
+    auto free_space = free_space_options(vm, experiments::kPaperRelevance);
+    if (vm.count("solution")) {
+      solution_path = vm["solution"].as<std::string>();
+      solution = read_solution(solution_path);
+      if (!solution.is_object()) throw InputError(solution_path, 0, "expected a JSON object");
+      // Guards were placed in the workspace the solution names; draw in that one unless told.
+      if (solution.contains("workspace") && solution["workspace"].is_object()) {
+        const auto& w = solution["workspace"];
+        if (vm["relevance"].defaulted() && w.contains("relevance") && w["relevance"].is_number()) free_space.relevance = w["relevance"].get<double>();
+        if (vm["robot-radius"].defaulted() && w.contains("robot_radius") && w["robot_radius"].is_number())
+          free_space.robot_radius = w["robot_radius"].get<double>();
+      }
+      if (solution.contains("map") && solution["map"].is_string() &&
+          std::filesystem::path(solution["map"].get<std::string>()).stem() != std::filesystem::path(vm["map"].as<std::string>()).stem())
+        std::cerr << "warning: the solution was made for " << solution["map"].get<std::string>() << ", drawn on " << vm["map"].as<std::string>() << "\n";
+    }
+    const auto env = load_environment(vm, free_space);
+
+    experiments::draw::MapScene scene;
+    scene.workspace = env.workspace.polygons;
+    std::string caption = vm["map"].as<std::string>();
+    if (!solution_path.empty()) {
+      scene.guards = experiments::solution_guards(solution, solution_path);
+      for (std::size_t g = 0; g < scene.guards.size(); ++g)
+        if (!env.index->contains(scene.guards[g]))
+          throw InputError(solution_path, 0, "guards[" + std::to_string(g) + "] lies outside the workspace of " + vm["map"].as<std::string>());
+      scene.tour = tour_path(solution, solution_path);
+      if (solution.contains("algorithm") && solution["algorithm"].is_string()) caption += ", " + solution["algorithm"].get<std::string>();
+      caption += ": " + std::to_string(scene.guards.size()) + " guards";
+      if (solution.contains("range")) caption += ", d = " + (solution["range"].is_string() ? solution["range"].get<std::string>() : metres(solution["range"].get<double>())) + " m";
+      if (solution.contains("tour") && solution["tour"].is_object() && solution["tour"].contains("length") && solution["tour"]["length"].is_number())
+        caption += ", tour " + metres(solution["tour"]["length"].get<double>()) + " m";
+      if (visibility || coverage) {
+        const auto range = solution_range(solution, solution_path);
+        if (visibility)
+          for (const auto& g : scene.guards) scene.visibility.push_back(env.index->visible(g, range));
+        if (coverage) {
+          const auto report = geometry::verify_coverage(env.workspace, *env.index, scene.guards, range);
+          scene.uncovered = report.uncovered_pieces;
+          caption += ", uncovered " + metres(report.uncovered_area) + " m²";
+        }
+      }
+    }
+    scene.caption = caption;
+    experiments::draw::draw_map(scene, out, width);
+    std::cout << "wrote " << out << " (" << scene.guards.size() << " guards";
+    if (coverage) std::cout << ", " << scene.uncovered.size() << " uncovered pieces";
+    std::cout << ")\n";
+    return 0;
+  });
+}
+
+}  // namespace vigil::cli

@@ -1,0 +1,362 @@
+// experiments/tables: job records -> the paper's tables. Fixture records with known numbers, so
+// every expected cell below is computed by hand from the per-instance ratio definition
+// (ALGORITHMS.md §7, NOTES.md §3).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "common/input_error.hpp"
+#include "experiments/tables/tables.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace vigil::experiments::tables;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json record(const std::string& map, const std::string& range, const std::string& algorithm, int seed, int guards, double length,
+            const std::string& planner = "", json params = json::object()) {
+  const std::string p = planner.empty() ? (algorithm == "CPP" ? "cpp" : "rds") : planner;
+  if (!params.contains("reduce")) params["reduce"] = false;
+  return {{"job", map + "/d=" + range + "/" + algorithm + "/seed=" + std::to_string(seed)},
+          {"map", map + ".txt"},
+          {"map_label", map},
+          {"range", range == "inf" ? json("inf") : json(std::stod(range))},
+          {"disk_vertices", 24},
+          {"algorithm", algorithm},
+          {"planner", p},
+          {"params", params},
+          {"seed", seed},
+          {"status", "ok"},
+          {"guards", guards},
+          {"coverage", {{"covered_fraction", 1.0}, {"uncovered_area", 0.0}}},
+          {"tour", {{"length", length}, {"lower_bound", length}, {"exact", true}}},
+          {"map_properties", {{"width", 21.0}, {"height", 21.5}, {"holes", 3}, {"vertices", 40}, {"free_area", 300.25}}},
+          {"timing_s", {{"plan", 0.01 * seed}, {"tour", 0.02}, {"total", 0.05}}},
+          {"solution_file", nullptr}};
+}
+
+json failed(const std::string& map, const std::string& range, const std::string& algorithm, int seed, const std::string& error) {
+  auto r = record(map, range, algorithm, seed, 0, 0);
+  for (const char* key : {"guards", "coverage", "tour"}) r.erase(key);
+  r["status"] = "failed";
+  r["error"] = error;
+  return r;
+}
+
+// Two maps x two ranges; CPP once, RDS with three seeds. Per-instance ratios (guards/CPP, length/CPP):
+//   alpha d=5   CPP 10 / 100: RDS 5,6,7 / 80,90,75    -> GR .5 .6 .7    LR .80 .90 .75
+//   beta  d=5   CPP 20 / 200: RDS 10,12,14 / 150,170,186 -> GR .5 .6 .7 LR .75 .85 .93
+//   alpha d=inf CPP 4 / 40:   RDS 2,2,3 / 30,34,38    -> GR .5 .5 .75   LR .75 .85 .95
+//   beta  d=inf CPP 8 / 80:   RDS 4,6,8 / 60,64,70    -> GR .5 .75 1    LR .75 .80 .875
+std::vector<json> fixture() {
+  std::vector<json> lines;
+  lines.push_back(record("alpha", "5", "CPP", 1, 10, 100));
+  lines.push_back(record("beta", "5", "CPP", 1, 20, 200));
+  lines.push_back(record("alpha", "inf", "CPP", 1, 4, 40));
+  lines.push_back(record("beta", "inf", "CPP", 1, 8, 80));
+  const int g[4][3] = {{5, 6, 7}, {10, 12, 14}, {2, 2, 3}, {4, 6, 8}};
+  const double l[4][3] = {{80, 90, 75}, {150, 170, 186}, {30, 34, 38}, {60, 64, 70}};
+  const char* maps[4] = {"alpha", "beta", "alpha", "beta"};
+  const char* ranges[4] = {"5", "5", "inf", "inf"};
+  for (int i = 0; i < 4; ++i)
+    for (int s = 0; s < 3; ++s) lines.push_back(record(maps[i], ranges[i], "RDS", s + 1, g[i][s], l[i][s], "rds", {{"samples", 25}}));
+  return lines;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("vigil_tables_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write_runs(const fs::path& dir, const std::vector<json>& lines) {
+  const auto file = dir / "runs.jsonl";
+  std::ofstream out(file);
+  for (const auto& l : lines) out << l.dump() << "\n";
+  return file;
+}
+
+const Table& table(const TableSet& set, const std::string& id) {
+  for (const auto& t : set.tables)
+    if (t.id == id) return t;
+  for (const auto& t : set.timing)
+    if (t.id == id) return t;
+  throw std::runtime_error("no table " + id);
+}
+
+// The row whose first cells equal `key`.
+std::vector<std::string> row(const Table& t, const std::vector<std::string>& key) {
+  for (const auto& r : t.rows)
+    if (std::equal(key.begin(), key.end(), r.begin())) return r;
+  ADD_FAILURE() << "no row starting with " << key[0] << " in " << t.id;
+  return std::vector<std::string>(t.columns.size());
+}
+
+std::string cell(const Table& t, const std::vector<std::string>& key, const std::string& column) {
+  const auto r = row(t, key);
+  const auto it = std::find(t.columns.begin(), t.columns.end(), column);
+  if (it == t.columns.end()) throw std::runtime_error("no column " + column + " in " + t.id);
+  return r[static_cast<std::size_t>(it - t.columns.begin())];
+}
+
+TableSet build(const std::vector<json>& lines, const std::string& name) {
+  const auto dir = temp_dir(name);
+  return build_tables(load_runs(write_runs(dir, lines)), nullptr);
+}
+
+TEST(Tables, Table5MeansAndSampleSdOfPerInstanceRatios) {
+  const auto set = build(fixture(), "t5");
+  const auto& t5 = table(set, "table5_ratios_by_range");
+  // d = 5: GR {.5,.6,.7,.5,.6,.7}: mean .600, SD sqrt(.04/5) = .089; LR mean 4.98/6 = .830, SD .076.
+  EXPECT_EQ(row(t5, {"5", "RDS"}), (std::vector<std::string>{"5", "RDS", "6", "0.60", "0.09", "0.83", "0.08"}));
+  // d = inf: GR {.5,.5,.75,.5,.75,1}: mean .667, SD .204; LR mean 4.975/6 = .829, SD .078.
+  EXPECT_EQ(row(t5, {"inf", "RDS"}), (std::vector<std::string>{"inf", "RDS", "6", "0.67", "0.20", "0.83", "0.08"}));
+  EXPECT_EQ(row(t5, {"inf", "CPP"}), (std::vector<std::string>{"inf", "CPP", "2", "1.00", "0.00", "1.00", "0.00"}));
+  // Ranges in the paper's order: inf first.
+  EXPECT_EQ(t5.rows.front()[0], "inf");
+  EXPECT_EQ(t5.rows.back()[0], "5");
+}
+
+TEST(Tables, Table6PoolsEveryInstance) {
+  const auto set = build(fixture(), "t6");
+  const auto& t6 = table(set, "table6_overall");
+  // 12 RDS instances: GR mean 7.6/12 = .633, SD .154; LR mean 9.955/12 = .830, SD .074.
+  EXPECT_EQ(row(t6, {"RDS"}), (std::vector<std::string>{"RDS", "12", "0.63", "0.15", "0.83", "0.07"}));
+  EXPECT_EQ(row(t6, {"CPP"}), (std::vector<std::string>{"CPP", "4", "1.00", "0.00", "1.00", "0.00"}));
+  EXPECT_EQ(t6.rows.front()[0], "CPP");  // the paper's order: CPP, RDS, BP, ...
+}
+
+TEST(Tables, CppGrIsExactlyOne) {
+  const auto records = load_runs(write_runs(temp_dir("cpp1"), fixture()));
+  const auto ratios = compute_ratios(records);
+  int cpp = 0;
+  for (const auto& s : ratios.samples)
+    if (s.record->algorithm == "CPP") {
+      ++cpp;
+      EXPECT_EQ(s.gr, 1.0);
+      EXPECT_EQ(s.lr, 1.0);
+    }
+  EXPECT_EQ(cpp, 4);
+}
+
+TEST(Tables, LowestCppSeedIsTheReference) {
+  auto lines = fixture();
+  // A second CPP record with other numbers: "seed=10" sorts before "seed=9" by job id, but 9 is
+  // the lower seed, so RDS at alpha d=5 still divides by 10 guards, not by 20.
+  lines[0] = record("alpha", "5", "CPP", 9, 10, 100);
+  lines.push_back(record("alpha", "5", "CPP", 10, 20, 50));
+  const auto records = load_runs(write_runs(temp_dir("seeds"), lines));
+  const auto ratios = compute_ratios(records);
+  const auto* ref = ratios.references.at({"alpha", 5.0, 24});
+  EXPECT_EQ(ref->seed, 9u);
+  const auto set = build_tables(records, nullptr);
+  EXPECT_EQ(cell(table(set, "table5_ratios_by_range"), {"5", "RDS"}, "GR"), "0.60");
+  bool noted = false;
+  for (const auto& n : table(set, "table5_ratios_by_range").notes) noted |= n.find("lowest seed") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(Tables, ShuffledLinesGiveIdenticalTables) {
+  auto lines = fixture();
+  lines.push_back(failed("alpha", "5", "RDS", 4, "rds: stuck"));
+  const auto a = build(lines, "shuffle_a");
+  std::mt19937 rng(7);
+  std::shuffle(lines.begin(), lines.end(), rng);
+  const auto b = build(lines, "shuffle_b");
+  ASSERT_EQ(a.tables.size(), b.tables.size());
+  for (std::size_t i = 0; i < a.tables.size(); ++i) {
+    EXPECT_EQ(to_markdown(a.tables[i]), to_markdown(b.tables[i])) << a.tables[i].id;
+    EXPECT_EQ(to_csv(a.tables[i]), to_csv(b.tables[i])) << a.tables[i].id;
+  }
+}
+
+TEST(Tables, FailedRecordIsListedAndNotAveraged) {
+  auto lines = fixture();
+  lines.push_back(failed("alpha", "5", "RDS", 4, "rds: border sampling stuck"));
+  const auto set = build(lines, "failed");
+  const auto& failures = table(set, "failures");
+  ASSERT_EQ(failures.rows.size(), 1u);
+  EXPECT_EQ(failures.rows[0][0], "alpha/d=5/RDS/seed=4");
+  EXPECT_EQ(failures.rows[0][5], "rds: border sampling stuck");
+  EXPECT_NE(failures.notes[0].find("1 of 17"), std::string::npos);
+  // Still 6 instances and the same mean: the failure (0 guards) did not enter.
+  EXPECT_EQ(row(table(set, "table5_ratios_by_range"), {"5", "RDS"}),
+            (std::vector<std::string>{"5", "RDS", "6", "0.60", "0.09", "0.83", "0.08"}));
+  EXPECT_EQ(cell(table(set, "table9_11_alpha"), {"5"}, "RDS guards"), "6.0");
+}
+
+TEST(Tables, MissingCppReferenceIsReportedNotDividedByZero) {
+  auto lines = fixture();
+  lines.push_back(record("gamma", "5", "RDS", 1, 9, 90, "rds", {{"samples", 25}}));
+  lines.push_back(record("gamma", "5", "RDS", 2, 11, 95, "rds", {{"samples", 25}}));
+  // A failed CPP is no reference either.
+  lines.push_back(failed("gamma", "5", "CPP", 1, "cpp: failed"));
+  const auto set = build(lines, "missing");
+  const auto& missing = table(set, "missing_references");
+  ASSERT_EQ(missing.rows.size(), 1u);
+  EXPECT_EQ(missing.rows[0], (std::vector<std::string>{"gamma", "5", "24", "2", "RDS"}));
+  EXPECT_EQ(cell(table(set, "table5_ratios_by_range"), {"5", "RDS"}, "n"), "6");
+  for (const auto& t : set.tables)
+    for (const auto& r : t.rows)
+      for (const auto& c : r) EXPECT_EQ(c.find("nan"), std::string::npos) << t.id;
+  // gamma's raw values still appear in its per-map table.
+  EXPECT_EQ(cell(table(set, "table9_11_gamma"), {"5"}, "RDS guards"), "10.0");
+}
+
+TEST(Tables, PerMapGuardsAndLengthsByRange) {
+  const auto set = build(fixture(), "permap");
+  const auto& t = table(set, "table9_11_alpha");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"d [m]", "CPP guards", "RDS guards", "CPP length [m]", "RDS length [m]"}));
+  // alpha d=5: RDS guards (5+6+7)/3 = 6.0, lengths (80+90+75)/3 = 81.7.
+  EXPECT_EQ(row(t, {"5"}), (std::vector<std::string>{"5", "10.0", "6.0", "100.0", "81.7"}));
+  EXPECT_EQ(row(t, {"inf"}), (std::vector<std::string>{"inf", "4.0", "2.3", "40.0", "34.0"}));
+}
+
+TEST(Tables, RdsSampleSweepAgainstMeanOfM1) {
+  std::vector<json> lines;
+  // m = 1 reference on one instance: guards 10, 12 (mean 11), lengths 100, 120 (mean 110).
+  lines.push_back(record("alpha", "5", "RDS m=1", 1, 10, 100, "rds", {{"samples", 1}}));
+  lines.push_back(record("alpha", "5", "RDS m=1", 2, 12, 120, "rds", {{"samples", 1}}));
+  // m = 25: guards 8, 9 -> GR 8/11, 9/11 = .727, .818 (mean .773, SD .064); lengths 99, 88 -> LR .9, .8 (SD .071).
+  lines.push_back(record("alpha", "5", "RDS m=25", 1, 8, 99, "rds", {{"samples", 25}}));
+  lines.push_back(record("alpha", "5", "RDS m=25", 2, 9, 88, "rds", {{"samples", 25}}));
+  // RDS-opt is not part of Table 3.
+  lines.push_back(record("alpha", "5", "RDS-opt", 1, 3, 50, "rds", {{"samples", 25}, {"reduce", true}}));
+  const auto set = build(lines, "t3");
+  const auto& t3 = table(set, "table3_rds_samples");
+  ASSERT_EQ(t3.rows.size(), 2u);
+  EXPECT_EQ(t3.rows[0], (std::vector<std::string>{"RDS m=1", "1", "2", "1.00", "0.13", "1.00", "0.13"}));
+  EXPECT_EQ(t3.rows[1], (std::vector<std::string>{"RDS m=25", "25", "2", "0.77", "0.06", "0.85", "0.07"}));
+}
+
+TEST(Tables, DisturbanceTables) {
+  auto lines = fixture();
+  // Two RDS solutions at alpha d=5 with position and range-reduction results.
+  lines[4]["disturbance"] = {{"position", {{{"sigma_a", 0.14}, {"sigma_r", 0.08}, {"mode", "per_guard"}, {"repetitions", 20},
+                                            {"coverage_pct_mean", 99.0}, {"coverage_pct_sd", 0.2}, {"moved_into_w", 3}}}},
+                             {"range", {{{"fraction", 0.9}, {"range", 4.5}, {"coverage_pct", 97.0}}}}};
+  lines[5]["disturbance"] = {{"position", {{{"sigma_a", 0.14}, {"sigma_r", 0.08}, {"mode", "per_guard"}, {"repetitions", 20},
+                                            {"coverage_pct_mean", 98.0}, {"coverage_pct_sd", 0.4}, {"moved_into_w", 1}}}},
+                             {"range", {{{"fraction", 0.9}, {"range", 4.5}, {"coverage_pct", 96.0}}}}};
+  const auto set = build(lines, "dist");
+  const auto& t7 = table(set, "table7_position_disturbance");
+  ASSERT_EQ(t7.rows.size(), 1u);
+  // mean(99, 98) = 98.50, SD .71; within-solution SDs .2, .4 -> .30; moved 3 + 1; GR (5/10 + 6/10) / 2.
+  EXPECT_EQ(t7.rows[0], (std::vector<std::string>{"14.0", "8.0", "per_guard", "RDS", "5", "2", "20", "98.50", "0.71", "0.30", "4", "0.55", "0.85"}));
+  const auto& t8 = table(set, "table8_range_disturbance");
+  ASSERT_EQ(t8.rows.size(), 1u);
+  EXPECT_EQ(t8.rows[0], (std::vector<std::string>{"RDS", "5", "d90%", "4.5", "2", "96.50", "0.71"}));
+}
+
+TEST(Tables, TimingsOnlyInTheTimingTable) {
+  auto lines = fixture();
+  const auto a = build(lines, "timing_a");
+  for (auto& l : lines) l["timing_s"]["plan"] = 123.456;
+  const auto b = build(lines, "timing_b");
+  for (std::size_t i = 0; i < a.tables.size(); ++i) EXPECT_EQ(to_csv(a.tables[i]), to_csv(b.tables[i])) << a.tables[i].id;
+  EXPECT_NE(to_csv(a.timing[0]), to_csv(b.timing[0]));
+  EXPECT_EQ(cell(b.timing[0], {"alpha/d=5/CPP/seed=1"}, "plan [s]"), "123.456");
+}
+
+void expect_load_error(const std::string& content, const std::string& expected_line, const std::string& expected_problem) {
+  const auto dir = temp_dir("bad");
+  const auto file = dir / "runs.jsonl";
+  std::ofstream(file) << content;
+  try {
+    load_runs(file);
+    ADD_FAILURE() << "no error for " << content;
+  } catch (const vigil::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string() + ":" + expected_line + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(expected_problem), std::string::npos) << e.what();
+  }
+}
+
+TEST(Tables, BadRunsFileNamesFileAndLine) {
+  const auto lines = fixture();
+  const std::string one = lines[0].dump() + "\n", two = lines[1].dump() + "\n";
+  const std::string torn = lines[2].dump().substr(0, 40);  // no newline: a killed writer
+  expect_load_error(one + two + torn, "3", "torn last line");
+  expect_load_error(one + "{\"job\": oops}\n" + two, "2", "invalid JSON");
+  auto no_guards = lines[1];
+  no_guards.erase("guards");
+  expect_load_error(one + no_guards.dump() + "\n", "2", "field \"guards\": missing");
+  auto bad_range = lines[1];
+  bad_range["range"] = -3;
+  expect_load_error(one + bad_range.dump() + "\n", "2", "field \"range\"");
+  expect_load_error(one + one, "2", "duplicate job id");
+  expect_load_error(one + "[1, 2]\n", "2", "expected a JSON object");
+  try {
+    load_runs(temp_dir("none") / "runs.jsonl");
+    ADD_FAILURE();
+  } catch (const vigil::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+}
+
+TEST(Tables, ComparisonPutsPaperBesideOurs) {
+  const auto dir = temp_dir("paper");
+  std::ofstream(dir / "table5_rds_bp_by_range.csv")
+      << "d,rds_gr,rds_lr,rds_sigma_gr,rds_sigma_lr,bp_gr,bp_lr,bp_sigma_gr,bp_sigma_lr\n"
+         "inf,0.38,0.76,0.05,0.05,0.38,0.77,0.05,0.05\n5.0,0.61,0.89,0.13,0.11,0.54,0.75,0.12,0.14\n";
+  std::ofstream(dir / "table6_overall.csv") << "method,gr,lr,sigma_lr,sigma_gr\nCPP,1.00,1.00,0.00,0.00\nRDS,0.62,0.87,0.08,0.15\n";
+  const auto paper = load_paper_tables(dir);
+  const auto records = load_runs(write_runs(temp_dir("paper_runs"), fixture()));
+  const auto set = build_tables(records, &paper);
+  const Table* t5 = nullptr;
+  const Table* t6 = nullptr;
+  for (const auto& t : set.comparison) {
+    if (t.id == "comparison_table5") t5 = &t;
+    if (t.id == "comparison_table6") t6 = &t;
+  }
+  ASSERT_TRUE(t5 && t6);
+  EXPECT_EQ(cell(*t5, {"5", "RDS"}, "GR (paper)"), "0.61");
+  EXPECT_EQ(cell(*t5, {"5", "RDS"}, "GR (ours)"), "0.60");
+  EXPECT_EQ(cell(*t5, {"5", "RDS"}, "σ_LR (paper)"), "0.11");
+  // Table 6 prints σ_LR before σ_GR; the comparison reads each by name.
+  EXPECT_EQ(cell(*t6, {"RDS"}, "σ_GR (paper)"), "0.15");
+  EXPECT_EQ(cell(*t6, {"RDS"}, "σ_GR (ours)"), "0.15");
+  EXPECT_EQ(cell(*t6, {"CPP"}, "GR (ours)"), "1.00");
+
+  // Without the paper: our columns only, and a note that says why.
+  const auto bare = build_tables(records, nullptr, "VIGIL_SHARED_DIR is unset");
+  for (const auto& t : bare.comparison)
+    for (const auto& c : t.columns) EXPECT_EQ(c.find("(paper)"), std::string::npos) << t.id;
+  EXPECT_NE(bare.comparison_notes[0].find("VIGIL_SHARED_DIR is unset"), std::string::npos);
+}
+
+TEST(Tables, SharedPaperTablesLoad) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const auto dir = paper_tables_dir(shared / "paper");
+  ASSERT_TRUE(dir);
+  const auto paper = load_paper_tables(*dir);
+  EXPECT_EQ(paper.tables.size(), 10u);
+  // Appendix B: dense at d = 4 with CPP 285 guards / 270 m (Fig. 11).
+  auto lines = fixture();
+  lines.push_back(record("dense", "4", "CPP", 1, 290, 268));
+  const auto set = build_tables(load_runs(write_runs(temp_dir("appb"), lines)), &paper);
+  const auto& appendix = set.comparison.front();
+  ASSERT_EQ(appendix.id, "comparison_appendixB");
+  EXPECT_EQ(row(appendix, {"dense", "4", "CPP"}),
+            (std::vector<std::string>{"dense", "4", "CPP", "1", "285", "290.0", "+5.0", "270", "268.0", "-2.0"}));
+}
+
+TEST(Tables, MarkdownAndCsvForms) {
+  Table t{"x", "Title", {"a", "b"}, {{"1", "p|q"}, {"2", "say \"hi\", then"}}, {"a note"}};
+  EXPECT_EQ(to_markdown(t), "# Title\n\n| a | b |\n|---|---|\n| 1 | p\\|q |\n| 2 | say \"hi\", then |\n\n- a note\n");
+  EXPECT_EQ(to_csv(t), "a,b\n1,p|q\n2,\"say \"\"hi\"\", then\"\n");
+  EXPECT_EQ(fixed(-0.001, 2), "0.00");
+  EXPECT_EQ(range_text(1.5), "1.5");
+  EXPECT_EQ(range_text(std::numeric_limits<double>::infinity()), "inf");
+  const double ones[] = {1.0, 1.0, 1.0};
+  EXPECT_EQ(summarize(ones).sd, 0.0);
+  const double single[] = {0.5};
+  EXPECT_FALSE(summarize(single).sd);
+}
+
+}  // namespace
