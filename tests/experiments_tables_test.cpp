@@ -244,11 +244,16 @@ TEST(Tables, DisturbanceTables) {
   lines[5]["disturbance"] = {{"position", {{{"sigma_a", 0.14}, {"sigma_r", 0.08}, {"mode", "per_guard"}, {"repetitions", 20},
                                             {"coverage_pct_mean", 98.0}, {"coverage_pct_sd", 0.4}, {"moved_into_w", 1}}}},
                              {"range", {{{"fraction", 0.9}, {"range", 4.5}, {"coverage_pct", 96.0}}}}};
+  // A third solution with the other accuracy-draw mode is another experiment: its own row.
+  lines[6]["disturbance"] = {{"position", {{{"sigma_a", 0.14}, {"sigma_r", 0.08}, {"mode", "per_solution"}, {"repetitions", 20},
+                                            {"coverage_pct_mean", 90.0}, {"coverage_pct_sd", 1.0}, {"moved_into_w", 0}}}}};
   const auto set = build(lines, "dist");
   const auto& t7 = table(set, "table7_position_disturbance");
-  ASSERT_EQ(t7.rows.size(), 1u);
+  ASSERT_EQ(t7.rows.size(), 2u);
+  EXPECT_EQ(t7.rows[1][2], "per_solution");
+  EXPECT_EQ(t7.rows[1][8], "90.00");
   // mean(99, 98) = 98.50, SD .71; within-solution SDs .2, .4 -> .30; moved 3 + 1; GR (5/10 + 6/10) / 2.
-  EXPECT_EQ(t7.rows[0], (std::vector<std::string>{"14.0", "8.0", "per_guard", "RDS", "5", "2", "20", "98.50", "0.71", "0.30", "4", "0.55", "0.85"}));
+  EXPECT_EQ(t7.rows[0], (std::vector<std::string>{"14.0", "8.0", "per_guard", "nearest", "RDS", "5", "2", "20", "98.50", "0.71", "0.30", "4", "0.55", "0.85"}));
   const auto& t8 = table(set, "table8_range_disturbance");
   ASSERT_EQ(t8.rows.size(), 1u);
   EXPECT_EQ(t8.rows[0], (std::vector<std::string>{"RDS", "5", "d90%", "4.5", "2", "96.50", "0.71"}));

@@ -191,7 +191,8 @@ void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int
       if (s.values[i]) top = std::max(top, *s.values[i] + (i < s.errors.size() && s.errors[i] ? *s.errors[i] : 0.0));
   // Ratios live in [0, ~1.2]: a tick every 0.2 keeps the paper's look.
   const double step = top <= 1.5 ? 0.2 : std::pow(10.0, std::floor(std::log10(top)));
-  const double y_max = std::max(step, std::ceil(top / step - 1e-9) * step);
+  // 5 % headroom, so that CPP's bars at exactly 1.0 do not touch the frame.
+  const double y_max = std::max(step, std::ceil(top * 1.05 / step - 1e-9) * step);
 
   Canvas canvas(out, width_px, height_px);
   cairo_t* cr = canvas.cr();

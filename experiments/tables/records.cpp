@@ -71,6 +71,7 @@ std::vector<PositionDisturbance> parse_position(const json& list, const Fields& 
     p.coverage_pct_mean = get("coverage_pct_mean");
     p.coverage_pct_sd = list[i].contains("coverage_pct_sd") ? get("coverage_pct_sd") : 0.0;
     p.mode = list[i].value("mode", std::string("per_guard"));
+    p.outside = list[i].value("outside", std::string("nearest"));
     p.repetitions = list[i].contains("repetitions") ? static_cast<int>(f.integer(list[i]["repetitions"], at + ".repetitions", 1)) : 0;
     p.moved_into_w = list[i].contains("moved_into_w") ? static_cast<int>(f.integer(list[i]["moved_into_w"], at + ".moved_into_w", 0)) : 0;
     out.push_back(p);

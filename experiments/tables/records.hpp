@@ -15,7 +15,8 @@ namespace vigil::experiments::tables {
 // One entry of "disturbance.position" (ALGORITHMS.md §8.1, Table 7). Sigmas are in metres.
 struct PositionDisturbance {
   double sigma_a = 0, sigma_r = 0;
-  std::string mode;
+  std::string mode;     // accuracy draw: "per_guard" or once per solution
+  std::string outside;  // policy for a perturbed guard outside W ("nearest", ...)
   int repetitions = 0;
   double coverage_pct_mean = 0, coverage_pct_sd = 0;
   int moved_into_w = 0;

@@ -327,11 +327,12 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
     std::set<int> repetitions;
     long moved = 0;
   };
-  std::map<std::tuple<double, double, std::string, std::size_t, double>, Cell> cells;
+  // Different draw modes or outside-W policies are different experiments: never pooled.
+  std::map<std::tuple<double, double, std::string, std::string, std::size_t, double>, Cell> cells;
   for (const auto& r : records) {
     if (!r.ok) continue;
     for (const auto& p : r.position) {
-      auto& c = cells[{p.sigma_a, p.sigma_r, p.mode, algorithm_rank(order, r.algorithm), -r.range}];
+      auto& c = cells[{p.sigma_a, p.sigma_r, p.mode, p.outside, algorithm_rank(order, r.algorithm), -r.range}];
       c.coverage.push_back(p.coverage_pct_mean);
       c.within_sd.push_back(p.coverage_pct_sd);
       c.repetitions.insert(p.repetitions);
@@ -347,18 +348,18 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
     return std::nullopt;
   }
   Table t{"table7_position_disturbance", "Table 7: coverage under position disturbance",
-          {"σ_a [cm]", "σ_r [cm]", "mode", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "GR", "LR"}, {}, {}};
+          {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "GR", "LR"}, {}, {}};
   for (const auto& [key, c] : cells) {
     const auto cov = summarize(c.coverage);
-    t.rows.push_back({fixed(std::get<0>(key) * 100, 1), fixed(std::get<1>(key) * 100, 1), std::get<2>(key), order[std::get<3>(key)],
-                      range_text(-std::get<4>(key)), std::to_string(cov.n), count_range(c.repetitions),
+    t.rows.push_back({fixed(std::get<0>(key) * 100, 1), fixed(std::get<1>(key) * 100, 1), std::get<2>(key), std::get<3>(key),
+                      order[std::get<4>(key)], range_text(-std::get<5>(key)), std::to_string(cov.n), count_range(c.repetitions),
                       fixed(cov.mean, kCoverageDecimals), fixed(cov.sd, kCoverageDecimals),
                       fixed(summarize(c.within_sd).mean, kCoverageDecimals), std::to_string(c.moved),
                       c.gr.empty() ? "n/a" : fixed(summarize(c.gr).mean, kRatioDecimals),
                       c.lr.empty() ? "n/a" : fixed(summarize(c.lr).mean, kRatioDecimals)});
   }
   t.notes.push_back("coverage = mean over solutions of each solution's mean %coverage over its repetitions (ALGORITHMS.md §8.1).");
-  t.notes.push_back("moved into W: perturbed guards that fell outside W and were moved to the nearest free point, summed over solutions and repetitions.");
+  t.notes.push_back("moved into W: perturbed guards that fell outside W and were moved to the nearest free point (outside W = nearest), summed over solutions and repetitions.");
   t.notes.push_back("GR and LR are those of the unperturbed solutions (the paper's Table 7 LR column is not reproduced, ALGORITHMS.md §8.1).");
   return t;
 }
@@ -512,6 +513,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
           keys.emplace_back(std::get<0>(key), std::get<1>(key), std::get<2>(key), nullptr);
     }
     auto t = compare_values("comparison_appendixB", "Appendix B (Figs. 11-14): guards and tour length", csv, keys, means, "guards", "length_m");
+    if (t.rows.empty()) t.notes.push_back("No successful record on a map labelled dense or potholes with algorithm CPP, RDS or BP at the paper's d (dense 4 m, potholes 2 m).");
     t.notes.push_back("Maps matched by label (dense, potholes, ...), algorithms by label (CPP, RDS, BP), at the paper's d. The paper's BP uses b = 0.5 m on dense and 1 m on potholes; compare the BP row only if the config sets the same b.");
     t.notes.push_back("Figs. 13 and 14 print identical guard counts for two maps (NOTES.md: a likely copy-paste error); do not read their guard columns as targets.");
     out.push_back(std::move(t));
@@ -599,27 +601,27 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     std::vector<std::string> ignored;
     const auto ours = position_table(records, ratios, ignored);
     if (ours) {
-      Table t{"comparison_table7", "Table 7: %coverage under position disturbance", {"σ_a [cm]", "σ_r [cm]", "mode", "algorithm", "d [m]", "solutions"}, {}, {}};
+      Table t{"comparison_table7", "Table 7: %coverage under position disturbance", {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions"}, {}, {}};
       if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
       else t.columns.push_back("coverage [%] (ours)");
       for (const auto& row : ours->rows) {
-        if (!is_paper_label(row[3])) continue;
+        if (!is_paper_label(row[4])) continue;
         const double sa = std::stod(row[0]), sr = std::stod(row[1]);
-        const double d = paper_number(row[4]).value_or(NAN);
+        const double d = paper_number(row[5]).value_or(NAN);
         const auto* p = paper_row(csv, [&](const auto& r) {
           return same_number(r[csv->column("sigma_a_cm")], sa) && same_number(r[csv->column("sigma_r_cm")], sr) &&
-                 r[csv->column("method")] == row[3] && same_number(r[csv->column("d")], d);
+                 r[csv->column("method")] == row[4] && same_number(r[csv->column("d")], d);
         });
-        std::vector<std::string> cells = {row[0], row[1], row[2], row[3], row[4], row[5]};
+        std::vector<std::string> cells = {row[0], row[1], row[2], row[3], row[4], row[5], row[6]};
         if (csv) {
           const auto pc = paper_cell(csv, p, "coverage_pct");
-          cells.insert(cells.end(), {pc, row[7], delta(row[7], pc, kCoverageDecimals)});
+          cells.insert(cells.end(), {pc, row[8], delta(row[8], pc, kCoverageDecimals)});
         } else {
-          cells.push_back(row[7]);
+          cells.push_back(row[8]);
         }
         t.rows.push_back(std::move(cells));
       }
-      t.notes.push_back("The paper does not say whether the accuracy error is drawn per guard or per solution (ALGORITHMS.md §8.1); both modes are compared with the same paper column.");
+      t.notes.push_back("The paper says neither whether the accuracy error is drawn per guard or per solution nor what happens to a guard pushed outside W (ALGORITHMS.md §8.1); every variant is compared with the same paper column.");
       out.push_back(std::move(t));
     }
   }
