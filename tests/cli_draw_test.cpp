@@ -53,6 +53,7 @@ class Draw : public ::testing::Test {
     ASSERT_GT(guards_, 1u);
     ASSERT_TRUE(solution["tour"]["path"].is_array());
   }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string draw(const std::string& out, const std::string& flags = "") {
     const auto r = run_vigil("draw generated:office:1 --solution " + (dir_ / "sol.json").string() + " " + flags + " -o " +
                              (dir_ / out).string());

@@ -54,8 +54,15 @@ std::vector<std::string> lines() {
   return out;
 }
 
+fs::path temp_root() { return fs::temp_directory_path() / ("vigil_cli_tables_test_" + std::to_string(::getpid())); }
+
+struct TempCleanup : ::testing::Environment {
+  void TearDown() override { fs::remove_all(temp_root()); }
+};
+const auto* const cleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
+
 fs::path sweep_dir(const std::string& name, std::vector<std::string> content) {
-  const auto dir = fs::temp_directory_path() / ("vigil_cli_tables_test_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = temp_root() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream out(dir / "runs.jsonl");
@@ -68,14 +75,18 @@ TEST(CliTables, WritesEveryTableAndIsOrderIndependent) {
   const auto a = sweep_dir("a", content);
   std::shuffle(content.begin(), content.end(), std::mt19937(3));
   const auto b = sweep_dir("b", content);
+  // Without the shared folder the comparison must still be written (our columns only).
+  const char* shared = std::getenv("VIGIL_SHARED_DIR");
+  const std::string saved = shared ? shared : "";
+  ::unsetenv("VIGIL_SHARED_DIR");
   for (const auto& dir : {a, b}) {
     const auto r = run_vigil("tables " + dir.string() + " --paper-dir /nonexistent-paper");
     EXPECT_EQ(r.exit_code, 2) << r.output;  // an explicit paper folder must exist
-    ::unsetenv("VIGIL_SHARED_DIR");
     const auto ok = run_vigil("tables " + dir.string());
     ASSERT_EQ(ok.exit_code, 0) << ok.output;
     EXPECT_NE(ok.output.find("17 records (1 failed)"), std::string::npos) << ok.output;
   }
+  if (shared) ::setenv("VIGIL_SHARED_DIR", saved.c_str(), 1);
   for (const char* file : {"table2_map_properties", "table5_ratios_by_range", "table6_overall", "table8_range_disturbance",
                            "table9_11_dense", "table9_11_beta", "failures", "missing_references", "fig10_time_vs_guards"}) {
     EXPECT_TRUE(fs::exists(a / "tables" / (std::string(file) + ".md"))) << file;
@@ -92,7 +103,7 @@ TEST(CliTables, WritesEveryTableAndIsOrderIndependent) {
   for (const auto& entry : fs::directory_iterator(a / "tables")) {
     const auto name = entry.path().filename().string();
     if (name.rfind("fig10_", 0) == 0) continue;  // wall clock, differs by design
-    EXPECT_EQ(slurp(entry.path()).substr(0), slurp(b / "tables" / name).substr(0)) << name;
+    EXPECT_EQ(slurp(entry.path()), slurp(b / "tables" / name)) << name;
   }
   for (const char* fig : {"fig8_gr.svg", "fig8_lr.svg"}) {
     const auto svg = slurp(a / "figures" / fig);

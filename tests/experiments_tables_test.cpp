@@ -68,8 +68,16 @@ std::vector<json> fixture() {
   return lines;
 }
 
+fs::path temp_root() { return fs::temp_directory_path() / ("vigil_tables_test_" + std::to_string(::getpid())); }
+
+// Removes every fixture folder of this process at exit.
+struct TempCleanup : ::testing::Environment {
+  void TearDown() override { fs::remove_all(temp_root()); }
+};
+const auto* const cleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
+
 fs::path temp_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("vigil_tables_test_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = temp_root() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
