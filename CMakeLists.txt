@@ -24,6 +24,8 @@ add_subdirectory(planners)
 add_subdirectory(experiments/pipeline)
 add_subdirectory(experiments/tables)
 add_subdirectory(experiments/draw)
+add_subdirectory(experiments/disturbance)
+add_subdirectory(experiments/sweep)
 add_subdirectory(cli)
 
 if(VIGIL_BUILD_TESTS)

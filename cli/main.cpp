@@ -16,6 +16,8 @@ const std::map<std::string, std::pair<int (*)(const vigil::cli::Args&), const ch
       {"place", {run_place, "place guards: bp | cpp | rds [--reduce|--no-reduce] -> SOLUTION.json"}},
       {"plan", {run_plan, "place guards and plan the inspection tour over them -> SOLUTION.json"}},
       {"tour", {run_tour, "inspection tour over the guards of a solution (shortest paths in W + TSP)"}},
+      {"sweep", {run_sweep, "run every job of a sweep config -> OUT/runs.jsonl (resume, shards, -j N)"}},
+      {"merge", {run_merge, "combine sweep shard outputs: vigil merge OUT DIR..."}},
       {"tables", {run_tables, "the paper's tables, comparison sheet and Fig. 8 charts of a sweep: vigil tables DIR"}},
       {"draw", {run_draw, "draw a map with guards, visibility/coverage and tour -> OUT.svg|.png|.pdf"}},
       {"tsp", {run_tsp, "solve a TSPLIB instance with chained Lin-Kernighan"}},

@@ -1,0 +1,203 @@
+#include "experiments/disturbance/disturbance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "geometry/visibility/coverage.hpp"
+
+namespace vigil::disturbance {
+
+namespace {
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+Point gaussian2(double sigma, Rng& rng) {
+  const double x = rng.normal();
+  const double y = rng.normal();
+  return {sigma * x, sigma * y};
+}
+
+struct Projection {
+  Point q;
+  Point a, b;  // the boundary edge q lies on; W is on its left (outer CCW, holes CW)
+  double dist2 = std::numeric_limits<double>::infinity();
+};
+
+void project_on_ring(const geometry::Ring& ring, Point p, Projection& best) {
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point a = ring[i], b = ring[(i + 1) % ring.size()];
+    const Point ab = b - a;
+    const double len2 = geometry::dot(ab, ab);
+    double t = len2 > 0 ? geometry::dot(p - a, ab) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const Point q = t == 0.0 ? a : t == 1.0 ? b : a + t * ab;
+    const Point pq = q - p;
+    const double d2 = geometry::dot(pq, pq);
+    if (d2 < best.dist2) best = {q, a, b, d2};
+  }
+}
+
+}  // namespace
+
+std::optional<PerturbationMode> parse_mode(const std::string& text) {
+  if (text == "per_guard") return PerturbationMode::per_guard;
+  if (text == "per_solution_bias") return PerturbationMode::per_solution_bias;
+  return std::nullopt;
+}
+std::optional<OutsidePolicy> parse_policy(const std::string& text) {
+  if (text == "nearest") return OutsidePolicy::nearest;
+  if (text == "sees_nothing") return OutsidePolicy::sees_nothing;
+  if (text == "resample") return OutsidePolicy::resample;
+  return std::nullopt;
+}
+const char* to_string(PerturbationMode mode) {
+  return mode == PerturbationMode::per_guard ? "per_guard" : "per_solution_bias";
+}
+const char* to_string(OutsidePolicy policy) {
+  switch (policy) {
+    case OutsidePolicy::nearest: return "nearest";
+    case OutsidePolicy::sees_nothing: return "sees_nothing";
+    case OutsidePolicy::resample: return "resample";
+  }
+  return "nearest";
+}
+
+Point nearest_point_in(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index, Point p) {
+  if (index.contains(p)) return p;
+  Projection best;
+  for (const auto& polygon : workspace.polygons) {
+    project_on_ring(polygon.outer, p, best);
+    for (const auto& hole : polygon.holes) project_on_ring(hole, p, best);
+  }
+  if (!std::isfinite(best.dist2)) throw std::runtime_error("nearest point of W: the workspace is empty");
+  // The projection is rounded to double and may sit a few ulps outside W (ALGORITHMS.md §1: W is
+  // closed, so the exact projection itself would be fine).
+  if (const auto q = index.nudge_into(best.q)) return *q;
+  // At a sharp corner the ulp spiral can miss W entirely; step inwards off the edge instead.
+  const Point ab = best.b - best.a;
+  const double len = std::hypot(ab.x, ab.y);
+  if (len > 0) {
+    const Point inward{-ab.y / len, ab.x / len};
+    for (double step = 1e-9; step <= 1e-4; step *= 10) {
+      const Point q = best.q + step * inward;
+      if (index.contains(q)) return q;
+    }
+  }
+  throw std::runtime_error("cannot move the point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                           ") into the workspace");
+}
+
+// One guard's error: ε_a (the repetition's common `bias` in per_solution_bias mode) plus ε_r.
+static Point guard_error(const PositionSettings& s, Point bias, Rng& rng) {
+  const Point accuracy = s.mode == PerturbationMode::per_guard ? gaussian2(s.sigma_a, rng) : bias;
+  return accuracy + gaussian2(s.sigma_r, rng);
+}
+
+static Point draw_bias(const PositionSettings& s, Rng& rng) {
+  return s.mode == PerturbationMode::per_solution_bias ? gaussian2(s.sigma_a, rng) : Point{};
+}
+
+std::vector<Point> perturb(std::span<const Point> guards, double sigma_a, double sigma_r, PerturbationMode mode,
+                           Rng& rng) {
+  const PositionSettings s{sigma_a, sigma_r, 1, mode, OutsidePolicy::nearest};
+  const Point bias = draw_bias(s, rng);
+  std::vector<Point> moved;
+  moved.reserve(guards.size());
+  for (const Point g : guards) moved.push_back(g + guard_error(s, bias, rng));
+  return moved;
+}
+
+std::uint64_t repetition_seed(std::uint64_t job_seed, std::uint64_t set, std::uint64_t repetition) {
+  return splitmix(splitmix(splitmix(job_seed) ^ (set + 1)) ^ (repetition + 1));
+}
+
+RepetitionResult perturbed_coverage(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
+                                    std::span<const Point> guards, const geometry::RangeModel& range,
+                                    const PositionSettings& settings, Rng& rng) {
+  RepetitionResult result;
+  // The same draws as perturb(): bias first, then each guard in order; resampling continues
+  // the stream, so a repetition is a function of its seed alone.
+  const Point bias = draw_bias(settings, rng);
+  std::vector<Point> moved;
+  moved.reserve(guards.size());
+  for (const Point g : guards) moved.push_back(g + guard_error(settings, bias, rng));
+  std::vector<Point> kept;
+  kept.reserve(moved.size());
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    if (index.contains(moved[i])) {
+      kept.push_back(moved[i]);
+      continue;
+    }
+    ++result.outside_w;
+    if (settings.outside == OutsidePolicy::sees_nothing) {
+      ++result.dropped;
+      continue;
+    }
+    if (settings.outside == OutsidePolicy::resample) {
+      std::optional<Point> inside;
+      for (int attempt = 0; attempt < kMaxResamples && !inside; ++attempt) {
+        const Point candidate = guards[i] + guard_error(settings, bias, rng);  // the bias stays
+        if (index.contains(candidate))
+          inside = candidate;
+        else
+          ++result.outside_w;
+      }
+      if (inside) {
+        kept.push_back(*inside);
+        continue;
+      }
+    }
+    kept.push_back(nearest_point_in(workspace, index, moved[i]));
+    ++result.moved_into_w;
+  }
+  const auto report = geometry::verify_coverage(workspace, index, kept, range);
+  result.coverage_pct = 100.0 * report.covered_fraction;
+  return result;
+}
+
+PositionResult position_disturbance(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
+                                    std::span<const Point> guards, const geometry::RangeModel& range,
+                                    const PositionSettings& settings, std::uint64_t job_seed, std::uint64_t set) {
+  PositionResult result;
+  result.settings = settings;
+  double sum = 0;
+  for (int r = 0; r < settings.repetitions; ++r) {
+    Rng rng(repetition_seed(job_seed, set, static_cast<std::uint64_t>(r)));
+    const auto rep = perturbed_coverage(workspace, index, guards, range, settings, rng);
+    result.coverage_pct.push_back(rep.coverage_pct);
+    result.outside_w += rep.outside_w;
+    result.moved_into_w += rep.moved_into_w;
+    result.dropped += rep.dropped;
+    sum += rep.coverage_pct;
+  }
+  const auto n = static_cast<double>(result.coverage_pct.size());
+  if (n > 0) {
+    result.coverage_pct_mean = sum / n;
+    double ss = 0, lo = result.coverage_pct.front();
+    for (const double c : result.coverage_pct) {
+      ss += (c - result.coverage_pct_mean) * (c - result.coverage_pct_mean);
+      lo = std::min(lo, c);
+    }
+    result.coverage_pct_sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+    result.coverage_pct_min = lo;
+  }
+  return result;
+}
+
+RangeResult range_reduction(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
+                            std::span<const Point> guards, const geometry::RangeModel& range, double fraction) {
+  if (!(fraction > 0) || !std::isfinite(fraction)) throw std::invalid_argument("range fraction must be positive");
+  geometry::RangeModel reduced = range;
+  reduced.range = range.range * fraction;
+  const auto report = geometry::verify_coverage(workspace, index, guards, reduced);
+  return {fraction, reduced.range, 100.0 * report.covered_fraction};
+}
+
+}  // namespace vigil::disturbance

@@ -1,0 +1,214 @@
+#include "experiments/sweep/record.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <new>
+
+#include "common/input_error.hpp"
+#include "experiments/disturbance/disturbance.hpp"
+#include "geometry/map/map_source.hpp"
+#include "planners/registry.hpp"
+
+namespace vigil::sweep {
+
+namespace {
+
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+json map_properties(const geometry::Map& map, const geometry::LoadReport& report, const geometry::Workspace& w) {
+  const auto info = geometry::map_info(map, report);
+  int w_vertices = 0, w_holes = 0;
+  for (const auto& p : w.polygons) {
+    w_vertices += static_cast<int>(p.outer.size());
+    w_holes += static_cast<int>(p.holes.size());
+    for (const auto& h : p.holes) w_vertices += static_cast<int>(h.size());
+  }
+  // Table 2's columns (width, height, holes, vertices as read) and those of W after the polygon
+  // filter (Table 2's "reduced vertices").
+  return {{"width", info.width},
+          {"height", info.height},
+          {"holes", info.holes},
+          {"vertices", info.raw_vertices},
+          {"vertices_cleaned", info.vertices},
+          {"free_area", info.free_area},
+          {"workspace_vertices", w_vertices},
+          {"workspace_holes", w_holes},
+          {"workspace_parts", w.polygons.size()},
+          {"workspace_area", w.area}};
+}
+
+
+void write_solution(const std::filesystem::path& out_dir, const std::string& name, const json& solution) {
+  const auto dir = out_dir / "solutions";
+  std::filesystem::create_directories(dir);
+  const auto final_path = dir / name;
+  const auto tmp = dir / (name + ".tmp." + std::to_string(::getpid()));
+  {
+    std::ofstream out(tmp);
+    out << solution.dump(1) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, final_path);  // a reader never sees half a file
+}
+
+}  // namespace
+
+const EnvironmentCache::Entry& EnvironmentCache::get(std::size_t map, bool* loaded) {
+  const auto it = entries_.find(map);
+  if (loaded) *loaded = it == entries_.end();
+  if (it != entries_.end()) return it->second;
+  const auto& spec = config_.maps.at(map).spec;
+  Entry entry{experiments::load_environment(spec, maps_dir_, config_.workspace), json()};
+  geometry::LoadReport report;
+  const auto raw = geometry::resolve_map(spec, maps_dir_, &report);
+  entry.properties = map_properties(raw, report, entry.env.workspace);
+  return entries_.emplace(map, std::move(entry)).first->second;
+}
+
+json record_header(const SweepConfig& config, const Job& job) {
+  const auto& m = config.maps.at(job.map);
+  const auto& a = config.algorithms.at(job.algorithm);
+  json params;
+  try {
+    params = planners::resolve_params(a.planner, job.overrides);
+  } catch (const std::exception&) {
+    params = job.overrides;  // validated with the config; kept as given if the registry changed
+  }
+  return {{"job", job.id},
+          {"map", m.spec},
+          {"map_label", m.label},
+          {"range", range_json(job.range)},
+          {"disk_vertices", config.disk_vertices},
+          {"algorithm", a.label},
+          {"planner", a.planner},
+          {"params", params},
+          {"seed", job.seed},
+          {"status", "ok"}};
+}
+
+json failed_record(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message) {
+  json record = record_header(config, job);
+  record["status"] = "failed";
+  record["error_kind"] = kind;
+  record["error"] = message;
+  record["solution_file"] = nullptr;
+  return record;
+}
+
+json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache, const std::filesystem::path& out_dir) {
+  const auto start = Clock::now();
+  const char* stage = "load";
+  json timing = json::object();
+  try {
+    bool loaded = false;
+    const auto& entry = cache.get(job.map, &loaded);
+    const auto& env = entry.env;
+    timing["load"] = env.load_s;
+    timing["visibility_index"] = env.index_s;
+    timing["map_loaded_by_this_job"] = loaded;
+
+    stage = "plan";
+    experiments::PlacementSpec spec;
+    spec.algorithm = config.algorithms.at(job.algorithm).planner;
+    spec.range = {job.range, config.disk_vertices};
+    spec.overrides = job.overrides;
+    spec.seed = job.seed;
+    auto t = Clock::now();
+    json solution = experiments::place_guards(env, spec);
+    timing["plan"] = seconds_since(t);
+
+    stage = "tour";
+    experiments::TourSpec tour_spec;
+    tour_spec.lk = config.tsp.lk();
+    tour_spec.tangent_pruning = config.tsp.tangent_pruning;
+    t = Clock::now();
+    experiments::add_tour(solution, env, tour_spec);
+    timing["tour"] = seconds_since(t);
+
+    stage = "disturbance";
+    t = Clock::now();
+    const auto guards = experiments::solution_guards(solution, job.id);
+    json position = json::array(), range = json::array();
+    if (config.disturbance.position_applies(job.range))
+      for (std::size_t s = 0; s < config.disturbance.position.size(); ++s) {
+        const auto& settings = config.disturbance.position[s];
+        const auto r = disturbance::position_disturbance(env.workspace, *env.index, guards, spec.range, settings,
+                                                         job.seed, s);
+        position.push_back({{"sigma_a", settings.sigma_a},
+                            {"sigma_r", settings.sigma_r},
+                            {"mode", disturbance::to_string(settings.mode)},
+                            {"outside", disturbance::to_string(settings.outside)},
+                            {"repetitions", settings.repetitions},
+                            {"coverage_pct_mean", r.coverage_pct_mean},
+                            {"coverage_pct_sd", r.coverage_pct_sd},
+                            {"coverage_pct_min", r.coverage_pct_min},
+                            {"coverage_pct", r.coverage_pct},
+                            {"outside_w", r.outside_w},
+                            {"moved_into_w", r.moved_into_w},
+                            {"dropped", r.dropped}});
+      }
+    if (const auto* fractions = config.disturbance.fractions_for(job.range))
+      for (const double f : *fractions) {
+        const auto r = disturbance::range_reduction(env.workspace, *env.index, guards, spec.range, f);
+        range.push_back({{"fraction", r.fraction}, {"range", r.range}, {"coverage_pct", r.coverage_pct}});
+      }
+    timing["disturbance"] = seconds_since(t);
+
+    json record = record_header(config, job);
+    record["params"] = solution["params"];
+    record["guards"] = guards.size();
+    record["coverage"] = solution["coverage"];
+    const auto& tour = solution["tour"];
+    record["tour"] = {{"length", tour["length"]},
+                      {"lower_bound", tour["lower_bound"]},
+                      {"exact", tour["exact"]},
+                      {"tsp_seed", tour["tsp_seed"]},
+                      {"roadmap_nodes", tour["roadmap_nodes"]},
+                      {"roadmap_edges", tour["roadmap_edges"]}};
+    record["map_properties"] = entry.properties;
+    record["stats"] = solution["stats"];
+    record["disturbance"] = {{"position", position}, {"range", range}};
+    record["solution_file"] = nullptr;
+    if (config.keep_solutions) {
+      const auto name = solution_file_name(job.id);
+      stage = "solution";
+      write_solution(out_dir, name, solution);
+      record["solution_file"] = "solutions/" + name;
+    }
+    timing["total"] = seconds_since(start);
+    record["timing_s"] = timing;
+    return record;
+  } catch (const planners::PlannerError& e) {
+    auto record = failed_record(config, job, "planner", e.what());
+    record["error_stage"] = stage;
+    record["error_stats"] = e.stats;
+    return record;
+  } catch (const planners::ParamError& e) {
+    auto record = failed_record(config, job, "params", e.what());
+    record["error_stage"] = stage;
+    return record;
+  } catch (const InputError& e) {
+    auto record = failed_record(config, job, "input", e.what());
+    record["error_stage"] = stage;
+    return record;
+  } catch (const std::invalid_argument& e) {
+    auto record = failed_record(config, job, "invalid_argument", e.what());
+    record["error_stage"] = stage;
+    return record;
+  } catch (const std::bad_alloc&) {
+    auto record = failed_record(config, job, "out_of_memory", "out of memory");
+    record["error_stage"] = stage;
+    return record;
+  } catch (const std::exception& e) {
+    auto record = failed_record(config, job, "error", e.what());
+    record["error_stage"] = stage;
+    return record;
+  }
+}
+
+}  // namespace vigil::sweep

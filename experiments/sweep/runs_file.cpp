@@ -1,0 +1,82 @@
+#include "experiments/sweep/runs_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "common/input_error.hpp"
+
+namespace vigil::sweep {
+
+RunsFile read_runs(const std::filesystem::path& path, bool repair) {
+  RunsFile result;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return result;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::size_t pos = 0, good_end = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    ++line_no;
+    const auto nl = text.find('\n', pos);
+    const bool last = nl == std::string::npos || nl + 1 == text.size();
+    const std::string line = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    nlohmann::json record = nl == std::string::npos ? nlohmann::json(nlohmann::json::value_t::discarded)
+                                                    : nlohmann::json::parse(line, nullptr, false);
+    const bool ok = !record.is_discarded() && record.is_object() && record.contains("job") && record["job"].is_string();
+    if (!ok) {
+      if (!last) throw InputError(path.string(), line_no, "not a job record (a JSON object with \"job\")");
+      result.torn_tail = true;
+      break;
+    }
+    result.records.push_back(std::move(record));
+    pos = nl + 1;
+    good_end = pos;
+  }
+  if (result.torn_tail && repair) std::filesystem::resize_file(path, good_end);
+  return result;
+}
+
+void append_line(int fd, const std::string& line) {
+  const char* data = line.data();
+  std::size_t left = line.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::system_error(errno, std::generic_category(), "writing runs.jsonl");
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  ::fdatasync(fd);
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw InputError(tmp, 0, "cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), 0, "cannot open");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  auto j = nlohmann::json::parse(buffer.str(), nullptr, false);
+  if (j.is_discarded()) throw InputError(path.string(), 0, "not valid JSON");
+  return j;
+}
+
+}  // namespace vigil::sweep

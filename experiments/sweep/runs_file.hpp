@@ -1,0 +1,31 @@
+// runs.jsonl and the other files of a sweep output directory (experiments/README.md): reading
+// records back (repairing the torn last line a killed sweep can leave), appending one record
+// with a single write(), and writing whole files atomically.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace vigil::sweep {
+
+struct RunsFile {
+  std::vector<nlohmann::json> records;
+  bool torn_tail = false;  // the last line had no newline or was not JSON (dropped)
+};
+
+// Reads OUT/runs.jsonl (missing file: no records). A bad line before the last is an InputError
+// naming its line; a bad last line is reported as torn_tail and, when `repair`, cut off the file.
+RunsFile read_runs(const std::filesystem::path& path, bool repair);
+
+// Appends `line` (which must end in '\n') to the open file with one write() and fdatasync, so that
+// a reader or a SIGKILL sees either the whole line or none of it.
+void append_line(int fd, const std::string& line);
+
+// Writes via a temporary file and rename.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+nlohmann::json read_json_file(const std::filesystem::path& path);
+
+}  // namespace vigil::sweep
