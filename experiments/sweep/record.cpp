@@ -58,6 +58,18 @@ void write_solution(const std::filesystem::path& out_dir, const std::string& nam
 
 }  // namespace
 
+namespace {
+// A failed record with the stage the job was in and the time it took to fail.
+json failed(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message,
+            const char* stage, json timing, Clock::time_point start) {
+  json record = failed_record(config, job, kind, message);
+  record["error_stage"] = stage;
+  timing["total"] = seconds_since(start);
+  record["timing_s"] = timing;
+  return record;
+}
+}  // namespace
+
 const EnvironmentCache::Entry& EnvironmentCache::get(std::size_t map, bool* loaded) {
   const auto it = entries_.find(map);
   if (loaded) *loaded = it == entries_.end();
@@ -184,30 +196,19 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     record["timing_s"] = timing;
     return record;
   } catch (const planners::PlannerError& e) {
-    auto record = failed_record(config, job, "planner", e.what());
-    record["error_stage"] = stage;
+    auto record = failed(config, job, "planner", e.what(), stage, timing, start);
     record["error_stats"] = e.stats;
     return record;
   } catch (const planners::ParamError& e) {
-    auto record = failed_record(config, job, "params", e.what());
-    record["error_stage"] = stage;
-    return record;
+    return failed(config, job, "params", e.what(), stage, timing, start);
   } catch (const InputError& e) {
-    auto record = failed_record(config, job, "input", e.what());
-    record["error_stage"] = stage;
-    return record;
+    return failed(config, job, "input", e.what(), stage, timing, start);
   } catch (const std::invalid_argument& e) {
-    auto record = failed_record(config, job, "invalid_argument", e.what());
-    record["error_stage"] = stage;
-    return record;
+    return failed(config, job, "invalid_argument", e.what(), stage, timing, start);
   } catch (const std::bad_alloc&) {
-    auto record = failed_record(config, job, "out_of_memory", "out of memory");
-    record["error_stage"] = stage;
-    return record;
+    return failed(config, job, "out_of_memory", "out of memory", stage, timing, start);
   } catch (const std::exception& e) {
-    auto record = failed_record(config, job, "error", e.what());
-    record["error_stage"] = stage;
-    return record;
+    return failed(config, job, "error", e.what(), stage, timing, start);
   }
 }
 
