@@ -111,18 +111,39 @@ int run_tables(const Args& args) {
       index += "\nNot written (no data):\n\n";
       for (const auto& s : set.skipped) index += "- " + s + "\n";
     }
-    write_text(out / "index.md", index);
 
     const auto ratio_rows = tables::ratios_by_range(records, tables::compute_ratios(records));
     int charts = 0;
+    index += "\nFigures:\n\n";
     if (!ratio_rows.empty()) {
       for (const bool length : {false, true}) {
         const auto chart = ratio_chart(ratio_rows, length);
         const std::string stem = length ? "fig8_lr" : "fig8_gr";
         for (const char* ext : {".svg", ".png"}) experiments::draw::draw_bar_chart(chart, figures / (stem + ext));
         charts += 2;
+        index += std::string(length ? "- Fig. 8 LR" : "- Fig. 8 GR") + " bars per range: ../figures/" + stem + ".svg, .png\n";
       }
     }
+    // Fig. 10: placement time against guards. Wall clock, so this figure differs between runs.
+    experiments::draw::ScatterChart scatter{"Fig. 10: guard placement time against the number of guards", "guards",
+                                            "placement time [s] (wall clock)", {}};
+    for (const auto& label : tables::algorithm_order(records)) {
+      experiments::draw::ScatterSeries series{label, {}};
+      for (const auto& r : records)
+        if (r.ok && r.algorithm == label && r.timing.is_object() && r.timing.contains("plan") && r.timing["plan"].is_number())
+          series.points.push_back({static_cast<double>(r.guards), r.timing["plan"].get<double>()});
+      if (!series.points.empty()) scatter.series.push_back(std::move(series));
+    }
+    bool has_positive = false;
+    for (const auto& s : scatter.series)
+      for (const auto& p : s.points) has_positive |= p.x > 0 && p.y > 0;
+    if (has_positive) {
+      for (const char* ext : {".svg", ".png"}) experiments::draw::draw_log_scatter(scatter, figures / (std::string("fig10_time_vs_guards") + ext));
+      charts += 2;
+      index += "- Fig. 10 placement time against guards (wall clock): ../figures/fig10_time_vs_guards.svg, .png\n";
+    }
+    if (charts == 0) index += "(none: no ratios and no timings)\n";
+    write_text(out / "index.md", index);
     std::cout << records.size() << " records (" << failed << " failed) -> " << out.string() << " ("
               << set.tables.size() + set.timing.size() << " tables + comparison.md), " << charts << " figures in "
               << figures.string() << "\n";

@@ -110,7 +110,7 @@ TEST(CliTables, WritesEveryTableAndIsOrderIndependent) {
     EXPECT_NE(svg.find("<svg"), std::string::npos) << fig;
     EXPECT_EQ(svg, slurp(b / "figures" / fig)) << fig;
   }
-  for (const char* fig : {"fig8_gr.png", "fig8_lr.png"}) EXPECT_EQ(slurp(a / "figures" / fig).substr(1, 3), "PNG") << fig;
+  for (const char* fig : {"fig8_gr.png", "fig8_lr.png", "fig10_time_vs_guards.png"}) EXPECT_EQ(slurp(a / "figures" / fig).substr(1, 3), "PNG") << fig;
 }
 
 TEST(CliTables, BadRecordExitsWithFileAndLine) {

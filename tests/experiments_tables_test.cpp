@@ -170,6 +170,28 @@ TEST(Tables, LowestCppSeedIsTheReference) {
   EXPECT_TRUE(noted);
 }
 
+TEST(Tables, SeveralCppLabelsAreNamedInTheNotes) {
+  auto lines = fixture();
+  // A second label that also qualifies (planner cpp, reduce off) and a CPP-opt that does not.
+  lines.push_back(record("alpha", "5", "CPP-alt", 2, 11, 100, "cpp"));
+  lines.push_back(record("alpha", "5", "CPP-opt", 1, 7, 90, "cpp", {{"reduce", true}}));
+  const auto set = build(lines, "labels");
+  const auto& t5 = table(set, "table5_ratios_by_range");
+  // CPP (seed 1) stays the reference on alpha d=5: CPP-alt is 11/10, CPP-opt 7/10.
+  EXPECT_EQ(cell(t5, {"5", "CPP-alt"}, "GR"), "1.10");
+  EXPECT_EQ(cell(t5, {"5", "CPP-opt"}, "GR"), "0.70");
+  EXPECT_EQ(cell(t5, {"5", "CPP"}, "GR"), "1.00");
+  auto mentions = [](const Table& t, const std::string& what) {
+    return std::any_of(t.notes.begin(), t.notes.end(), [&](const std::string& n) { return n.find(what) != std::string::npos; });
+  };
+  EXPECT_FALSE(mentions(t5, "More than one label"));  // CPP was the reference everywhere
+  // On a map without "CPP", CPP-alt becomes the reference, and the notes say so.
+  lines.push_back(record("gamma", "5", "CPP-alt", 1, 10, 100, "cpp"));
+  lines.push_back(record("gamma", "5", "RDS", 1, 5, 50, "rds", {{"samples", 25}}));
+  const auto mixed = build(lines, "labels_mixed");
+  EXPECT_TRUE(mentions(table(mixed, "table5_ratios_by_range"), "More than one label qualifies as the CPP reference (CPP, CPP-alt)"));
+}
+
 TEST(Tables, ShuffledLinesGiveIdenticalTables) {
   auto lines = fixture();
   lines.push_back(failed("alpha", "5", "RDS", 4, "rds: stuck"));

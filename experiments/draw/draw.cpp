@@ -262,4 +262,80 @@ void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int
   canvas.finish();
 }
 
+void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& out, int width_px, int height_px) {
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  for (const auto& s : chart.series)
+    for (const auto& p : s.points)
+      if (p.x > 0 && p.y > 0 && std::isfinite(p.x) && std::isfinite(p.y)) {
+        x_lo = std::min(x_lo, std::log10(p.x)), x_hi = std::max(x_hi, std::log10(p.x));
+        y_lo = std::min(y_lo, std::log10(p.y)), y_hi = std::max(y_hi, std::log10(p.y));
+      }
+  if (!(x_lo <= x_hi)) throw std::invalid_argument("scatter chart without positive points: " + out.string());
+  // Whole decades around the data.
+  x_lo = std::floor(x_lo), x_hi = std::max(x_lo + 1, std::ceil(x_hi));
+  y_lo = std::floor(y_lo), y_hi = std::max(y_lo + 1, std::ceil(y_hi));
+
+  Canvas canvas(out, width_px, height_px);
+  cairo_t* cr = canvas.cr();
+  const double left = 80, right = 20 + 120, top_margin = 40, bottom = 60;
+  const double plot_w = width_px - left - right, plot_h = height_px - top_margin - bottom;
+  auto x_of = [&](double v) { return left + plot_w * (std::log10(v) - x_lo) / (x_hi - x_lo); };
+  auto y_of = [&](double v) { return top_margin + plot_h * (1.0 - (std::log10(v) - y_lo) / (y_hi - y_lo)); };
+  auto decade = [](double e) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", std::pow(10.0, e));
+    return std::string(label);
+  };
+  set(cr, kText);
+  text(cr, width_px / 2.0, 24, chart.title, 16, 0.5, true);
+  cairo_set_line_width(cr, 1.0);
+  for (double e = x_lo; e <= x_hi + 1e-9; e += 1) {
+    const double x = std::round(x_of(std::pow(10.0, e))) + 0.5;
+    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, x, top_margin);
+    cairo_line_to(cr, x, top_margin + plot_h);
+    cairo_stroke(cr);
+    set(cr, kText);
+    text(cr, x, top_margin + plot_h + 18, decade(e), 11, 0.5);
+  }
+  for (double e = y_lo; e <= y_hi + 1e-9; e += 1) {
+    const double y = std::round(y_of(std::pow(10.0, e))) + 0.5;
+    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, left, y);
+    cairo_line_to(cr, left + plot_w, y);
+    cairo_stroke(cr);
+    set(cr, kText);
+    text(cr, left - 8, y + 4, decade(e), 11, 1.0);
+  }
+  for (std::size_t s = 0; s < chart.series.size(); ++s) {
+    set(cr, kSeries[s % kSeries.size()], 0.85);
+    for (const auto& p : chart.series[s].points) {
+      if (!(p.x > 0 && p.y > 0 && std::isfinite(p.x) && std::isfinite(p.y))) continue;
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x_of(p.x), y_of(p.y), 3.0, 0, 2 * M_PI);
+    }
+    cairo_fill(cr);
+  }
+  set(cr, kText);
+  cairo_move_to(cr, left, top_margin);
+  cairo_line_to(cr, left, top_margin + plot_h);
+  cairo_line_to(cr, left + plot_w, top_margin + plot_h);
+  cairo_stroke(cr);
+  text(cr, left + plot_w / 2, height_px - 14, chart.x_label, 12, 0.5);
+  cairo_save(cr);
+  cairo_translate(cr, 20, top_margin + plot_h / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text(cr, 0, 0, chart.y_label, 12, 0.5);
+  cairo_restore(cr);
+  for (std::size_t s = 0; s < chart.series.size(); ++s) {
+    const double y = top_margin + 10 + s * 20;
+    set(cr, kSeries[s % kSeries.size()]);
+    cairo_arc(cr, left + plot_w + 22, y - 3, 5, 0, 2 * M_PI);
+    cairo_fill(cr);
+    set(cr, kText);
+    text(cr, left + plot_w + 35, y + 2, chart.series[s].label, 12);
+  }
+  canvas.finish();
+}
+
 }  // namespace vigil::experiments::draw

@@ -49,4 +49,16 @@ struct BarChart {
 };
 void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int width_px = 900, int height_px = 500);
 
+// Fig. 10: computing time against the number of guards, one marker colour per series, on
+// log-log axes (points with a non-positive coordinate cannot be shown and are skipped).
+struct ScatterSeries {
+  std::string label;
+  std::vector<geometry::Point> points;  // (x, y)
+};
+struct ScatterChart {
+  std::string title, x_label, y_label;
+  std::vector<ScatterSeries> series;
+};
+void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& out, int width_px = 900, int height_px = 500);
+
 }  // namespace vigil::experiments::draw

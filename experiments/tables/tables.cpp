@@ -65,6 +65,11 @@ std::string reference_note(const Ratios& ratios) {
       "mean and sample SD (n - 1) of the per-instance ratios (NOTES.md §3).";
   if (ratios.several_reference_seeds)
     note += " Several CPP seeds exist for some instances: CPP is deterministic, the lowest seed is the reference.";
+  if (ratios.reference_labels.size() > 1) {
+    note += " More than one label qualifies as the CPP reference (";
+    for (std::size_t i = 0; i < ratios.reference_labels.size(); ++i) note += (i ? ", " : "") + ratios.reference_labels[i];
+    note += "); per instance the lowest seed, then the job id, decides.";
+  }
   return note;
 }
 
@@ -125,6 +130,9 @@ Ratios compute_ratios(const std::vector<JobRecord>& records) {
     if (best == nullptr || r.seed < best->seed) best = &r;
   }
   for (const auto& [key, count] : reference_count) ratios.several_reference_seeds |= count > 1;
+  std::set<std::string> labels;
+  for (const auto& [key, ref] : ratios.references) labels.insert(ref->algorithm);
+  ratios.reference_labels.assign(labels.begin(), labels.end());
   for (const auto& r : records) {
     if (!r.ok) continue;
     const auto it = ratios.references.find(instance_of(r));

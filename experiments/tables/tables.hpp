@@ -38,6 +38,7 @@ struct Ratios {
   std::vector<RatioSample> samples;                 // ok records of instances with a reference
   std::vector<const JobRecord*> without_reference;  // ok records of instances without one
   bool several_reference_seeds = false;
+  std::vector<std::string> reference_labels;  // labels of the chosen references (normally just "CPP")
 };
 Ratios compute_ratios(const std::vector<JobRecord>& records);
 
