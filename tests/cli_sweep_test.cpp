@@ -327,6 +327,46 @@ TEST(CliSweep, BadConfigsAndCommandLinesGiveMessageAndExitCode) {
   EXPECT_EQ(vigil::test::run_vigil("merge " + q(dir / "m") + " " + q(dir / "not-a-sweep")).exit_code, 1);
 }
 
+TEST(CliSweep, FailingJobsAreRecordedWithTheirErrorAndKept) {
+  // A robot radius that leaves no free space: every job fails while loading, deterministically.
+  const auto config = scratch() / "failing.json", out = scratch() / "failing";
+  write(config, R"({"maps": ["generated:office:1"], "ranges": [5], "workspace": {"robot_radius": 50},
+                    "algorithms": [{"label": "CPP", "planner": "cpp"}], "seeds": 2})");
+  auto r = vigil::test::run_vigil("sweep " + q(config) + " --out " + q(out) + " -q");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 jobs run, 2 failed"), std::string::npos) << r.output;
+  const auto recs = records(out);
+  ASSERT_EQ(recs.size(), 2u);
+  for (const auto& [id, rec] : recs) {
+    EXPECT_EQ(rec["status"], "failed");
+    EXPECT_NE(rec["error"].get<std::string>().find("free space"), std::string::npos) << rec["error"];
+    EXPECT_EQ(rec["error_stage"], "load");
+    EXPECT_FALSE(rec.contains("guards"));
+    EXPECT_EQ(rec["params"]["partition"], "hertel_mehlhorn");  // resolved params even for a failure
+  }
+  r = vigil::test::run_vigil("sweep " + q(config) + " --out " + q(out) + " --resume -q");
+  EXPECT_NE(r.output.find("0 jobs run"), std::string::npos) << r.output;
+}
+
+TEST(CliSweep, KeptSolutionsMatchTheirRecords) {
+  const auto config = scratch() / "keep.json", out = scratch() / "keep";
+  write(config, R"({"maps": ["generated:hall:1"], "ranges": ["inf", 5],
+                    "algorithms": [{"label": "CPP", "planner": "cpp"}], "seeds": 1,
+                    "outputs": {"keep_solutions": true}})");
+  const auto r = vigil::test::run_vigil("sweep " + q(config) + " --out " + q(out) + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto recs = records(out);
+  ASSERT_EQ(recs.size(), 2u);
+  for (const auto& [id, rec] : recs) {
+    ASSERT_TRUE(rec["solution_file"].is_string()) << id;
+    const auto solution = json::parse(std::ifstream(out / rec["solution_file"].get<std::string>()));
+    EXPECT_EQ(solution["guards"].size(), rec["guards"].get<std::size_t>());
+    EXPECT_EQ(solution["tour"]["length"], rec["tour"]["length"]);
+    EXPECT_EQ(solution["tour"]["order"].size(), solution["guards"].size());
+  }
+  EXPECT_TRUE(fs::exists(out / "solutions" / "hall-1_d=5_CPP_seed=1.json"));
+}
+
 TEST(CliSweep, ShippedConfigsAreValid) {
   for (const char* name : {"default.json", "smoke.json", "paper.json", "rds-samples.json", "scale.json"}) {
     const auto path = kRepo / "configs" / name;
