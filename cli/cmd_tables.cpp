@@ -60,10 +60,10 @@ int run_tables(const Args& args) {
     po::positional_options_description positional;
     options.add_options()("dir", po::value<std::string>()->required(), "sweep output directory (holds runs.jsonl)")(
         "paper-dir", po::value<std::string>(),
-        "the paper's tables (paper/tables/*.csv, or the paper folder above it); default $VIGIL_SHARED_DIR/paper");
+        "the paper's tables: paper/tables/, the paper folder or the shared folder; default $VIGIL_SHARED_DIR");
     positional.add("dir", 1);
     po::variables_map vm;
-    if (!parse_args(args, "vigil tables DIR [--paper-dir DIR]\nWrites DIR/tables/*.md, *.csv, comparison.md and DIR/figures/fig8_*.{svg,png}.",
+    if (!parse_args(args, "vigil tables DIR [--paper-dir DIR]\nWrites DIR/tables/*.md, *.csv, comparison.md, index.md and DIR/figures/fig8_*, fig10_* (.svg, .png).",
                     options, positional, vm))
       return 0;
     const fs::path dir = vm["dir"].as<std::string>();
@@ -89,6 +89,12 @@ int run_tables(const Args& args) {
     const fs::path out = dir / "tables", figures = dir / "figures";
     fs::create_directories(out);
     fs::create_directories(figures);
+    // DIR/tables belongs to this command (experiments/README.md): clear what an earlier run wrote,
+    // so that a table whose data is gone does not linger.
+    for (const auto& entry : fs::directory_iterator(out)) {
+      const auto ext = entry.path().extension();
+      if (entry.is_regular_file() && (ext == ".md" || ext == ".csv")) fs::remove(entry.path());
+    }
     std::string index = "# Tables of the sweep in ../runs.jsonl\n\n";
     std::size_t failed = 0;
     for (const auto& r : records) failed += r.ok ? 0 : 1;

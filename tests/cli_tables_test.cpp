@@ -127,12 +127,17 @@ TEST(CliTables, BadRecordExitsWithFileAndLine) {
 TEST(CliTables, ComparisonWithTheSharedPaperTables) {
   VIGIL_REQUIRE_SHARED(shared);
   const auto dir = sweep_dir("paper", lines());
-  const auto r = run_vigil("tables " + dir.string() + " --paper-dir " + (shared / "paper").string());
+  std::ofstream(dir / "tables_stale.md");  // not ours: in the sweep folder, left alone
+  fs::create_directories(dir / "tables");
+  std::ofstream(dir / "tables" / "table3_rds_samples.md") << "stale";  // from an earlier run: removed
+  const auto r = run_vigil("tables " + dir.string() + " --paper-dir " + shared.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto comparison = slurp(dir / "tables" / "comparison.md");
   // dense at d = 4 is Fig. 11 of Appendix B: CPP 285 guards, 270 m in the paper.
   EXPECT_NE(comparison.find("| dense | 4 | CPP | 1 | 285 | 40.0 | -245.0 | 270 | 200.0 | -70.0 |"), std::string::npos) << comparison;
   EXPECT_NE(comparison.find("GR (paper)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "tables" / "table3_rds_samples.md"));
+  EXPECT_TRUE(fs::exists(dir / "tables_stale.md"));
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ PaperTables load_paper_tables(const std::filesystem::path& dir) {
 }
 
 std::optional<std::filesystem::path> paper_tables_dir(const std::filesystem::path& dir) {
-  for (const auto& candidate : {dir, dir / "tables"})
+  for (const auto& candidate : {dir, dir / "tables", dir / "paper" / "tables"})
     if (std::filesystem::is_regular_file(candidate / "table5_rds_bp_by_range.csv")) return candidate;
   return std::nullopt;
 }

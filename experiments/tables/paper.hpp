@@ -31,8 +31,8 @@ struct PaperTables {
 };
 PaperTables load_paper_tables(const std::filesystem::path& dir);
 
-// The folder of the paper's CSVs given either that folder or the paper folder above it
-// ("DIR/tables"); nullopt when neither holds table5_rds_bp_by_range.csv.
+// The folder of the paper's CSVs given that folder, the paper folder above it (DIR/tables) or the
+// shared folder (DIR/paper/tables); nullopt when none holds table5_rds_bp_by_range.csv.
 std::optional<std::filesystem::path> paper_tables_dir(const std::filesystem::path& dir);
 
 // A printed cell as a number ("inf" allowed); nullopt for an empty (garbled) cell.
