@@ -5,3 +5,7 @@ foreach(source ${VIGIL_BENCH_SOURCES})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE vigil_geometry vigil_tsp benchmark::benchmark)
 endforeach()
+# bm_planners runs whole placements through the pipeline's map loading. This directory is added
+# after experiments/pipeline (top-level CMakeLists.txt), so the target exists here and needs no
+# deferred call; it brings vigil_planners and vigil_distance along.
+target_link_libraries(bm_planners PRIVATE vigil_pipeline)
