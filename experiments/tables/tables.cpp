@@ -123,7 +123,7 @@ Ratios compute_ratios(const std::vector<JobRecord>& records) {
   Ratios ratios;
   std::map<InstanceKey, int> reference_count;
   for (const auto& r : records) {
-    if (!r.ok || !is_cpp_reference(r)) continue;
+    if (!r.ok || !is_cpp_reference(r) || r.guards == 0) continue;  // 0 guards cannot divide
     ++reference_count[instance_of(r)];
     auto& best = ratios.references[instance_of(r)];
     // Records are sorted by job id, so ties in the seed resolve the same way every time.
@@ -141,7 +141,7 @@ Ratios compute_ratios(const std::vector<JobRecord>& records) {
       continue;
     }
     const JobRecord& ref = *it->second;
-    RatioSample sample{&r, ref.guards > 0 ? static_cast<double>(r.guards) / ref.guards : NAN, std::nullopt};
+    RatioSample sample{&r, static_cast<double>(r.guards) / ref.guards, std::nullopt};
     if (&r == &ref) sample.gr = 1.0;  // exactly, whatever the division would round to
     if (r.tour_length && ref.tour_length && *ref.tour_length > 0) sample.lr = *r.tour_length / *ref.tour_length;
     if (&r == &ref && sample.lr) sample.lr = 1.0;
@@ -415,7 +415,10 @@ Table timing_table(const std::vector<JobRecord>& records) {
     if (!r.ok) continue;
     auto cell = [&](const char* key) {
       const auto s = seconds(r.timing, key);
-      return s ? fixed(*s, 3) : std::string();
+      if (!s) return std::string();
+      char buffer[32];  // significant digits: placement takes from microseconds to hours
+      std::snprintf(buffer, sizeof buffer, "%.6g", *s);
+      return std::string(buffer);
     };
     t.rows.push_back({r.job, r.algorithm, r.map_label, range_text(r.range), std::to_string(r.seed), std::to_string(r.guards),
                       cell("plan"), cell("tour"), cell("total")});
