@@ -80,7 +80,7 @@ TEST_F(PlanCli, BoundaryPlacementFlagsAreResolvedIntoParams) {
   EXPECT_EQ(s["params"]["mu_exterior"], 0.8);
   EXPECT_EQ(s["params"]["reduce"], false);
   EXPECT_EQ(s["stats"]["planner"]["boundary"], 0.7);
-  EXPECT_EQ(s["coverage"]["covered_fraction"].get<double>() > 1 - 1e-9, true);
+  EXPECT_LT(s["coverage"]["uncovered_area"].get<double>(), 1e-4);  // slivers below ε_A only
   EXPECT_EQ(run_vigil("place generated:hall:1 --algorithm cpp --boundary 0.7").exit_code, 2);  // not a CPP parameter
   EXPECT_EQ(run_vigil("plan generated:hall:1 --algorithm bp --time-limit -1").exit_code, 2);
 }

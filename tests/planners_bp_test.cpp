@@ -2,6 +2,8 @@
 // convex-room case, determinism, and the BP statistics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "geometry/map/map_source.hpp"
 #include "geometry/visibility/coverage.hpp"
 #include "planners/registry.hpp"
@@ -57,6 +59,9 @@ TEST(PlannersBp, CoversTheSharedMaps) {
   const auto potholes = geometry::make_workspace(geometry::load_map(shared / "maps/potholes.txt"), {0.05, 0});
   expect_complete(dense, 4.0, 1, {{"boundary", 0.5}, {"reduce", false}});
   expect_complete(potholes, 2.0, 1, {{"boundary", 1.0}, {"reduce", false}});
+  // Part IV's "= ∅" tests forgave up to ε_A per pair and neighbouring leftovers merged into a
+  // 1.4e-6 m² piece here; reduce now restores a removed guard for such a piece.
+  expect_complete(dense, 4.0, 3, {{"boundary", 0.5}});
   for (double d : {kInf, 5.0, 1.0}) {
     expect_complete(dense, d, 2, {{"reduce", false}});
     expect_complete(potholes, d, 2, {{"reduce", false}});
@@ -101,6 +106,42 @@ TEST(PlannersBp, PartOneGuardsLieOnTheShrunkBoundary) {
     }
     EXPECT_NEAR(nearest, b, 2e-4) << "guard " << i;
   }
+}
+
+// §6.7: a shifted small-region guard lies on the segment from the nearest guard that sees p to
+// p; §6.6: a large-region guard is the midpoint of p and a point at 2d from p.
+TEST(PlannersBp, StrategyGuardsLieWhereSections66And67PutThem) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:hall:1"), {0.05, 0});
+  const geometry::VisibilityIndex index(w.polygons);
+  const double d = 3.0;
+  int shifted = 0, large = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const auto run = run_bp(w, index, d, seed, {{"reduce", false}, {"trace", true}, {"boundary", 0.5}});
+    ASSERT_TRUE(run.ok);
+    const auto& guards = run.result.placement.guards;
+    for (const auto& entry : run.result.placement.stats["planner"]["trace"]) {
+      const geometry::Point g{entry["guard"][0].get<double>(), entry["guard"][1].get<double>()};
+      const geometry::Point p{entry["p"][0].get<double>(), entry["p"][1].get<double>()};
+      const geometry::Point from{entry["from"][0].get<double>(), entry["from"][1].get<double>()};
+      EXPECT_NE(std::find(guards.begin(), guards.end(), g), guards.end());
+      if (entry["kind"] == "small_shifted") {
+        ++shifted;
+        EXPECT_NE(std::find(guards.begin(), guards.end(), from), guards.end()) << "g is an earlier guard";
+        const geometry::Point u = p - from, v = g - from;
+        const double len = geometry::distance(from, p);
+        EXPECT_LE(std::abs(u.x * v.y - u.y * v.x) / len, 1e-9) << "off the line (g, p)";
+        const double t = geometry::dot(u, v) / (len * len);
+        EXPECT_GE(t, -1e-12);
+        EXPECT_LT(t, 1.0) << "a shifted guard is strictly before p";
+      } else if (entry["kind"] == "large") {
+        ++large;
+        EXPECT_NEAR(geometry::distance(p, from), 2 * d, 1e-9);
+        EXPECT_NEAR(g.x, 0.5 * (p.x + from.x), 1e-12);
+        EXPECT_NEAR(g.y, 0.5 * (p.y + from.y), 1e-12);
+      }
+    }
+  }
+  EXPECT_GT(shifted, 0) << "the small region strategy never shifted a guard: the test checks nothing";
 }
 
 TEST(PlannersBp, DeterministicPerSeed) {

@@ -133,6 +133,7 @@ class BpRun {
     const double mu_e = in_.params["mu_exterior"].get<double>();
     const double length_tolerance = in_.params["length_tolerance"].get<double>();
     max_failures_ = in_.params["max_failures"].get<int>();
+    trace_ = in_.params["trace"].get<bool>();
     if (mu_i < 0 || mu_e < 0) throw ParamError("mu_interior and mu_exterior must be non-negative");
     if (!(length_tolerance > 0)) throw ParamError("length_tolerance must be positive");
     if (max_failures_ < 0) throw ParamError("max_failures must be non-negative");
@@ -216,6 +217,7 @@ class BpRun {
                        {"visibility_queries", queries_},
                        {"boolean_ops", boolean_ops_},
                        {"timing_s", timing_}};
+    if (trace_) placement.stats["trace"] = trace_log_;
     return placement;
   }
 
@@ -296,6 +298,7 @@ class BpRun {
     if (!in_.index.contains(g)) return std::nullopt;
     ++boolean_ops_;
     if ((component & visible(g)).area() <= tolerance_) return std::nullopt;
+    log("large", g, p, c);
     return g;
   }
 
@@ -312,6 +315,7 @@ class BpRun {
     }
     if (nearest < 0) {
       ++small_at_p_;
+      log("small_at_p", p, p, p);
       return p;
     }
     ++boolean_ops_;
@@ -348,18 +352,31 @@ class BpRun {
     }
     if (chosen >= length) {
       ++small_at_p_;
+      log("small_at_p", p, p, g);
       return p;
     }
     const auto shifted = in_.index.nudge_into(at(chosen));
     if (!shifted) {
       ++small_at_p_;
+      log("small_at_p", p, p, g);
       return p;
     }
     ++small_shifted_;
+    log("small_shifted", *shifted, p, g);
     return shifted;
   }
 
+  // With params.trace: one entry per strategy decision, for tests and figures. "small_shifted":
+  // the guard lies on the segment from the nearest visible guard `from` to the sample p;
+  // "large": the guard is the midpoint of p and the circle point `from` (§6.6, §6.7).
+  void log(const char* kind, Point guard, Point p, Point from) {
+    if (trace_)
+      trace_log_.push_back({{"kind", kind}, {"guard", {guard.x, guard.y}}, {"p", {p.x, p.y}}, {"from", {from.x, from.y}}});
+  }
+
   const PlannerInput& in_;
+  bool trace_ = false;
+  nlohmann::json trace_log_ = nlohmann::json::array();
   WallIndex walls_;
   Rng rng_;
   double tolerance_;
@@ -380,6 +397,7 @@ class BpPlanner final : public GuardPlanner {
             {"mu_exterior", 0.66},
             {"length_tolerance", 1e-6},
             {"max_failures", 1000},
+            {"trace", false},   // record every strategy decision in stats.planner.trace
             {"reduce", true}};  // Part IV; false gives BP-notopt
   }
 

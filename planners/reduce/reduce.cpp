@@ -88,6 +88,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
 
     // Steps 5-7: the pairs in order of distance, cases (a)-(d) in that order (§6.8).
     std::uint64_t case_a = 0, case_b = 0, case_c = 0, case_d = 0, case_0 = 0, midpoint_outside = 0;
+    std::vector<Point> dropped;  // guards of the input set that this pass removed
     for (const Pair& pair : matching) {
       const Point gs = guards[pair.a], gt = guards[pair.b];
       const Region vs = visible_region(gs), vt = visible_region(gt);
@@ -96,6 +97,8 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
       boolean_ops += 3;
       if (options.rule0 && both.area() <= tol) {  // rule (0), not in the paper
         ++case_0;
+        dropped.push_back(gs);
+        dropped.push_back(gt);
         continue;
       }
       const Point mid = 0.5 * (gs + gt);
@@ -105,6 +108,8 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
         if ((both - vp).area() <= tol) {  // (a): the midpoint sees all that either saw
           ++case_a;
           kept.push_back(mid);
+          dropped.push_back(gs);
+          dropped.push_back(gt);
           uncovered.subtract(vp);
           ++boolean_ops;
           continue;
@@ -117,11 +122,13 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
       if (area_s > area_t && (pt - ps).area() <= tol) {  // (b): keep g_s
         ++case_b;
         kept.push_back(gs);
+        dropped.push_back(gt);
         uncovered.subtract(vs);
       } else if ((ps - pt).area() <= tol) {  // (c): keep g'_s
         ++boolean_ops;
         ++case_c;
         kept.push_back(gt);
+        dropped.push_back(gs);
         uncovered.subtract(vt);
       } else {  // (d): keep both
         ++boolean_ops;
@@ -132,6 +139,38 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
       }
       boolean_ops += 1;
     }
+    // Each "= ∅" test above forgives up to ε_A, and the leftovers of neighbouring pairs can merge
+    // into one piece above ε_A, which the verifier (rightly) rejects; exact arithmetic (the
+    // paper's Nef polyhedra) has no leftovers. U is exactly W minus the kept guards' views, so
+    // put back, for each such piece, the removed guard that sees most of it until it is gone.
+    // The input set covered W, so this ends; it is not in the paper and counted in the stats.
+    std::uint64_t restored = 0;
+    for (bool again = true; again;) {
+      again = false;
+      for (const auto& piece : uncovered.components()) {
+        if (geometry::area(piece) <= tol) continue;
+        const Region open = Region::from_polygon(piece);
+        const geometry::BBox box = geometry::bbox(piece.outer);
+        std::size_t best = dropped.size();
+        double best_area = 0;
+        for (std::size_t i = 0; i < dropped.size(); ++i) {
+          const Point g = dropped[i];
+          const double dx = std::max({box.xmin - g.x, 0.0, g.x - box.xmax}), dy = std::max({box.ymin - g.y, 0.0, g.y - box.ymax});
+          if (std::hypot(dx, dy) > range.range) continue;  // cannot reach the piece
+          const double a = (visible_region(dropped[i]) & open).area();
+          ++boolean_ops;
+          if (a > best_area) best_area = a, best = i;
+        }
+        if (best == dropped.size()) break;  // nothing removed sees it: not this pass's doing
+        kept.push_back(dropped[best]);
+        uncovered.subtract(visible_region(dropped[best]));
+        dropped.erase(dropped.begin() + static_cast<std::ptrdiff_t>(best));
+        ++restored;
+        ++boolean_ops;
+        again = true;
+        break;  // components changed
+      }
+    }
     result.stats["passes"].push_back({{"guards_before", n},
                                       {"guards_after", kept.size()},
                                       {"candidate_pairs", pairs.size()},
@@ -141,6 +180,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
                                       {"case_c", case_c},
                                       {"case_d", case_d},
                                       {"case_0", case_0},
+                                      {"restored_for_slivers", restored},
                                       {"midpoints_outside_w", midpoint_outside}});
     const bool improved = kept.size() < n;
     guards = std::move(kept);
