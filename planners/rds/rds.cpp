@@ -26,13 +26,17 @@ class RdsPlanner final : public GuardPlanner {
             // "component_area": a component of U with probability ∝ its area, then its border.
             {"border_sampling", "arc_length"},
             // Consecutive iterations without a new guard before RDS gives up (§5 termination).
-            {"max_retries", 1000}};
+            {"max_retries", 1000},
+            // Recovery, not in the paper: after this many consecutive iterations without gain,
+            // also try m points drawn uniformly in U itself and p_b (0 disables).
+            {"interior_fallback_after", 20}};
   }
 
   Placement place(const PlannerInput& input) const override {
     const int m = input.params["samples"].get<int>();
     const bool with_border_point = input.params["include_border_point"].get<bool>();
     const int max_retries = input.params["max_retries"].get<int>();
+    const int fallback_after = input.params["interior_fallback_after"].get<int>();
     const std::string border_sampling = input.params["border_sampling"].get<std::string>();
     if (border_sampling != "arc_length" && border_sampling != "component_area")
       throw ParamError("border_sampling must be 'arc_length' or 'component_area'");
@@ -44,7 +48,8 @@ class RdsPlanner final : public GuardPlanner {
     WorkCounters work;
     double visibility_s = 0, boolean_s = 0;
     std::uint64_t iterations = 0, border_outside = 0, samples_outside = 0, geometry_failures = 0,
-                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0, u_repairs = 0, border_nudged = 0;
+                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0, u_repairs = 0, border_nudged = 0,
+                  interior_fallbacks = 0, sub_grid_remainder = 0;
     double u_repair_area = 0;
 
     auto visible_region = [&](geometry::Point p) {
@@ -66,6 +71,8 @@ class RdsPlanner final : public GuardPlanner {
                             {"samples_outside_w", samples_outside},
                             {"geometry_failures", geometry_failures},
                             {"no_gain_iterations", no_gain},
+                            {"interior_fallbacks", interior_fallbacks},
+                            {"ended_on_slivers", sub_grid_remainder},
                             {"retries", retries},
                             {"max_consecutive_retries", max_consecutive},
                             {"max_retries", max_retries},
@@ -146,6 +153,11 @@ class RdsPlanner final : public GuardPlanner {
       }
       std::vector<geometry::Point> candidates = view.random_interior_points(rng, static_cast<std::size_t>(m));
       if (with_border_point) candidates.push_back(border_point);
+      if (fallback_after > 0 && consecutive >= static_cast<std::uint64_t>(fallback_after)) {
+        ++interior_fallbacks;
+        for (const auto& q : uncovered.random_interior_points(rng, static_cast<std::size_t>(m))) candidates.push_back(q);
+        candidates.push_back(border_point);
+      }
 
       double best_gain = 0;
       geometry::Point best{};
@@ -175,6 +187,14 @@ class RdsPlanner final : public GuardPlanner {
         }
       }
       if (!found || best_gain <= tolerance) {
+        // What is left may be only slivers that subtraction cannot remove (thinner than the
+        // grid); then U is covered up to ε_A per component, as verify_coverage counts it.
+        bool only_slivers = true;
+        for (const auto& c : uncovered.components()) only_slivers = only_slivers && geometry::area(c) <= tolerance;
+        if (only_slivers) {
+          sub_grid_remainder = 1;
+          break;
+        }
         fail(no_gain);
         continue;
       }
