@@ -45,6 +45,7 @@ json failed(const std::string& map, const std::string& range, const std::string&
   for (const char* key : {"guards", "coverage", "tour"}) r.erase(key);
   r["status"] = "failed";
   r["error"] = error;
+  r["error_stage"] = "plan";
   return r;
 }
 
@@ -214,6 +215,7 @@ TEST(Tables, FailedRecordIsListedAndNotAveraged) {
   ASSERT_EQ(failures.rows.size(), 1u);
   EXPECT_EQ(failures.rows[0][0], "alpha/d=5/RDS/seed=4");
   EXPECT_EQ(failures.rows[0][5], "rds: border sampling stuck");
+  EXPECT_EQ(failures.rows[0][6], "plan");
   EXPECT_NE(failures.notes[0].find("1 of 17"), std::string::npos);
   // Still 6 instances and the same mean: the failure (0 guards) did not enter.
   EXPECT_EQ(row(table(set, "table5_ratios_by_range"), {"5", "RDS"}),
@@ -283,7 +285,7 @@ TEST(Tables, DisturbanceTables) {
   EXPECT_EQ(t7.rows[1][2], "per_solution");
   EXPECT_EQ(t7.rows[1][8], "90.00");
   // mean(99, 98) = 98.50, SD .71; within-solution SDs .2, .4 -> .30; moved 3 + 1; GR (5/10 + 6/10) / 2.
-  EXPECT_EQ(t7.rows[0], (std::vector<std::string>{"14.0", "8.0", "per_guard", "nearest", "RDS", "5", "2", "20", "98.50", "0.71", "0.30", "4", "0.55", "0.85"}));
+  EXPECT_EQ(t7.rows[0], (std::vector<std::string>{"14.0", "8.0", "per_guard", "nearest", "RDS", "5", "2", "20", "98.50", "0.71", "0.30", "4", "0", "0.55", "0.85"}));
   const auto& t8 = table(set, "table8_range_disturbance");
   ASSERT_EQ(t8.rows.size(), 1u);
   EXPECT_EQ(t8.rows[0], (std::vector<std::string>{"RDS", "5", "d90%", "4.5", "2", "96.50", "0.71"}));

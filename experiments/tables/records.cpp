@@ -74,6 +74,7 @@ std::vector<PositionDisturbance> parse_position(const json& list, const Fields& 
     p.outside = list[i].value("outside", std::string("nearest"));
     p.repetitions = list[i].contains("repetitions") ? static_cast<int>(f.integer(list[i]["repetitions"], at + ".repetitions", 1)) : 0;
     p.moved_into_w = list[i].contains("moved_into_w") ? static_cast<int>(f.integer(list[i]["moved_into_w"], at + ".moved_into_w", 0)) : 0;
+    p.dropped = list[i].contains("dropped") ? static_cast<int>(f.integer(list[i]["dropped"], at + ".dropped", 0)) : 0;
     out.push_back(p);
   }
   return out;
@@ -117,6 +118,8 @@ JobRecord parse_record(const json& j, const std::string& file, int line) {
   if (status == "failed") {
     r.ok = false;
     r.error = j.contains("error") && j["error"].is_string() ? j["error"].get<std::string>() : "(no error message)";
+    r.error_kind = j.contains("error_kind") && j["error_kind"].is_string() ? j["error_kind"].get<std::string>() : "";
+    r.error_stage = j.contains("error_stage") && j["error_stage"].is_string() ? j["error_stage"].get<std::string>() : "";
   } else if (status == "ok") {
     r.ok = true;
     r.guards = static_cast<int>(f.integer("guards", 0));

@@ -20,6 +20,7 @@ struct PositionDisturbance {
   int repetitions = 0;
   double coverage_pct_mean = 0, coverage_pct_sd = 0;
   int moved_into_w = 0;
+  int dropped = 0;  // guards that saw nothing after falling outside W (policy sees_nothing)
 };
 
 // One entry of "disturbance.range" (ALGORITHMS.md §8.2, Table 8).
@@ -36,6 +37,7 @@ struct JobRecord {
   std::uint64_t seed = 0;
   bool ok = false;
   std::string error;                   // failed records only
+  std::string error_kind, error_stage; // failed records, when the sweep says (experiments/sweep/README.md)
   int guards = 0;                      // ok records only
   std::optional<double> tour_length;   // absent when the job planned no tour
   nlohmann::json map_properties;       // object or null

@@ -333,7 +333,7 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
   struct Cell {
     std::vector<double> coverage, within_sd, gr, lr;
     std::set<int> repetitions;
-    long moved = 0;
+    long moved = 0, dropped = 0;
   };
   // Different draw modes or outside-W policies are different experiments: never pooled.
   std::map<std::tuple<double, double, std::string, std::string, std::size_t, double>, Cell> cells;
@@ -345,6 +345,7 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
       c.within_sd.push_back(p.coverage_pct_sd);
       c.repetitions.insert(p.repetitions);
       c.moved += p.moved_into_w;
+      c.dropped += p.dropped;
       if (const auto it = sample_of.find(&r); it != sample_of.end()) {
         c.gr.push_back(it->second->gr);
         if (it->second->lr) c.lr.push_back(*it->second->lr);
@@ -356,18 +357,18 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
     return std::nullopt;
   }
   Table t{"table7_position_disturbance", "Table 7: coverage under position disturbance",
-          {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "GR", "LR"}, {}, {}};
+          {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "dropped", "GR", "LR"}, {}, {}};
   for (const auto& [key, c] : cells) {
     const auto cov = summarize(c.coverage);
     t.rows.push_back({fixed(std::get<0>(key) * 100, 1), fixed(std::get<1>(key) * 100, 1), std::get<2>(key), std::get<3>(key),
                       order[std::get<4>(key)], range_text(-std::get<5>(key)), std::to_string(cov.n), count_range(c.repetitions),
                       fixed(cov.mean, kCoverageDecimals), fixed(cov.sd, kCoverageDecimals),
-                      fixed(summarize(c.within_sd).mean, kCoverageDecimals), std::to_string(c.moved),
+                      fixed(summarize(c.within_sd).mean, kCoverageDecimals), std::to_string(c.moved), std::to_string(c.dropped),
                       c.gr.empty() ? "n/a" : fixed(summarize(c.gr).mean, kRatioDecimals),
                       c.lr.empty() ? "n/a" : fixed(summarize(c.lr).mean, kRatioDecimals)});
   }
   t.notes.push_back("coverage = mean over solutions of each solution's mean %coverage over its repetitions (ALGORITHMS.md §8.1).");
-  t.notes.push_back("moved into W: perturbed guards that fell outside W and were moved to the nearest free point (outside W = nearest), summed over solutions and repetitions.");
+  t.notes.push_back("moved into W / dropped: perturbed guards that fell outside W and were moved to the nearest free point (outside W = nearest) or see nothing (sees_nothing), summed over solutions and repetitions.");
   t.notes.push_back("GR and LR are those of the unperturbed solutions (the paper's Table 7 LR column is not reproduced, ALGORITHMS.md §8.1).");
   return t;
 }
@@ -430,9 +431,10 @@ Table timing_table(const std::vector<JobRecord>& records) {
 // Failures and missing references -------------------------------------------------------------
 Table failures_table(const std::vector<JobRecord>& records) {
   // No line numbers here: they depend on which worker finished first.
-  Table t{"failures", "Failed jobs", {"job", "map", "d [m]", "algorithm", "seed", "error"}, {}, {}};
+  Table t{"failures", "Failed jobs", {"job", "map", "d [m]", "algorithm", "seed", "error", "stage", "kind"}, {}, {}};
   for (const auto& r : records)
-    if (!r.ok) t.rows.push_back({r.job, r.map_label, range_text(r.range), r.algorithm, std::to_string(r.seed), r.error});
+    if (!r.ok)
+      t.rows.push_back({r.job, r.map_label, range_text(r.range), r.algorithm, std::to_string(r.seed), r.error, r.error_stage, r.error_kind});
   t.notes.push_back(std::to_string(t.rows.size()) + " of " + std::to_string(records.size()) +
                     " records failed; failed records are in no other table (never averaged).");
   return t;
