@@ -131,7 +131,11 @@ bool write_all(int fd, const std::string& data) {
     if (nl == std::string::npos) {
       const ssize_t n = ::read(jobs_fd, chunk, sizeof chunk);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) _exit(0);
+      if (n <= 0) {
+        std::cout.flush();  // _exit skips the stream buffers a planner may have written to
+        std::cerr.flush();
+        _exit(0);
+      }
       buffer.append(chunk, static_cast<std::size_t>(n));
       continue;
     }
