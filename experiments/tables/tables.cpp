@@ -179,7 +179,9 @@ Table map_properties_table(const std::vector<JobRecord>& records) {
     for (const auto& [key, value] : r.map_properties.items()) keys.insert(key);
   }
   const std::vector<std::pair<std::string, std::string>> known = {
-      {"width", "width [m]"}, {"height", "height [m]"}, {"holes", "holes"}, {"vertices", "vertices"}, {"free_area", "free area [m²]"}};
+      {"width", "width [m]"}, {"height", "height [m]"}, {"holes", "holes"}, {"vertices", "vertices"},
+      {"workspace_vertices", "reduced vertices (W)"}, {"workspace_holes", "holes (W)"}, {"workspace_parts", "parts (W)"},
+      {"free_area", "free area [m²]"}, {"workspace_area", "area of W [m²]"}};
   std::vector<std::string> ordered;
   t.columns = {"map", "spec"};
   for (const auto& [key, heading] : known)
@@ -190,7 +192,7 @@ Table map_properties_table(const std::vector<JobRecord>& records) {
     for (const auto& key : ordered) row.push_back(r->map_properties.contains(key) ? json_cell(r->map_properties[key]) : "");
     t.rows.push_back(std::move(row));
   }
-  t.notes.push_back("Properties of the workspace as the sweep loaded it (after the polygon filter the config sets).");
+  t.notes.push_back("As the sweep loaded each map; the (W) columns are the workspace after the polygon filter, the paper's \"reduced vertices\" (Table 2).");
   return t;
 }
 
