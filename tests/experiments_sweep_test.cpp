@@ -59,6 +59,9 @@ TEST(SweepConfig, EveryBadConfigNamesItsJsonPath) {
       {R"({"maps": [{"map": "generated:office:1", "bp_boundary": [{"up_to": 3, "b": -1}]}]})",
        "$.maps[0].bp_boundary[0].b: expected a boundary distance b in metres > 0"},
       {R"({"ranges": []})", "$.ranges: expected a non-empty list"},
+      {R"({"maps": [{"map": "generated:office:1", "ranges": [2]}]})", "$.maps[0].ranges[0]: range 2 is not one of $.ranges"},
+      {R"({"maps": [{"map": "generated:office:1", "ranges": []}]})", "$.maps[0].ranges: expected a non-empty list"},
+      {R"({"maps": [{"map": "generated:office:1", "ranges": [5, 5]}]})", "$.maps[0].ranges[1]: duplicate range 5"},
       {R"({"ranges": [5, -2]})", "$.ranges[1]: expected a range in metres > 0, got -2"},
       {R"({"ranges": [0]})", "$.ranges[0]: expected a range in metres > 0, got 0"},
       {R"({"ranges": ["infinite"]})", "$.ranges[0]: expected a positive number of metres or \"inf\""},
@@ -195,6 +198,18 @@ TEST(SweepJobs, EnumerationOrderIdsAndCount) {
   EXPECT_EQ(solution_file_name("dense/d=4/RDS-opt/seed=3"), "dense_d=4_RDS-opt_seed=3.json");
   const auto again = enumerate_jobs(parse(base()));
   for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(again[i].id, jobs[i].id);
+}
+
+TEST(SweepJobs, AMapMayRunAtASubsetOfTheRanges) {
+  json config = base();
+  config["maps"] = json::parse(R"(["generated:office:1", {"map": "generated:hall:1", "ranges": [1.5, "inf"]}])");
+  const auto c = parse(config);
+  const auto jobs = enumerate_jobs(c);
+  ASSERT_EQ(jobs.size(), (3u + 2u) * 5u);
+  EXPECT_EQ(jobs[15].id, "hall-1/d=1.5/CPP/seed=1");  // the map's own order
+  EXPECT_EQ(jobs.back().id, "hall-1/d=inf/BP/seed=2");
+  EXPECT_EQ(parse(c.resolved).resolved, c.resolved);
+  EXPECT_EQ(c.resolved["maps"][0]["ranges"].size(), 3u);
 }
 
 TEST(SweepJobs, ShardsPartitionTheJobs) {

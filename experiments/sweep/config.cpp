@@ -316,7 +316,7 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
     if (m.value().is_string()) {
       entry.spec = m.string();
     } else {
-      m.object({"map", "label", "bp_boundary"}, {"map"});
+      m.object({"map", "label", "bp_boundary", "ranges"}, {"map"});
       entry.spec = m.at("map").string();
       if (m.has("label")) label_node.emplace(m.at("label"));
       if (m.has("bp_boundary")) boundary_node.emplace(m.at("bp_boundary"));
@@ -334,12 +334,31 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
     if (!map_labels.insert(entry.label).second)
       (label_node ? *label_node : spec_node).fail("duplicate map label \"" + entry.label + "\"");
     entry.bp_boundary = boundary_node ? boundary_rules(*boundary_node) : paper_boundary_rules(entry.label);
+    // A map may run at a subset of the ranges (a 50,000 m^2 map at d = 1 m needs 10^4 guards).
+    entry.ranges = c.ranges;
+    if (m.has("ranges")) {
+      const Node r = m.at("ranges");
+      entry.ranges.clear();
+      for (std::size_t k = 0, n = r.nonempty_array(); k < n; ++k) {
+        const double d = r.at(k).range();
+        if (std::find(c.ranges.begin(), c.ranges.end(), d) == c.ranges.end())
+          r.at(k).fail("range " + format_range(d) + " is not one of $.ranges");
+        if (std::find(entry.ranges.begin(), entry.ranges.end(), d) != entry.ranges.end())
+          r.at(k).fail("duplicate range " + format_range(d));
+        entry.ranges.push_back(d);
+      }
+    }
+    json map_ranges = json::array();
+    for (const double d : entry.ranges) map_ranges.push_back(range_json(d));
     try {  // parse it now: a missing or broken map must stop the sweep before it starts
       geometry::resolve_map(entry.spec, maps_dir);
     } catch (const InputError& e) {
       spec_node.fail(e.what());
     }
-    resolved["maps"].push_back({{"map", entry.spec}, {"label", entry.label}, {"bp_boundary", boundary_json(entry.bp_boundary)}});
+    resolved["maps"].push_back({{"map", entry.spec},
+                                {"label", entry.label},
+                                {"bp_boundary", boundary_json(entry.bp_boundary)},
+                                {"ranges", map_ranges}});
     c.maps.push_back(std::move(entry));
   }
 

@@ -27,6 +27,7 @@ struct MapEntry {
   std::string spec;   // as in the config: relative to --maps-dir, absolute, or generated:KIND:SEED
   std::string label;  // the job id's first component
   std::vector<BoundaryRule> bp_boundary;  // first matching rule wins; none: BP's own default
+  std::vector<double> ranges;  // this map's subset of the config's ranges (all of them by default)
 };
 
 struct AlgorithmEntry {

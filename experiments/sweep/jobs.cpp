@@ -24,7 +24,7 @@ std::vector<Job> enumerate_jobs(const SweepConfig& config) {
   for (const auto& a : config.algorithms)
     takes_boundary.push_back(planners::resolve_params(a.planner, nlohmann::json::object()).contains("boundary"));
   for (std::size_t m = 0; m < config.maps.size(); ++m)
-    for (const double d : config.ranges)
+    for (const double d : config.maps[m].ranges)
       for (std::size_t a = 0; a < config.algorithms.size(); ++a) {
         const auto& algorithm = config.algorithms[a];
         nlohmann::json overrides = algorithm.params;

@@ -22,7 +22,7 @@ struct Job {
   nlohmann::json overrides;  // the algorithm's params plus the map's BP boundary b, if any
 };
 
-// Map-major (then range, algorithm, seed, each in config order), so that a worker taking jobs in
+// Map-major (then the map's ranges, algorithm, seed, each in config order), so that a worker taking jobs in
 // order reuses its loaded map.
 std::vector<Job> enumerate_jobs(const SweepConfig& config);
 

@@ -283,9 +283,10 @@ class WorkerPool {
 };
 
 std::size_t expected_jobs(const json& resolved) {
-  std::size_t seeds = 0;
+  std::size_t seeds = 0, map_ranges = 0;
   for (const auto& a : resolved.at("algorithms")) seeds += a.at("seeds").size();
-  return resolved.at("maps").size() * resolved.at("ranges").size() * seeds;
+  for (const auto& m : resolved.at("maps")) map_ranges += m.contains("ranges") ? m.at("ranges").size() : resolved.at("ranges").size();
+  return map_ranges * seeds;
 }
 
 }  // namespace
