@@ -320,6 +320,10 @@ TEST(CliSweep, BadConfigsAndCommandLinesGiveMessageAndExitCode) {
     }
     EXPECT_FALSE(fs::exists(out / "runs.jsonl")) << "ran something: " << c.config;
   }
+  write(dir / "a-file", "x");
+  const auto not_dir = vigil::test::run_vigil("sweep " + q(kSmoke) + " --out " + q(dir / "a-file"));
+  EXPECT_EQ(not_dir.exit_code, 1) << not_dir.output;
+  EXPECT_NE(not_dir.output.find("cannot create the output directory"), std::string::npos) << not_dir.output;
   const auto missing = vigil::test::run_vigil("sweep " + q(dir / "absent.json") + " --out " + q(dir / "o"));
   EXPECT_EQ(missing.exit_code, 1) << missing.output;
   EXPECT_EQ(vigil::test::run_vigil("sweep").exit_code, 2);

@@ -282,6 +282,13 @@ class WorkerPool {
   std::filesystem::path maps_dir_, out_dir_;
 };
 
+void make_directory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir.string(), 0, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
+}
+
 std::size_t expected_jobs(const json& resolved) {
   std::size_t seeds = 0, map_ranges = 0;
   for (const auto& a : resolved.at("algorithms")) seeds += a.at("seeds").size();
@@ -335,7 +342,7 @@ SweepSummary run_sweep(const SweepOptions& options) {
 
   const auto& out = options.out_dir;
   const auto runs_path = out / "runs.jsonl", config_path = out / "config.json", manifest_path = out / "manifest.json";
-  std::filesystem::create_directories(out);
+  make_directory(out);
   const bool has_runs = std::filesystem::exists(runs_path) && std::filesystem::file_size(runs_path) > 0;
   if (has_runs && !options.resume)
     throw InputError(runs_path.string(), 0,
@@ -449,7 +456,7 @@ MergeSummary merge_outputs(const std::filesystem::path& out, const std::vector<s
     sources.push_back({{"dir", std::filesystem::absolute(dir).string()},
                        {"manifest", std::filesystem::exists(manifest_path) ? read_json_file(manifest_path) : json(nullptr)}});
   }
-  std::filesystem::create_directories(out);
+  make_directory(out);
   const auto runs_path = out / "runs.jsonl";
   if (std::filesystem::exists(runs_path) && std::filesystem::file_size(runs_path) > 0)
     throw InputError(runs_path.string(), 0, "exists and is not empty; merge into a new directory");
