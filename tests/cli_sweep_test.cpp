@@ -103,8 +103,14 @@ TEST(CliSweep, SmokeConfigGivesEveryRecordCompleteAndTheOutputFiles) {
       EXPECT_LE(r["disturbance"]["range"][1]["coverage_pct"].get<double>(),
                 r["disturbance"]["range"][0]["coverage_pct"].get<double>() + 1e-9);  // 0.9 d sees no more than 0.98 d
     }
-    ASSERT_EQ(r["disturbance"]["position"].size(), 1u);
-    EXPECT_EQ(r["disturbance"]["position"][0]["coverage_pct"].size(), 3u);
+    if (r["range"] == 5.0) {  // smoke.json: position disturbance at d = 5 m only
+      ASSERT_EQ(r["disturbance"]["position"].size(), 1u) << id;
+      EXPECT_EQ(r["disturbance"]["position"][0]["coverage_pct"].size(), 3u);
+      EXPECT_EQ(r["disturbance"]["position"][0]["sigma_a"], 0.14);
+    } else {
+      EXPECT_TRUE(r["disturbance"]["position"].empty()) << id;
+      EXPECT_TRUE(r["disturbance"]["range"].empty()) << id;
+    }
   }
   const auto manifest = json::parse(std::ifstream(out / "manifest.json"));
   for (const char* key : {"version", "git_commit", "compiler", "dependencies", "host", "start_time"})
