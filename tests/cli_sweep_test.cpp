@@ -378,17 +378,25 @@ TEST(CliSweep, KeptSolutionsMatchTheirRecords) {
 }
 
 TEST(CliSweep, ShippedConfigsAreValid) {
-  for (const char* name : {"default.json", "smoke.json", "paper.json", "rds-samples.json", "scale.json"}) {
-    const auto path = kRepo / "configs" / name;
-    const bool needs_shared = std::string(name) == "paper.json" || std::string(name) == "rds-samples.json" ||
-                              std::string(name) == "scale.json";
-    const auto shared = vigil::test::shared_dir();
-    if (needs_shared && !shared) continue;
+  // Every configs/*.json; those with file maps need ../shared (generated maps do not).
+  const auto shared = vigil::test::shared_dir();
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(kRepo / "configs")) {
+    if (entry.path().extension() != ".json") continue;
+    const auto config = json::parse(std::ifstream(entry.path()));
+    bool file_maps = false;
+    for (const auto& m : config["maps"]) {
+      const std::string spec = m.is_string() ? m.get<std::string>() : m["map"].get<std::string>();
+      file_maps = file_maps || spec.rfind("generated:", 0) != 0;
+    }
+    if (file_maps && !shared) continue;
     const std::string maps = shared ? " --maps-dir " + q(*shared / "maps") : "";
-    const auto r = vigil::test::run_vigil("sweep " + q(path) + maps + " --dry-run");
-    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output;
+    const auto r = vigil::test::run_vigil("sweep " + q(entry.path()) + maps + " --dry-run");
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.output;
     EXPECT_NE(r.output.find("valid"), std::string::npos) << r.output;
+    ++checked;
   }
+  EXPECT_GE(checked, 2);  // smoke.json and default.json need nothing from ../shared
 }
 
 }  // namespace
