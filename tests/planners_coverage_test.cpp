@@ -1,6 +1,6 @@
 // Every placement algorithm covers W completely (per verify_coverage, which plan_guards runs and
 // this test re-runs independently) on generated maps and, when shared data exists, on the
-// paper-style maps dense.txt and potholes.txt, for d in {inf, 5, 2} and a few seeds.
+// paper-style maps dense.txt and potholes.txt (d in {inf, 5, 2, 1}) and two Iron Harvest maps.
 #include <gtest/gtest.h>
 
 #include "geometry/map/map_source.hpp"
@@ -46,9 +46,24 @@ TEST(PlannersCoverage, SharedMaps) {
   VIGIL_REQUIRE_SHARED(shared);
   for (const std::string name : {"dense.txt", "potholes.txt"}) {
     const auto w = workspace((shared / "maps" / name).string());
-    for (double d : {kInf, 5.0, 2.0}) {
+    for (double d : {kInf, 5.0, 2.0, 1.0}) {
       expect_complete(w, "cpp", d, 0, d == 5.0);
       expect_complete(w, "rds", d, 1, d == 5.0);
+      expect_complete(w, "bp", d, 1, d != 2.0);
+    }
+  }
+}
+
+// Two Iron Harvest maps (hundreds of holes' worth of real game level): at d = 1 these need
+// 15,000-60,000 guards, minutes per run, so the suite stops at d = 5 (about 600-1,300 guards).
+TEST(PlannersCoverage, IronHarvestMaps) {
+  VIGIL_REQUIRE_SHARED(shared);
+  for (const std::string name : {"pol01_smoothed.txt", "rus02_smoothed.txt"}) {
+    const auto w = workspace((shared / "maps/ironharvest" / name).string());
+    for (double d : {kInf, 5.0}) {
+      expect_complete(w, "cpp", d, 0, false);
+      expect_complete(w, "rds", d, 2, d == 5.0);
+      expect_complete(w, "bp", d, 2, true);
     }
   }
 }

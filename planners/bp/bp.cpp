@@ -105,6 +105,61 @@ std::vector<Component> split_components(const Region& uncovered, const WallIndex
   return out;
 }
 
+// The uncovered components of one part of BP, kept up to date locally: a new guard's region is
+// subtracted only from the components its bounding box overlaps, and only those are split again.
+// Components are disjoint, so a subtraction can split one but never merge two; recomputing the
+// components of the whole uncovered region per guard made Parts II-III quadratic on large maps.
+// Components no larger than ε_A are dropped (§1 sliver tolerance), as the verifier ignores them.
+class ComponentSet {
+ public:
+  ComponentSet(const Region& region, const WallIndex& walls, double tolerance) : walls_(walls), tolerance_(tolerance) {
+    add(region);
+  }
+  ComponentSet(std::vector<Component> parts, const WallIndex& walls, double tolerance)
+      : walls_(walls), tolerance_(tolerance) {
+    for (auto& c : parts)
+      if (c.region.area() > tolerance_) parts_.push_back(std::move(c));
+  }
+  bool empty() const { return parts_.empty(); }
+  const std::vector<Component>& parts() const { return parts_; }
+  double border_length() const { return sum(&Component::border_length); }
+  double frontier_length() const { return sum(&Component::frontier_length); }
+  double area() const {
+    double a = 0;
+    for (const auto& c : parts_) a += c.region.area();
+    return a;
+  }
+  void subtract(const Region& seen) {
+    const geometry::BBox box = seen.bbox();
+    std::vector<Component> kept;
+    std::vector<Region> changed;
+    for (auto& c : parts_) {
+      if (c.region.bbox().overlaps(box)) {
+        c.region.subtract(seen);
+        changed.push_back(std::move(c.region));
+      } else {
+        kept.push_back(std::move(c));
+      }
+    }
+    parts_ = std::move(kept);
+    for (const Region& r : changed) add(r);
+  }
+
+ private:
+  void add(const Region& region) {
+    for (auto& c : split_components(region, walls_))
+      if (c.region.area() > tolerance_) parts_.push_back(std::move(c));
+  }
+  double sum(double Component::*field) const {
+    double total = 0;
+    for (const auto& c : parts_) total += c.*field;
+    return total;
+  }
+  const WallIndex& walls_;
+  double tolerance_;
+  std::vector<Component> parts_;
+};
+
 // A point uniform by arc length over `edges` of total `length`.
 Point point_on(const std::vector<std::pair<Point, Point>>& edges, double length, Rng& rng) {
   double s = rng.uniform01() * length;
@@ -160,19 +215,18 @@ class BpRun {
 
     // Part II (§6.3): the interior components, those with no stretch of wall on their border.
     start = Clock::now();
-    Region interior;
-    for (const Component& c : split_components(uncovered_, walls_))
-      if (c.border_length > 0 && c.frontier_length >= c.border_length * (1 - 1e-12)) interior.unite(c.region);
-    while (interior.area() > tolerance_) {
-      auto parts = split_components(interior, walls_);
-      double total = 0;
-      for (const auto& c : parts) total += c.border_length;
-      const Component& chosen = pick(parts, total, [](const Component& c) { return c.border_length; });
+    std::vector<Component> interior_parts;
+    for (Component& c : split_components(uncovered_, walls_))
+      if (c.border_length > 0 && c.frontier_length >= c.border_length * (1 - 1e-12)) interior_parts.push_back(std::move(c));
+    ComponentSet interior(std::move(interior_parts), walls_, tolerance_);
+    while (!interior.empty()) {
+      const auto& parts = interior.parts();
+      const Component& chosen = pick(parts, interior.border_length(), [](const Component& c) { return c.border_length; });
       const Point p = point_on(chosen.border, chosen.border_length, rng_);
       const auto g = cover(p, chosen.region, mu_i);
       if (!g) continue;
       const Region seen = visible(*g);
-      interior.subtract(seen).drop_slivers(tolerance_);
+      interior.subtract(seen);  // from every interior component, not only I_p (§6.3)
       add_guard(*g, seen);
       ++part_guards_[1];
     }
@@ -180,10 +234,10 @@ class BpRun {
 
     // Part III (§6.4): what is left, sampled on its frontier (∂E \ ∂W).
     start = Clock::now();
-    while (uncovered_.drop_slivers(tolerance_).area() > tolerance_) {
-      auto parts = split_components(uncovered_, walls_);
-      double frontier = 0, border = 0;
-      for (const auto& c : parts) frontier += c.frontier_length, border += c.border_length;
+    ComponentSet exterior(uncovered_, walls_, tolerance_);  // E, recomputed after Part II (§6.4)
+    while (!exterior.empty()) {
+      const auto& parts = exterior.parts();
+      const double frontier = exterior.frontier_length(), border = exterior.border_length();
       Point p;
       const Component* chosen;
       if (frontier > 0) {
@@ -196,7 +250,9 @@ class BpRun {
       }
       const auto g = cover(p, chosen->region, mu_e);
       if (!g) continue;
-      add_guard(*g, visible(*g));
+      const Region seen = visible(*g);
+      exterior.subtract(seen);
+      add_guard(*g, seen);
       ++part_guards_[2];
     }
     timing_["part3"] = seconds_since(start);

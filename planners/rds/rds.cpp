@@ -177,7 +177,7 @@ class RdsPlanner final : public GuardPlanner {
         }
         const auto start = Clock::now();
         ++work.boolean_ops;
-        const double gain = (uncovered & seen).area();
+        const double gain = (seen & uncovered).area();  // copies the small operand, not U
         boolean_s += seconds_since(start);
         if (gain > best_gain) {  // strict: the first maximum in sampling order wins (§5 ties)
           best_gain = gain;
@@ -188,12 +188,16 @@ class RdsPlanner final : public GuardPlanner {
       }
       if (!found || best_gain <= tolerance) {
         // What is left may be only slivers that subtraction cannot remove (thinner than the
-        // grid); then U is covered up to ε_A per component, as verify_coverage counts it.
-        bool only_slivers = true;
-        for (const auto& c : uncovered.components()) only_slivers = only_slivers && geometry::area(c) <= tolerance;
-        if (only_slivers) {
-          sub_grid_remainder = 1;
-          break;
+        // grid); then U is covered up to ε_A per component, as verify_coverage counts it. The
+        // check needs all components of U, so it runs on every 8th failure in a row only.
+        if (consecutive % 8 == 0) {
+          drop_slivers_by_subtraction(uncovered, tolerance);
+          bool only_slivers = true;
+          for (const auto& c : uncovered.components()) only_slivers = only_slivers && geometry::area(c) <= tolerance;
+          if (only_slivers) {
+            sub_grid_remainder = 1;
+            break;
+          }
         }
         fail(no_gain);
         continue;
@@ -202,7 +206,11 @@ class RdsPlanner final : public GuardPlanner {
       placement.guards.push_back(best);
       const auto start = Clock::now();
       ++work.boolean_ops;
-      drop_slivers_by_subtraction(uncovered.subtract(best_region), tolerance);  // U ← U \ visible(W, d, p*)
+      uncovered.subtract(best_region);  // U ← U \ visible(W, d, p*)
+      // Slivers (≤ ε_A) are dropped every 64 guards, not after each: finding them needs the
+      // components of all of U, which made every iteration cost O(|U|) on large maps. Until then
+      // a sliver only costs a wasted border draw; a run of failures also triggers the cleanup.
+      if (placement.guards.size() % 64 == 0) drop_slivers_by_subtraction(uncovered, tolerance);
       boolean_s += seconds_since(start);
     }
     placement.stats = stats();
