@@ -2,6 +2,7 @@
 // vigil merge OUT DIR...
 // The experiment runner (experiments/sweep/README.md): every job of a config into OUT/runs.jsonl,
 // and the union of shard outputs.
+#include <cmath>
 #include <filesystem>
 
 #include "cli/cli_common.hpp"
@@ -22,7 +23,9 @@ int run_sweep(const Args& args) {
         "shard", po::value<std::string>(), "run only shard I of N (jobs whose index mod N is I-1)")(
         "resume", po::bool_switch(), "continue the sweep in --out: skip jobs already recorded")(
         "quiet,q", po::bool_switch(), "no progress on stderr")(
-        "dry-run", po::bool_switch(), "validate the config and count its jobs; run nothing");
+        "dry-run", po::bool_switch(), "validate the config and count its jobs; run nothing")(
+        "job-timeout", po::value<double>()->default_value(0),
+        "seconds per job before it is killed and recorded as failed (0: none; makes results machine-dependent)");
     positional.add("config", 1);
     po::variables_map vm;
     if (!parse_args(args,
@@ -46,6 +49,8 @@ int run_sweep(const Args& args) {
     o.command_line = "vigil sweep";
     for (const auto& a : args) o.command_line += " " + a;
     o.dry_run = vm["dry-run"].as<bool>();
+    o.job_timeout = vm["job-timeout"].as<double>();
+    if (!(o.job_timeout >= 0) || !std::isfinite(o.job_timeout)) throw UsageError("--job-timeout: expected seconds >= 0");
     const auto summary = sweep::run_sweep(o);
     if (o.dry_run) {
       std::cout << o.config.string() << ": valid, " << summary.jobs << " jobs" << (o.shard ? " in this shard" : "") << "\n";

@@ -294,6 +294,19 @@ TEST(CliSweep, CrashedWorkerIsRecordedAsFailedAndNotRetried) {
   EXPECT_NE(again.output.find("0 jobs run"), std::string::npos) << again.output;  // failed jobs stay recorded
 }
 
+TEST(CliSweep, JobsOverTheTimeLimitAreRecordedAsTimeouts) {
+  const auto out = scratch() / "timeout";
+  const auto r = vigil::test::run_vigil("sweep " + q(slow_config()) + " --out " + q(out) + " --job-timeout 0.01 -j 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto recs = records(out);
+  ASSERT_EQ(recs.size(), 6u);
+  for (const auto& [id, rec] : recs) {
+    EXPECT_EQ(rec["status"], "failed") << id;
+    EXPECT_EQ(rec["error_kind"], "timeout") << id;
+  }
+  EXPECT_EQ(vigil::test::run_vigil("sweep " + q(slow_config()) + " --out " + q(scratch() / "t2") + " --job-timeout -1").exit_code, 2);
+}
+
 TEST(CliSweep, BadConfigsAndCommandLinesGiveMessageAndExitCode) {
   const auto dir = scratch() / "bad";
   fs::create_directories(dir);

@@ -156,6 +156,8 @@ struct Worker {
   pid_t pid = -1;
   int jobs_fd = -1, results_fd = -1;
   std::optional<std::size_t> job;  // index into `all`
+  Clock::time_point job_start;
+  bool timed_out = false;
   std::string buffer;
 };
 
@@ -219,6 +221,7 @@ class WorkerPool {
         return;
       }
       w.job = todo.front();
+      w.job_start = Clock::now();
       todo.pop_front();
       write_all(w.jobs_fd, std::to_string(*w.job) + "\n");  // a dead worker shows as EOF below
     };
@@ -230,7 +233,23 @@ class WorkerPool {
     while (!workers.empty()) {
       std::vector<pollfd> fds;
       for (const auto& w : workers) fds.push_back({w.results_fd, POLLIN, 0});
-      if (::poll(fds.data(), fds.size(), -1) < 0) {
+      // With a job time limit, wake up when the oldest running job reaches it.
+      int wait_ms = -1;
+      if (job_timeout_ > 0) {
+        const auto now = Clock::now();
+        for (auto& w : workers) {
+          if (!w.job || w.timed_out) continue;
+          const double left = job_timeout_ - std::chrono::duration<double>(now - w.job_start).count();
+          if (left <= 0) {
+            ::kill(w.pid, SIGKILL);  // its EOF below records the job as failed
+            w.timed_out = true;
+            continue;
+          }
+          const int ms = static_cast<int>(std::ceil(left * 1000));
+          wait_ms = wait_ms < 0 ? ms : std::min(wait_ms, ms);
+        }
+      }
+      if (::poll(fds.data(), fds.size(), wait_ms) < 0) {
         if (errno == EINTR) continue;
         throw std::runtime_error("poll failed");
       }
@@ -255,7 +274,7 @@ class WorkerPool {
             if (record.is_discarded() || !record.is_object() || record.value("job", "") != all_[job].id)
               record = failed_record(config_, all_[job], "crash", "worker sent a malformed record");
             done(record);
-            assign(w);
+            if (!w.timed_out) assign(w);  // a worker being killed gets no new job
           }
           continue;
         }
@@ -264,7 +283,13 @@ class WorkerPool {
         ::waitpid(w.pid, &status, 0);
         ::close(w.results_fd);
         if (w.jobs_fd >= 0) ::close(w.jobs_fd);
-        if (w.job) done(failed_record(config_, all_[*w.job], "crash", describe_exit(status)));
+        if (w.job && w.timed_out) {
+          std::ostringstream message;
+          message << "job time limit of " << job_timeout_ << " s exceeded (worker killed)";
+          done(failed_record(config_, all_[*w.job], "timeout", message.str()));
+        } else if (w.job) {
+          done(failed_record(config_, all_[*w.job], "crash", describe_exit(status)));
+        }
         workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(i));
         if (!todo.empty() && static_cast<int>(workers.size()) < n) {
           spawn();
@@ -275,6 +300,7 @@ class WorkerPool {
   }
 
   std::vector<int> inherited_;  // parent fds a worker must not hold (runs.jsonl)
+  double job_timeout_ = 0;      // seconds per job, 0: none
 
  private:
   const SweepConfig& config_;
@@ -402,6 +428,7 @@ SweepSummary run_sweep(const SweepOptions& options) {
     ::signal(SIGPIPE, SIG_IGN);  // a dead worker's pipe: seen as EOF instead
     WorkerPool pool(config, all, options.maps_dir, out);
     pool.inherited_.push_back(fd);
+    pool.job_timeout_ = options.job_timeout;
     progress.update(0, 0);
     try {
       pool.run(todo, std::max(1, options.workers), [&](const json& record) {

@@ -22,6 +22,9 @@ struct SweepOptions {
   bool resume = false;
   bool progress = true;       // on stderr
   bool dry_run = false;       // validate and count the jobs, write nothing
+  // Seconds a job may run before its worker is killed and the job recorded as failed
+  // ("timeout"); 0: no limit. A limit makes the set of ok records depend on the machine.
+  double job_timeout = 0;
   std::string command_line;   // for the manifest
 };
 
