@@ -181,6 +181,28 @@ TEST(DisturbanceOutside, GuardsPushedOutOfWAreCountedPerPolicy) {
   EXPECT_EQ(resample.moved_into_w, 0);  // with p ~ 1/2 per draw, 100 tries always succeed here
 }
 
+TEST(DisturbanceOutside, ADroppedOnlyGuardLeavesWUnseen) {
+  const auto w = test::workspace_of(test::rect(0, 0, 10, 10));
+  const geometry::VisibilityIndex index(w.polygons);
+  const std::vector<Point> guards = {{0, 5}};  // on the wall: about half the draws leave W
+  const RangeModel range{std::numeric_limits<double>::infinity(), 24};
+  const PositionSettings s{0.2, 0.1, 1, PerturbationMode::per_guard, OutsidePolicy::sees_nothing};
+  int dropped = 0, kept = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    Rng rng(seed);
+    const auto r = perturbed_coverage(w, index, guards, range, s, rng);
+    if (r.dropped == 1) {
+      EXPECT_NEAR(r.coverage_pct, 0.0, 1e-9);
+      ++dropped;
+    } else {
+      EXPECT_NEAR(r.coverage_pct, 100.0, 1e-6);  // a convex room: one guard inside sees it all
+      ++kept;
+    }
+  }
+  EXPECT_GT(dropped, 0);
+  EXPECT_GT(kept, 0);
+}
+
 TEST(DisturbanceRange, FullRangeKeepsCoverageAndLessRangeNeverSeesMore) {
   const auto& s = office(2);
   EXPECT_NEAR(range_reduction(s.workspace, *s.index, s.guards, s.range, 1.0).coverage_pct, 100.0, 1e-6);
