@@ -28,9 +28,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool same_kind(const nlohmann::json& a, const nlohmann::json& b) {
-  if (a.is_number() && b.is_number()) return !(a.is_number_integer() && b.is_number_float());
-  return a.type() == b.type();
+// `value` may stand for `default_value`: same JSON type, except that an integer may be given
+// for a float parameter (boundary=1), never a float for an integer one (samples=2.5).
+bool same_kind(const nlohmann::json& value, const nlohmann::json& default_value) {
+  if (value.is_number() && default_value.is_number())
+    return !(default_value.is_number_integer() && value.is_number_float());
+  return value.type() == default_value.type();
 }
 
 }  // namespace

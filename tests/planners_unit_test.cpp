@@ -146,6 +146,11 @@ TEST(PlannersRegistry, RejectsUnknownAlgorithmAndParameters) {
   EXPECT_EQ(p["samples"], 5);
   EXPECT_EQ(p["reduce"], true);
   EXPECT_TRUE(p.contains("area_tolerance"));
+  // An integer stands for a float parameter (stored as a float); a float never for an integer one.
+  const auto bp = resolve_params("bp", {{"boundary", 1}});
+  EXPECT_TRUE(bp["boundary"].is_number_float());
+  EXPECT_EQ(bp["boundary"].get<double>(), 1.0);
+  EXPECT_THROW(resolve_params("rds", {{"samples", 2.5}}), ParamError);
 }
 
 // A planner that forgets part of an L-shaped room: plan_guards must refuse its result.
