@@ -525,15 +525,38 @@ PolylineSet PolylineSet::from_rings(const std::vector<Ring>& rings) {
 
 PolylineSet& PolylineSet::subtract(const Region& region) {
   if (lines_.empty() || region.empty()) return *this;
+  // Only the lines whose box meets the region's go through Clipper: one guard's region touches a
+  // few of the hundreds of δB loops on a large map, and clipping all of them per guard made BP's
+  // Part I quadratic (rus06: 14 ms per guard).
+  Region::GridBox box;
+  for (const auto& piece : region.pieces_) {
+    box.xmin = std::min(box.xmin, piece.box.xmin), box.xmax = std::max(box.xmax, piece.box.xmax);
+    box.ymin = std::min(box.ymin, piece.box.ymin), box.ymax = std::max(box.ymax, piece.box.ymax);
+  }
+  std::vector<Region::GridRing> kept;
   cl::Clipper clipper;
-  for (const auto& line : lines_) clipper.AddPath(to_path(line), cl::ptSubject, false);
+  bool any = false;
+  for (auto& line : lines_) {
+    Region::GridBox lb;
+    for (const auto& g : line) {
+      lb.xmin = std::min(lb.xmin, g.x), lb.xmax = std::max(lb.xmax, g.x);
+      lb.ymin = std::min(lb.ymin, g.y), lb.ymax = std::max(lb.ymax, g.y);
+    }
+    if (lb.overlaps(box)) {
+      clipper.AddPath(to_path(line), cl::ptSubject, false);
+      any = true;
+    } else {
+      kept.push_back(std::move(line));
+    }
+  }
+  lines_ = std::move(kept);
+  if (!any) return *this;
   for (const auto& ring : region.merged_rings()) clipper.AddPath(to_path(ring), cl::ptClip, true);
   cl::PolyTree tree;
   if (!clipper.Execute(cl::ctDifference, tree, cl::pftNonZero, cl::pftNonZero))
     throw std::runtime_error("polyline clipping failed");
   cl::Paths open;
   cl::OpenPathsFromPolyTree(tree, open);
-  lines_.clear();
   for (const auto& path : open)
     if (path.size() >= 2) lines_.push_back(from_path(path));
   return *this;
