@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/guard_file.hpp"
 #include "cli/job_options.hpp"
 #include "common/input_error.hpp"
 #include "experiments/draw/draw.hpp"
@@ -12,21 +13,6 @@
 namespace vigil::cli {
 
 namespace {
-
-nlohmann::json read_solution(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto upto = std::min<std::size_t>(e.byte, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
-    throw InputError(path, line, std::string("invalid JSON: ") + e.what());
-  }
-}
 
 geometry::RangeModel solution_range(const nlohmann::json& s, const std::string& path) {
   geometry::RangeModel range;
@@ -97,7 +83,7 @@ int run_draw(const Args& args) {
     auto free_space = free_space_options(vm, experiments::kPaperRelevance);
     if (vm.count("solution")) {
       solution_path = vm["solution"].as<std::string>();
-      solution = read_solution(solution_path);
+      solution = read_json_file(solution_path);
       if (!solution.is_object()) throw InputError(solution_path, 0, "expected a JSON object");
       // Guards were placed in the workspace the solution names; draw in that one unless told.
       if (solution.contains("workspace") && solution["workspace"].is_object()) {

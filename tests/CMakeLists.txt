@@ -6,7 +6,7 @@ file(GLOB VIGIL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tes
 foreach(source ${VIGIL_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE vigil_geometry vigil_planners vigil_distance vigil_tsp nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE vigil_pipeline vigil_geometry vigil_planners vigil_distance vigil_tsp nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE VIGIL_EXE="$<TARGET_FILE:vigil>"
                                              VIGIL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(name MATCHES "^experiments_(sweep|disturbance)")  # experiments/sweep, experiments/disturbance

@@ -9,18 +9,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/pipeline/pipeline.hpp"
 #include "tests/test_support.hpp"
 
 namespace vigil::test {
 namespace {
-
-nlohmann::json strip_timing(nlohmann::json j) {
-  if (j.is_object()) {
-    j.erase("timing_s");
-    for (auto& [key, value] : j.items()) value = strip_timing(value);
-  }
-  return j;
-}
 
 class PlanCli : public ::testing::Test {
  protected:
@@ -67,7 +60,7 @@ TEST_F(PlanCli, PlaceThenTourEqualsPlan) {
   const auto plan = run("plan generated:maze:2 --algorithm cpp --range 4 --reduce --tsp-seed 3", "plan.json");
   run("place generated:maze:2 --algorithm cpp --range 4 --reduce", "place.json");
   const auto toured = run("tour generated:maze:2 --seed 3 --solution " + (dir / "place.json").string(), "tour.json");
-  EXPECT_EQ(strip_timing(plan).dump(), strip_timing(toured).dump());
+  EXPECT_EQ(experiments::without_timings(plan).dump(), experiments::without_timings(toured).dump());
   EXPECT_EQ(plan["workspace"]["relevance"], 0.05);  // the paper's filter, also used by the tour
 }
 

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "experiments/pipeline/pipeline.hpp"
 #include "tests/test_support.hpp"
 
 namespace {
@@ -44,16 +45,6 @@ std::vector<std::string> lines_of(const fs::path& path) {
   return lines;
 }
 
-json strip_timings(json j) {
-  if (j.is_object()) {
-    j.erase("timing_s");
-    for (auto& [k, v] : j.items()) v = strip_timings(v);
-  } else if (j.is_array()) {
-    for (auto& v : j) v = strip_timings(v);
-  }
-  return j;
-}
-
 // job id -> record without timings; fails the test on a duplicate id or an unparsable line.
 std::map<std::string, json> records(const fs::path& out) {
   std::map<std::string, json> by_id;
@@ -61,7 +52,7 @@ std::map<std::string, json> records(const fs::path& out) {
     const json r = json::parse(line, nullptr, false);
     EXPECT_FALSE(r.is_discarded()) << line;
     if (r.is_discarded()) continue;
-    EXPECT_TRUE(by_id.emplace(r["job"].get<std::string>(), strip_timings(r)).second) << "duplicate " << r["job"];
+    EXPECT_TRUE(by_id.emplace(r["job"].get<std::string>(), vigil::experiments::without_timings(r)).second) << "duplicate " << r["job"];
   }
   return by_id;
 }

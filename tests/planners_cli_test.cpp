@@ -6,18 +6,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/pipeline/pipeline.hpp"
 #include "tests/test_support.hpp"
 
 namespace vigil::test {
 namespace {
-
-nlohmann::json strip_timing(nlohmann::json j) {
-  if (j.is_object()) {
-    j.erase("timing_s");
-    for (auto& [key, value] : j.items()) value = strip_timing(value);
-  }
-  return j;
-}
 
 nlohmann::json read(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -47,7 +40,7 @@ TEST_F(PlaceCli, SolutionFileIsCompleteAndDeterministic) {
   EXPECT_EQ(a["params"]["samples"], 25);
   EXPECT_EQ(a["params"]["reduce"], true);
   EXPECT_EQ(a["coverage"]["uncovered_area"].get<double>() <= 1e-6, true);
-  EXPECT_EQ(strip_timing(a).dump(2), strip_timing(b).dump(2));
+  EXPECT_EQ(experiments::without_timings(a).dump(2), experiments::without_timings(b).dump(2));
   EXPECT_NE(a["guards"], c["guards"]);
 }
 
