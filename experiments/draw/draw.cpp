@@ -104,6 +104,40 @@ const Rgb kText{0.0, 0.0, 0.0};
 const std::vector<Rgb> kSeries = {{0.35, 0.35, 0.35}, {0.12, 0.47, 0.71}, {0.17, 0.63, 0.17},
                                   {1.0, 0.5, 0.05},   {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.09, 0.75, 0.81}};
 
+// The plot area of a chart, in device units.
+struct PlotArea {
+  double left, top, width, height;
+};
+
+// The two axes of a chart and their labels (Figs. 8 and 10 share the layout).
+void axes(cairo_t* cr, const PlotArea& a, int height_px, const std::string& x_label, const std::string& y_label) {
+  set(cr, kText);
+  cairo_move_to(cr, a.left, a.top);
+  cairo_line_to(cr, a.left, a.top + a.height);
+  cairo_line_to(cr, a.left + a.width, a.top + a.height);
+  cairo_stroke(cr);
+  text(cr, a.left + a.width / 2, height_px - 14, x_label, 12, 0.5);
+  cairo_save(cr);
+  cairo_translate(cr, 20, a.top + a.height / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text(cr, 0, 0, y_label, 12, 0.5);
+  cairo_restore(cr);
+}
+
+// One legend row per series right of the plot: its marker (`mark` adds the path at the row's
+// origin) in the series colour, then its label.
+template <class Label, class Mark>
+void legend(cairo_t* cr, const PlotArea& a, std::size_t series, Label label, Mark mark) {
+  for (std::size_t s = 0; s < series; ++s) {
+    const double y = a.top + 10 + s * 20;
+    set(cr, kSeries[s % kSeries.size()]);
+    mark(a.left + a.width, y);
+    cairo_fill(cr);
+    set(cr, kText);
+    text(cr, a.left + a.width + 35, y + 2, label(s), 12);
+  }
+}
+
 }  // namespace
 
 ImageFormat format_of(const std::filesystem::path& file) {
@@ -240,25 +274,11 @@ void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int
     set(cr, kText);
     text(cr, left + (c + 0.5) * group_w, top_margin + plot_h + 18, chart.categories[c], 12, 0.5);
   }
-  set(cr, kText);
-  cairo_move_to(cr, left, top_margin);
-  cairo_line_to(cr, left, top_margin + plot_h);
-  cairo_line_to(cr, left + plot_w, top_margin + plot_h);
-  cairo_stroke(cr);
-  text(cr, left + plot_w / 2, height_px - 14, chart.x_label, 12, 0.5);
-  cairo_save(cr);
-  cairo_translate(cr, 20, top_margin + plot_h / 2);
-  cairo_rotate(cr, -M_PI / 2);
-  text(cr, 0, 0, chart.y_label, 12, 0.5);
-  cairo_restore(cr);
-  for (std::size_t s = 0; s < n_ser; ++s) {
-    const double y = top_margin + 10 + s * 20;
-    set(cr, kSeries[s % kSeries.size()]);
-    cairo_rectangle(cr, left + plot_w + 15, y - 10, 14, 14);
-    cairo_fill(cr);
-    set(cr, kText);
-    text(cr, left + plot_w + 35, y + 2, chart.series[s].label, 12);
-  }
+  axes(cr, {left, top_margin, plot_w, plot_h}, height_px, chart.x_label, chart.y_label);
+  legend(cr, {left, top_margin, plot_w, plot_h}, n_ser, [&](std::size_t s) { return chart.series[s].label; },
+         [&](double x, double y) {
+           cairo_rectangle(cr, x + 15, y - 10, 14, 14);
+         });
   canvas.finish();
 }
 
@@ -316,25 +336,11 @@ void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& ou
     }
     cairo_fill(cr);
   }
-  set(cr, kText);
-  cairo_move_to(cr, left, top_margin);
-  cairo_line_to(cr, left, top_margin + plot_h);
-  cairo_line_to(cr, left + plot_w, top_margin + plot_h);
-  cairo_stroke(cr);
-  text(cr, left + plot_w / 2, height_px - 14, chart.x_label, 12, 0.5);
-  cairo_save(cr);
-  cairo_translate(cr, 20, top_margin + plot_h / 2);
-  cairo_rotate(cr, -M_PI / 2);
-  text(cr, 0, 0, chart.y_label, 12, 0.5);
-  cairo_restore(cr);
-  for (std::size_t s = 0; s < chart.series.size(); ++s) {
-    const double y = top_margin + 10 + s * 20;
-    set(cr, kSeries[s % kSeries.size()]);
-    cairo_arc(cr, left + plot_w + 22, y - 3, 5, 0, 2 * M_PI);
-    cairo_fill(cr);
-    set(cr, kText);
-    text(cr, left + plot_w + 35, y + 2, chart.series[s].label, 12);
-  }
+  axes(cr, {left, top_margin, plot_w, plot_h}, height_px, chart.x_label, chart.y_label);
+  legend(cr, {left, top_margin, plot_w, plot_h}, chart.series.size(), [&](std::size_t s) { return chart.series[s].label; },
+         [&](double x, double y) {
+           cairo_arc(cr, x + 22, y - 3, 5, 0, 2 * M_PI);
+         });
   canvas.finish();
 }
 
