@@ -15,13 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using vigil::test::run_vigil;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
@@ -48,7 +41,7 @@ class Draw : public ::testing::Test {
     fs::create_directories(dir_);
     const auto r = run_vigil("plan generated:office:1 --algorithm rds --range 5 -o " + (dir_ / "sol.json").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto solution = nlohmann::json::parse(slurp(dir_ / "sol.json"));
+    const auto solution = nlohmann::json::parse(vigil::test::read_text(dir_ / "sol.json"));
     guards_ = solution["guards"].size();
     ASSERT_GT(guards_, 1u);
     ASSERT_TRUE(solution["tour"]["path"].is_array());
@@ -58,7 +51,7 @@ class Draw : public ::testing::Test {
     const auto r = run_vigil("draw generated:office:1 --solution " + (dir_ / "sol.json").string() + " " + flags + " -o " +
                              (dir_ / out).string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    return slurp(dir_ / out);
+    return vigil::test::read_text(dir_ / out);
   }
   static inline fs::path dir_;
   static inline std::size_t guards_ = 0;
@@ -98,7 +91,7 @@ TEST_F(Draw, PdfAndMapOnly) {
   EXPECT_EQ(draw("map.pdf").substr(0, 5), "%PDF-");
   const auto r = run_vigil("draw generated:office:1 -o " + (dir_ / "bare.svg").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(count(slurp(dir_ / "bare.svg"), guard_fill()), 0u);
+  EXPECT_EQ(count(vigil::test::read_text(dir_ / "bare.svg"), guard_fill()), 0u);
 }
 
 TEST_F(Draw, Errors) {

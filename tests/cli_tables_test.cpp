@@ -18,13 +18,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using vigil::test::run_vigil;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 json record(const std::string& map, const std::string& range, const std::string& algorithm, int seed, int guards, double length) {
   return {{"job", map + "/d=" + range + "/" + algorithm + "/seed=" + std::to_string(seed)},
           {"map", map + ".txt"}, {"map_label", map},
@@ -92,25 +85,25 @@ TEST(CliTables, WritesEveryTableAndIsOrderIndependent) {
     EXPECT_TRUE(fs::exists(a / "tables" / (std::string(file) + ".md"))) << file;
     EXPECT_TRUE(fs::exists(a / "tables" / (std::string(file) + ".csv"))) << file;
   }
-  EXPECT_NE(slurp(a / "tables" / "failures.md").find("beta/d=4/RDS/seed=4"), std::string::npos);
-  const auto comparison = slurp(a / "tables" / "comparison.md");
+  EXPECT_NE(vigil::test::read_text(a / "tables" / "failures.md").find("beta/d=4/RDS/seed=4"), std::string::npos);
+  const auto comparison = vigil::test::read_text(a / "tables" / "comparison.md");
   EXPECT_NE(comparison.find("Paper columns skipped: VIGIL_SHARED_DIR is unset"), std::string::npos) << comparison;
   EXPECT_EQ(comparison.find("(paper)"), std::string::npos);
-  EXPECT_NE(slurp(a / "tables" / "index.md").find("table3_rds_samples: no RDS run with samples m = 1"), std::string::npos);
+  EXPECT_NE(vigil::test::read_text(a / "tables" / "index.md").find("table3_rds_samples: no RDS run with samples m = 1"), std::string::npos);
   // Table 5 in CSV: CPP rows are exactly 1.00.
-  const auto t5 = slurp(a / "tables" / "table5_ratios_by_range.csv");
+  const auto t5 = vigil::test::read_text(a / "tables" / "table5_ratios_by_range.csv");
   EXPECT_NE(t5.find("inf,CPP,2,1.00,0.00,1.00,0.00\n"), std::string::npos) << t5;
   for (const auto& entry : fs::directory_iterator(a / "tables")) {
     const auto name = entry.path().filename().string();
     if (name.rfind("fig10_", 0) == 0) continue;  // wall clock, differs by design
-    EXPECT_EQ(slurp(entry.path()), slurp(b / "tables" / name)) << name;
+    EXPECT_EQ(vigil::test::read_text(entry.path()), vigil::test::read_text(b / "tables" / name)) << name;
   }
   for (const char* fig : {"fig8_gr.svg", "fig8_lr.svg"}) {
-    const auto svg = slurp(a / "figures" / fig);
+    const auto svg = vigil::test::read_text(a / "figures" / fig);
     EXPECT_NE(svg.find("<svg"), std::string::npos) << fig;
-    EXPECT_EQ(svg, slurp(b / "figures" / fig)) << fig;
+    EXPECT_EQ(svg, vigil::test::read_text(b / "figures" / fig)) << fig;
   }
-  for (const char* fig : {"fig8_gr.png", "fig8_lr.png", "fig10_time_vs_guards.png"}) EXPECT_EQ(slurp(a / "figures" / fig).substr(1, 3), "PNG") << fig;
+  for (const char* fig : {"fig8_gr.png", "fig8_lr.png", "fig10_time_vs_guards.png"}) EXPECT_EQ(vigil::test::read_text(a / "figures" / fig).substr(1, 3), "PNG") << fig;
 }
 
 TEST(CliTables, BadRecordExitsWithFileAndLine) {
@@ -132,7 +125,7 @@ TEST(CliTables, ComparisonWithTheSharedPaperTables) {
   std::ofstream(dir / "tables" / "table3_rds_samples.md") << "stale";  // from an earlier run: removed
   const auto r = run_vigil("tables " + dir.string() + " --paper-dir " + shared.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto comparison = slurp(dir / "tables" / "comparison.md");
+  const auto comparison = vigil::test::read_text(dir / "tables" / "comparison.md");
   // dense at d = 4 is Fig. 11 of Appendix B: CPP 285 guards, 270 m in the paper.
   EXPECT_NE(comparison.find("| dense | 4 | CPP | 1 | 285 | 40.0 | -245.0 | 270 | 200.0 | -70.0 |"), std::string::npos) << comparison;
   EXPECT_NE(comparison.find("GR (paper)"), std::string::npos);

@@ -287,10 +287,7 @@ TEST(MapParse, FuzzGarbage) {
 
 TEST(MapParse, FuzzMutatedRealMap) {
   VIGIL_REQUIRE_SHARED(shared);
-  std::ifstream in(shared / "maps" / "potholes.txt");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string original = buffer.str();
+  const std::string original = vigil::test::read_text(shared / "maps" / "potholes.txt");
   Rng rng(7);
   for (int round = 0; round < 500; ++round) {
     std::string text = original;

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace vigil::test {
@@ -23,6 +25,14 @@ inline std::optional<std::filesystem::path> shared_dir() {
   const auto var##_opt = ::vigil::test::shared_dir();                                          \
   if (!var##_opt) GTEST_SKIP() << "VIGIL_SHARED_DIR is unset or missing: shared data absent"; \
   const std::filesystem::path var = *var##_opt
+
+// The whole file as bytes ("" when it cannot be opened).
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 struct CommandResult {
   int exit_code = -1;
