@@ -106,21 +106,6 @@ class Progress {
 // Parent -> worker: "INDEX\n" per job. Worker -> parent: "LENGTH\n" + one record line. EOF on the
 // job pipe tells a worker to exit; EOF on its result pipe tells the parent it is gone.
 
-bool write_all(int fd, const std::string& data) {
-  const char* p = data.data();
-  std::size_t left = data.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 [[noreturn]] void worker_main(int jobs_fd, int results_fd, const SweepConfig& config, const std::vector<Job>& all,
                               const std::filesystem::path& maps_dir, const std::filesystem::path& out_dir) {
   EnvironmentCache cache(config, maps_dir);

@@ -43,18 +43,23 @@ RunsFile read_runs(const std::filesystem::path& path, bool repair) {
   return result;
 }
 
-void append_line(int fd, const std::string& line) {
-  const char* data = line.data();
-  std::size_t left = line.size();
+bool write_all(int fd, const std::string& data) {
+  const char* p = data.data();
+  std::size_t left = data.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
+    const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::system_error(errno, std::generic_category(), "writing runs.jsonl");
+      return false;
     }
-    data += n;
+    p += n;
     left -= static_cast<std::size_t>(n);
   }
+  return true;
+}
+
+void append_line(int fd, const std::string& line) {
+  if (!write_all(fd, line)) throw std::system_error(errno, std::generic_category(), "writing runs.jsonl");
   ::fdatasync(fd);
 }
 

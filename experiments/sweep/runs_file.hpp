@@ -19,6 +19,9 @@ struct RunsFile {
 // naming its line; a bad last line is reported as torn_tail and, when `repair`, cut off the file.
 RunsFile read_runs(const std::filesystem::path& path, bool repair);
 
+// Writes all of `data` to `fd`, retrying short and interrupted writes; false on an error (errno set).
+bool write_all(int fd, const std::string& data);
+
 // Appends `line` (which must end in '\n') to the open file with one write() and fdatasync, so that
 // a reader or a SIGKILL sees either the whole line or none of it.
 void append_line(int fd, const std::string& line);
