@@ -23,8 +23,9 @@ void expect_complete(const geometry::Workspace& w, const std::string& algorithm,
   const auto report = geometry::verify_coverage(w, index, result.placement.guards, range);
   EXPECT_TRUE(report.complete()) << w.name << " " << algorithm << " d=" << d << " uncovered " << report.uncovered_area;
   EXPECT_GT(result.placement.guards.size(), 0u);
-  if (reduce)
+  if (reduce) {
     EXPECT_LE(result.placement.guards.size(), result.placement.stats["guards_planned"].get<std::size_t>());
+  }
 }
 
 geometry::Workspace workspace(const std::string& spec) {
