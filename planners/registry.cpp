@@ -58,6 +58,7 @@ Params common_params() {
   return {{"reduce", false},
           {"reduce_rule0", false},
           {"reduce_passes", 1},
+          {"reduce_uncovered", "unpaired"},
           {"area_tolerance", geometry::kDefaultAreaTolerance}};
 }
 
@@ -119,6 +120,11 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     options.rule0 = result.params["reduce_rule0"].get<bool>();
     options.passes = result.params["reduce_passes"].get<int>();
     if (options.passes < 1) throw ParamError("reduce_passes must be at least 1");
+    try {
+      options.uncovered = parse_reduce_uncovered(result.params["reduce_uncovered"].get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw ParamError(e.what());
+    }
     start = std::chrono::steady_clock::now();
     auto reduced = reduce_guards(input.workspace, input.index, input.range, result.placement.guards, options);
     timing["reduce"] = seconds_since(start);

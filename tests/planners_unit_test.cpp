@@ -2,6 +2,8 @@
 // rule, reduction invariants, parameter handling and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "geometry/map/map_source.hpp"
@@ -119,15 +121,45 @@ TEST(PlannersReduce, NeverIncreasesTheCountAndKeepsCoverage) {
   for (double d : {kInf, 3.0}) {
     const RangeModel range{d, 24};
     const auto planned = plan_guards("cpp", {w, index, range, Params::object(), 1});
-    for (bool rule0 : {false, true}) {
+    for (int variant = 0; variant < 3; ++variant) {
+      const bool rule0 = variant == 1;
       ReduceOptions options;
       options.rule0 = rule0;
       options.passes = rule0 ? 3 : 1;
+      if (variant == 2) options.uncovered = ReduceOptions::Uncovered::kOthers;
       const auto reduced = reduce_guards(w, index, range, planned.placement.guards, options);
       EXPECT_LE(reduced.guards.size(), planned.placement.guards.size());
       EXPECT_TRUE(geometry::verify_coverage(w, index, reduced.guards, range).complete()) << d;
     }
   }
+}
+
+// The two readings of U in Part IV step 4, worked by hand on a corridor [0, 7.9] x [0, 1] with d = 3
+// (24-gon: reach 2.93-3 m along the corridor). Guards s = 4.5, t = 5 (pair 0.5 m apart) and u = 0.5,
+// u2 = 1.2 (pair 0.7 m), all at y = 0.5. s sees [1.57, 7.43], t [2.07, 7.9], u and u2 cover [0, 4.13].
+//  unpaired (literal): U = W; s and t each see something the other does not ([1.57, 2.07) and
+//    (7.43, 7.9]) and their midpoint misses both ends -> (d), keep both; then U = [0, 1.57) and the
+//    pair u, u2 -> (a), their midpoint: 3 guards.
+//  others: u and u2 see [1.57, 2.07), so P_s ⊆ P'_s -> (c), keep t; then u, u2 -> (a): 2 guards.
+TEST(PlannersReduce, TheTwoReadingsOfUDifferAsWorkedByHand) {
+  const auto corridor = test::workspace_of(rect(0, 0, 7.9, 1));
+  const geometry::VisibilityIndex index(corridor.polygons);
+  const RangeModel range{3.0, 24};
+  const std::vector<geometry::Point> guards = {{4.5, 0.5}, {5.0, 0.5}, {0.5, 0.5}, {1.2, 0.5}};
+  ASSERT_TRUE(geometry::verify_coverage(corridor, index, guards, range).complete());
+  ReduceOptions literal, others;
+  others.uncovered = ReduceOptions::Uncovered::kOthers;
+  const auto a = reduce_guards(corridor, index, range, guards, literal);
+  const auto b = reduce_guards(corridor, index, range, guards, others);
+  EXPECT_EQ(a.guards.size(), 3u);
+  EXPECT_EQ(a.stats["passes"][0]["case_d"], 1);
+  EXPECT_EQ(b.guards.size(), 2u);
+  EXPECT_EQ(b.stats["passes"][0]["case_c"], 1);
+  EXPECT_NE(std::find(b.guards.begin(), b.guards.end(), geometry::Point{5.0, 0.5}), b.guards.end());  // t kept
+  EXPECT_EQ(b.stats["uncovered"], "others");
+  EXPECT_TRUE(geometry::verify_coverage(corridor, index, a.guards, range).complete());
+  EXPECT_TRUE(geometry::verify_coverage(corridor, index, b.guards, range).complete());
+  EXPECT_THROW(parse_reduce_uncovered("unpaired "), std::invalid_argument);
 }
 
 TEST(PlannersReduce, SegmentInWorkspace) {

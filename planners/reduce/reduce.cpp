@@ -22,7 +22,162 @@ struct Pair {
   double distance;
 };
 
+struct Cases {
+  std::uint64_t a = 0, b = 0, c = 0, d = 0, zero = 0, midpoint_outside = 0;
+};
+
+// What every step needs: the workspace's visibility, the range, the "= ∅" tolerance and counters.
+struct Context {
+  const geometry::VisibilityIndex& index;
+  const geometry::RangeModel& range;
+  double tol;
+  bool rule0;
+  std::uint64_t visibility_queries = 0, boolean_ops = 0;
+
+  Region visible_region(Point p) {
+    ++visibility_queries;
+    return Region::from_ring(index.visible(p, range));
+  }
+};
+
+// The decision of step 5 for one pair, given P_s, P'_s (already intersected with U).
+enum class Decision { kDropBoth, kMidpoint, kKeepFirst, kKeepSecond, kKeepBoth };
+
+// Cases (0), (a)-(d) of §4.3 step 5 in that order; `vp` is filled when the midpoint is computed.
+Decision judge_pair(Point gs, Point gt, const Region& ps, const Region& pt, Context& ctx, Cases& cases,
+                    Region& vp) {
+  const Region both = ps | pt;
+  ctx.boolean_ops += 1;
+  if (ctx.rule0 && both.area() <= ctx.tol) {  // rule (0), not in the paper
+    ++cases.zero;
+    return Decision::kDropBoth;
+  }
+  const Point mid = 0.5 * (gs + gt);
+  if (ctx.index.contains(mid)) {
+    vp = ctx.visible_region(mid);
+    ctx.boolean_ops += 1;
+    if ((both - vp).area() <= ctx.tol) {  // (a): the midpoint sees all that either saw
+      ++cases.a;
+      return Decision::kMidpoint;
+    }
+  } else {
+    ++cases.midpoint_outside;  // cannot happen in exact arithmetic (gs sees gt); counted, (a) skipped
+  }
+  const double area_s = ps.area(), area_t = pt.area();
+  ctx.boolean_ops += 2;
+  if (area_s > area_t && (pt - ps).area() <= ctx.tol) {  // (b): keep g_s
+    ++cases.b;
+    return Decision::kKeepFirst;
+  }
+  if ((ps - pt).area() <= ctx.tol) {  // (c): keep g'_s
+    ++cases.c;
+    return Decision::kKeepSecond;
+  }
+  ++cases.d;  // (d): keep both
+  return Decision::kKeepBoth;
+}
+
+// Steps 4-7, literal reading: U = W minus what the unpaired guards see, and each judged pair
+// subtracts what its kept guards see. Returns U at the end (W minus every kept guard's view).
+Region judge_with_unpaired(const std::vector<Point>& guards, const std::vector<bool>& paired,
+                           const std::vector<Pair>& matching, const geometry::Workspace& workspace, Context& ctx,
+                           std::vector<Point>& kept, std::vector<Point>& dropped, Cases& cases) {
+  std::vector<geometry::Ring> unpaired_views;
+  for (std::size_t i = 0; i < guards.size(); ++i)
+    if (!paired[i]) {
+      kept.push_back(guards[i]);
+      ++ctx.visibility_queries;
+      unpaired_views.push_back(ctx.index.visible(guards[i], ctx.range));
+    }
+  Region uncovered = workspace.region;
+  uncovered.subtract(Region::union_of(unpaired_views));
+  ctx.boolean_ops += 2;
+  for (const Pair& pair : matching) {
+    const Point gs = guards[pair.a], gt = guards[pair.b];
+    const Region vs = ctx.visible_region(gs), vt = ctx.visible_region(gt);
+    const Region ps = vs & uncovered, pt = vt & uncovered;
+    ctx.boolean_ops += 3;
+    Region vp;
+    switch (judge_pair(gs, gt, ps, pt, ctx, cases, vp)) {
+      case Decision::kDropBoth: dropped.insert(dropped.end(), {gs, gt}); break;
+      case Decision::kMidpoint:
+        kept.push_back(0.5 * (gs + gt));
+        dropped.insert(dropped.end(), {gs, gt});
+        uncovered.subtract(vp);
+        break;
+      case Decision::kKeepFirst: kept.push_back(gs), dropped.push_back(gt), uncovered.subtract(vs); break;
+      case Decision::kKeepSecond: kept.push_back(gt), dropped.push_back(gs), uncovered.subtract(vt); break;
+      case Decision::kKeepBoth: kept.insert(kept.end(), {gs, gt}), uncovered.subtract(vs).subtract(vt); break;
+    }
+  }
+  return uncovered;
+}
+
+// Steps 4-7 with U = W minus what every other current guard sees: for each pair in order, the
+// part of vis(g_s) ∪ vis(g'_s) that no other guard of the current set sees. Only guards whose
+// view's bounding box meets the pair's can matter. Returns W minus every kept guard's view.
+Region judge_with_others(const std::vector<Point>& guards, const std::vector<Pair>& matching,
+                         const geometry::Workspace& workspace, Context& ctx, std::vector<Point>& kept,
+                         std::vector<Point>& dropped, Cases& cases) {
+  struct Current {
+    Point at;
+    geometry::Ring view;
+    geometry::BBox box;
+    bool alive = true;
+  };
+  std::vector<Current> current;
+  current.reserve(guards.size() + matching.size());
+  auto add = [&](Point g, geometry::Ring view) {
+    const geometry::BBox box = geometry::bbox(view);
+    current.push_back({g, std::move(view), box, true});
+  };
+  for (const Point& g : guards) {
+    ++ctx.visibility_queries;
+    add(g, ctx.index.visible(g, ctx.range));
+  }
+  for (const Pair& pair : matching) {
+    Current &s = current[pair.a], &t = current[pair.b];
+    const Point gs = s.at, gt = t.at;
+    geometry::BBox box = s.box;
+    box.add({t.box.xmin, t.box.ymin});
+    box.add({t.box.xmax, t.box.ymax});
+    std::vector<geometry::Ring> others;
+    for (std::size_t i = 0; i < current.size(); ++i)
+      if (current[i].alive && i != pair.a && i != pair.b && current[i].box.overlaps(box))
+        others.push_back(current[i].view);
+    const Region vs = Region::from_ring(s.view), vt = Region::from_ring(t.view);
+    const Region seen_by_others = Region::union_of(others);
+    const Region ps = vs - seen_by_others, pt = vt - seen_by_others;
+    ctx.boolean_ops += 3;
+    Region vp;
+    const Decision decision = judge_pair(gs, gt, ps, pt, ctx, cases, vp);
+    const bool keep_s = decision == Decision::kKeepBoth || decision == Decision::kKeepFirst;
+    const bool keep_t = decision == Decision::kKeepBoth || decision == Decision::kKeepSecond;
+    s.alive = keep_s;
+    t.alive = keep_t;
+    if (!s.alive) dropped.push_back(gs);
+    if (!t.alive) dropped.push_back(gt);
+    if (decision == Decision::kMidpoint) {
+      ++ctx.visibility_queries;
+      add(0.5 * (gs + gt), ctx.index.visible(0.5 * (gs + gt), ctx.range));
+    }
+  }
+  std::vector<geometry::Ring> views;
+  for (const Current& c : current)
+    if (c.alive) kept.push_back(c.at), views.push_back(c.view);
+  Region uncovered = workspace.region;
+  uncovered.subtract(Region::union_of(views));
+  ctx.boolean_ops += 2;
+  return uncovered;
+}
+
 }  // namespace
+
+ReduceOptions::Uncovered parse_reduce_uncovered(const std::string& name) {
+  if (name == "unpaired") return ReduceOptions::Uncovered::kUnpaired;
+  if (name == "others") return ReduceOptions::Uncovered::kOthers;
+  throw std::invalid_argument("reduce_uncovered must be 'unpaired' or 'others', got '" + name + "'");
+}
 
 bool segment_in_workspace(const geometry::VisibilityIndex& index, Point p, Point q) {
   if (!index.contains(p) || !index.contains(q)) return false;
@@ -36,12 +191,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
   const double tol = options.area_tolerance;
   ReduceResult result;
   result.stats = {{"guards_before", guards.size()}, {"passes", nlohmann::json::array()}};
-  std::uint64_t visibility_queries = 0, boolean_ops = 0;
-
-  auto visible_region = [&](Point p) {
-    ++visibility_queries;
-    return Region::from_ring(index.visible(p, range));
-  };
+  Context ctx{index, range, tol, options.rule0};
 
   for (int pass = 0; pass < options.passes; ++pass) {
     const std::size_t n = guards.size();
@@ -55,7 +205,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
         if (!(dist <= range.range)) continue;
         if (guards[i] != guards[j]) {
           if (!have_sight[i]) {
-            ++visibility_queries;
+            ++ctx.visibility_queries;
             sight[i] = index.visible(guards[i], kUnlimited);
             have_sight[i] = true;
           }
@@ -73,72 +223,15 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
         matching.push_back(p);
       }
 
-    // Step 4: U = W minus what the unpaired guards see.
+    // Steps 4-7 under one of the two readings of U; both fill kept/dropped and the case counts.
     std::vector<Point> kept;
-    std::vector<geometry::Ring> unpaired_views;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!paired[i]) {
-        kept.push_back(guards[i]);
-        ++visibility_queries;
-        unpaired_views.push_back(index.visible(guards[i], range));
-      }
-    Region uncovered = workspace.region;
-    uncovered.subtract(Region::union_of(unpaired_views));
-    boolean_ops += 2;
-
-    // Steps 5-7: the pairs in order of distance, cases (a)-(d) in that order (§6.8).
-    std::uint64_t case_a = 0, case_b = 0, case_c = 0, case_d = 0, case_0 = 0, midpoint_outside = 0;
     std::vector<Point> dropped;  // guards of the input set that this pass removed
-    for (const Pair& pair : matching) {
-      const Point gs = guards[pair.a], gt = guards[pair.b];
-      const Region vs = visible_region(gs), vt = visible_region(gt);
-      const Region ps = vs & uncovered, pt = vt & uncovered;
-      const Region both = ps | pt;
-      boolean_ops += 3;
-      if (options.rule0 && both.area() <= tol) {  // rule (0), not in the paper
-        ++case_0;
-        dropped.push_back(gs);
-        dropped.push_back(gt);
-        continue;
-      }
-      const Point mid = 0.5 * (gs + gt);
-      if (index.contains(mid)) {
-        const Region vp = visible_region(mid);
-        boolean_ops += 1;
-        if ((both - vp).area() <= tol) {  // (a): the midpoint sees all that either saw
-          ++case_a;
-          kept.push_back(mid);
-          dropped.push_back(gs);
-          dropped.push_back(gt);
-          uncovered.subtract(vp);
-          ++boolean_ops;
-          continue;
-        }
-      } else {
-        ++midpoint_outside;  // cannot happen in exact arithmetic (gs sees gt); counted, (a) skipped
-      }
-      const double area_s = ps.area(), area_t = pt.area();
-      boolean_ops += 1;
-      if (area_s > area_t && (pt - ps).area() <= tol) {  // (b): keep g_s
-        ++case_b;
-        kept.push_back(gs);
-        dropped.push_back(gt);
-        uncovered.subtract(vs);
-      } else if ((ps - pt).area() <= tol) {  // (c): keep g'_s
-        ++boolean_ops;
-        ++case_c;
-        kept.push_back(gt);
-        dropped.push_back(gs);
-        uncovered.subtract(vt);
-      } else {  // (d): keep both
-        ++boolean_ops;
-        ++case_d;
-        kept.push_back(gs);
-        kept.push_back(gt);
-        uncovered.subtract(vs).subtract(vt);
-      }
-      boolean_ops += 1;
-    }
+    Cases cases;
+    Region uncovered;
+    if (options.uncovered == ReduceOptions::Uncovered::kUnpaired)
+      uncovered = judge_with_unpaired(guards, paired, matching, workspace, ctx, kept, dropped, cases);
+    else
+      uncovered = judge_with_others(guards, matching, workspace, ctx, kept, dropped, cases);
     // Each "= ∅" test above forgives up to ε_A, and the leftovers of neighbouring pairs can merge
     // into one piece above ε_A, which the verifier (rightly) rejects; exact arithmetic (the
     // paper's Nef polyhedra) has no leftovers. U is exactly W minus the kept guards' views, so
@@ -157,16 +250,16 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
           const Point g = dropped[i];
           const double dx = std::max({box.xmin - g.x, 0.0, g.x - box.xmax}), dy = std::max({box.ymin - g.y, 0.0, g.y - box.ymax});
           if (std::hypot(dx, dy) > range.range) continue;  // cannot reach the piece
-          const double a = (visible_region(dropped[i]) & open).area();
-          ++boolean_ops;
+          const double a = (ctx.visible_region(dropped[i]) & open).area();
+          ++ctx.boolean_ops;
           if (a > best_area) best_area = a, best = i;
         }
         if (best == dropped.size()) break;  // nothing removed sees it: not this pass's doing
         kept.push_back(dropped[best]);
-        uncovered.subtract(visible_region(dropped[best]));
+        uncovered.subtract(ctx.visible_region(dropped[best]));
         dropped.erase(dropped.begin() + static_cast<std::ptrdiff_t>(best));
         ++restored;
-        ++boolean_ops;
+        ++ctx.boolean_ops;
         again = true;
         break;  // components changed
       }
@@ -175,21 +268,22 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
                                       {"guards_after", kept.size()},
                                       {"candidate_pairs", pairs.size()},
                                       {"matched_pairs", matching.size()},
-                                      {"case_a", case_a},
-                                      {"case_b", case_b},
-                                      {"case_c", case_c},
-                                      {"case_d", case_d},
-                                      {"case_0", case_0},
+                                      {"case_a", cases.a},
+                                      {"case_b", cases.b},
+                                      {"case_c", cases.c},
+                                      {"case_d", cases.d},
+                                      {"case_0", cases.zero},
                                       {"restored_for_slivers", restored},
-                                      {"midpoints_outside_w", midpoint_outside}});
+                                      {"midpoints_outside_w", cases.midpoint_outside}});
     const bool improved = kept.size() < n;
     guards = std::move(kept);
     if (!improved) break;
   }
   result.stats["guards_after"] = guards.size();
   result.stats["rule0"] = options.rule0;
-  result.stats["visibility_queries"] = visibility_queries;
-  result.stats["boolean_ops"] = boolean_ops;
+  result.stats["uncovered"] = options.uncovered == ReduceOptions::Uncovered::kUnpaired ? "unpaired" : "others";
+  result.stats["visibility_queries"] = ctx.visibility_queries;
+  result.stats["boolean_ops"] = ctx.boolean_ops;
   result.stats["timing_s"] = {{"total", std::chrono::duration<double>(Clock::now() - start_all).count()}};
   result.guards = std::move(guards);
   return result;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "geometry/kernel.hpp"
@@ -19,7 +20,20 @@ struct ReduceOptions {
   bool rule0 = false;
   // Not in the paper: repeat the pass until the count stops falling, at most this many passes.
   int passes = 1;
+  // What U is when a pair is judged (§4.3, step 4; ALGORITHMS.md §6.8 step 4):
+  //  kUnpaired - the literal step 4: "Compute coverage of guards, which are not in the selected
+  //              pairs, the uncovered free space is denoted as U", updated by each pair's case.
+  //  kOthers   - the sentence before the procedure: "A difference between guards coverage can be
+  //              covered by other guards, so only particular not covered part of the free space
+  //              can be considered": U is W minus what every other *current* guard sees (the
+  //              unpaired ones, the kept guards of pairs already judged and both guards of every
+  //              pair not judged yet).
+  enum class Uncovered { kUnpaired, kOthers };
+  Uncovered uncovered = Uncovered::kUnpaired;
 };
+
+// "unpaired" / "others" (the reduce_uncovered parameter); throws std::invalid_argument otherwise.
+ReduceOptions::Uncovered parse_reduce_uncovered(const std::string& name);
 
 struct ReduceResult {
   std::vector<geometry::Point> guards;
