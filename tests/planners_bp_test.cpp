@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/map/map_source.hpp"
 #include "geometry/visibility/coverage.hpp"
+#include "planners/bp/bp.hpp"
 #include "planners/registry.hpp"
 #include "tests/geometry_fixtures.hpp"
 #include "tests/test_support.hpp"
@@ -159,7 +161,59 @@ TEST(PlannersBp, ReductionIsOnByDefaultAndRejectsBadParameters) {
   const auto w = vigil::test::workspace_of(vigil::test::rect(0, 0, 8, 5));
   const geometry::VisibilityIndex index(w.polygons);
   EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"mu_interior", -1.0}}, 1}), ParamError);
-  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"samples", 3}}, 1}), ParamError);
+  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"bogus", 3}}, 1}), ParamError);
+  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"samples", 0}}, 1}), ParamError);
+  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"large_region_circle", "arcs"}}, 1}), ParamError);
+  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"small_region_target", "all"}}, 1}), ParamError);
+  EXPECT_THROW(plan_guards("bp", {w, index, {2.0, 24}, {{"reduce_uncovered", "other"}}, 1}), ParamError);
+}
+
+// The strip {|y'| <= 0.05} rotated by 7.5 degrees (between two vertices of the 24-gon, so the vertex
+// test of §6.6 finds nothing) around p = origin: the circle of radius 4 crosses it in two arcs, at
+// 7.5 and 187.5 degrees, each of angular width 2 asin(0.05 / 4).
+TEST(PlannersBp, LongestArcInsideFindsThinRegionsTheVerticesMiss) {
+  const double t = 7.5 * M_PI / 180, c = std::cos(t), s = std::sin(t);
+  auto rotated = [&](double x, double y) { return geometry::Point{c * x - s * y, s * x + c * y}; };
+  // From x' = -4.5 to x' = 10 along the strip, 0.1 m wide: both crossings are whole arcs.
+  const geometry::Ring strip = {rotated(-4.5, -0.05), rotated(10, -0.05), rotated(10, 0.05), rotated(-4.5, 0.05)};
+  const auto region = geometry::Region::from_ring(strip);
+  const auto angle = longest_arc_inside(region, {0, 0}, 4.0);
+  ASSERT_TRUE(angle.has_value());
+  // Both arcs have the same width; either middle is right, and it must be the strip's direction.
+  const double a = std::fmod(*angle, M_PI);
+  EXPECT_NEAR(a, t, 1e-6);
+  // End the strip at x' = 3.9999: the circle leaves it there for |y'| < 0.028, so the crossing at
+  // 7.5 degrees splits into two short arcs and the whole arc at 187.5 degrees wins.
+  const geometry::Ring shorter = {rotated(-4.5, -0.05), rotated(3.9999, -0.05), rotated(3.9999, 0.05), rotated(-4.5, 0.05)};
+  const auto b = longest_arc_inside(geometry::Region::from_ring(shorter), {0, 0}, 4.0);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_NEAR(*b, t + M_PI, 1e-6);
+  // Nothing of the region on the circle: no arc.
+  const geometry::Ring small = {rotated(-1, -0.05), rotated(1, -0.05), rotated(1, 0.05), rotated(-1, 0.05)};
+  EXPECT_FALSE(longest_arc_inside(geometry::Region::from_ring(small), {0, 0}, 4.0).has_value());
+  // The circle entirely inside a big square: angle 0.
+  const auto whole = longest_arc_inside(geometry::Region::from_ring(vigil::test::rect(-10, -10, 10, 10)), {0, 0}, 4.0);
+  ASSERT_TRUE(whole.has_value());
+  EXPECT_EQ(*whole, 0.0);
+}
+
+// Every reading of §4.3 offered as an option keeps coverage exact, and the defaults reproduce the
+// literal reading bit for bit (asking for it explicitly changes nothing).
+TEST(PlannersBp, ReadingOptionsStayExactlyCovered) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:office:1"), {0.05, 0});
+  for (double d : {5.0, 2.0}) {
+    expect_complete(w, d, 1, {{"large_region_circle", "arc"}});
+    expect_complete(w, d, 1, {{"small_region_target", "part"}});
+    expect_complete(w, d, 1, {{"samples", 5}});
+    expect_complete(w, d, 1, {{"reduce_uncovered", "others"}});
+  }
+  const geometry::VisibilityIndex index(w.polygons);
+  const auto literal = run_bp(w, index, 2.0, 4,
+                              {{"large_region_circle", "vertices"}, {"small_region_target", "component"},
+                               {"samples", 1}, {"reduce_uncovered", "unpaired"}});
+  const auto plain = run_bp(w, index, 2.0, 4);
+  ASSERT_TRUE(literal.ok && plain.ok);
+  EXPECT_EQ(literal.result.placement.guards, plain.result.placement.guards);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "planners/bp/bp.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -129,6 +130,14 @@ class ComponentSet {
     for (const auto& c : parts_) a += c.region.area();
     return a;
   }
+  // Area of the components that `seen` covers (the RDS score of a candidate guard, §4.2).
+  double covered_area(const Region& seen) const {
+    const geometry::BBox box = seen.bbox();
+    double a = 0;
+    for (const auto& c : parts_)
+      if (c.region.bbox().overlaps(box)) a += (c.region & seen).area();
+    return a;
+  }
   void subtract(const Region& seen) {
     const geometry::BBox box = seen.bbox();
     std::vector<Component> kept;
@@ -189,6 +198,14 @@ class BpRun {
     const double length_tolerance = in_.params["length_tolerance"].get<double>();
     max_failures_ = in_.params["max_failures"].get<int>();
     trace_ = in_.params["trace"].get<bool>();
+    samples_ = in_.params["samples"].get<int>();
+    const std::string circle = in_.params["large_region_circle"].get<std::string>();
+    const std::string target = in_.params["small_region_target"].get<std::string>();
+    if (circle != "vertices" && circle != "arc") throw ParamError("large_region_circle must be 'vertices' or 'arc'");
+    if (target != "component" && target != "part") throw ParamError("small_region_target must be 'component' or 'part'");
+    if (samples_ < 1) throw ParamError("samples must be at least 1");
+    exact_arc_ = circle == "arc";
+    target_part_ = target == "part";
     if (mu_i < 0 || mu_e < 0) throw ParamError("mu_interior and mu_exterior must be non-negative");
     if (!(length_tolerance > 0)) throw ParamError("length_tolerance must be positive");
     if (max_failures_ < 0) throw ParamError("max_failures must be non-negative");
@@ -220,14 +237,13 @@ class BpRun {
       if (c.border_length > 0 && c.frontier_length >= c.border_length * (1 - 1e-12)) interior_parts.push_back(std::move(c));
     ComponentSet interior(std::move(interior_parts), walls_, tolerance_);
     while (!interior.empty()) {
-      const auto& parts = interior.parts();
-      const Component& chosen = pick(parts, interior.border_length(), [](const Component& c) { return c.border_length; });
-      const Point p = point_on(chosen.border, chosen.border_length, rng_);
-      const auto g = cover(p, chosen.region, mu_i);
-      if (!g) continue;
-      const Region seen = visible(*g);
-      interior.subtract(seen);  // from every interior component, not only I_p (§6.3)
-      add_guard(*g, seen);
+      auto chosen = best_of_samples(interior, mu_i, [&](const ComponentSet& set) {
+        const Component& c = pick(set.parts(), set.border_length(), [](const Component& x) { return x.border_length; });
+        return std::make_pair(&c, point_on(c.border, c.border_length, rng_));
+      });
+      if (!chosen) continue;
+      interior.subtract(chosen->second);  // from every interior component, not only I_p (§6.3)
+      add_guard(chosen->first, chosen->second);
       ++part_guards_[1];
     }
     timing_["part2"] = seconds_since(start);
@@ -236,23 +252,20 @@ class BpRun {
     start = Clock::now();
     ComponentSet exterior(uncovered_, walls_, tolerance_);  // E, recomputed after Part II (§6.4)
     while (!exterior.empty()) {
-      const auto& parts = exterior.parts();
-      const double frontier = exterior.frontier_length(), border = exterior.border_length();
-      Point p;
-      const Component* chosen;
-      if (frontier > 0) {
-        chosen = &pick(parts, frontier, [](const Component& c) { return c.frontier_length; });
-        p = point_on(chosen->frontier, chosen->frontier_length, rng_);
-      } else {  // no frontier at all: a part of W that Part I never touched (§6.4)
-        ++no_frontier_;
-        chosen = &pick(parts, border, [](const Component& c) { return c.border_length; });
-        p = point_on(chosen->border, chosen->border_length, rng_);
-      }
-      const auto g = cover(p, chosen->region, mu_e);
-      if (!g) continue;
-      const Region seen = visible(*g);
-      exterior.subtract(seen);
-      add_guard(*g, seen);
+      auto chosen = best_of_samples(exterior, mu_e, [&](const ComponentSet& set) {
+        const auto& parts = set.parts();
+        const double frontier = set.frontier_length(), border = set.border_length();
+        if (frontier > 0) {
+          const Component& c = pick(parts, frontier, [](const Component& x) { return x.frontier_length; });
+          return std::make_pair(&c, point_on(c.frontier, c.frontier_length, rng_));
+        }
+        ++no_frontier_;  // no frontier at all: a part of W that Part I never touched (§6.4)
+        const Component& c = pick(parts, border, [](const Component& x) { return x.border_length; });
+        return std::make_pair(&c, point_on(c.border, c.border_length, rng_));
+      });
+      if (!chosen) continue;
+      exterior.subtract(chosen->second);
+      add_guard(chosen->first, chosen->second);
       ++part_guards_[2];
     }
     timing_["part3"] = seconds_since(start);
@@ -310,8 +323,30 @@ class BpRun {
     return parts.back();
   }
 
+  // One guard of Parts II-III. With samples m = 1 (Algorithm 3, as in the paper's experiments) the
+  // guard of one random border point; with m > 1 the "RDS schema of the random point selection"
+  // the paper allows (§4.3: "In these three parts, the same RDS schema of the random point
+  // selection can be used in similar manner"): m border points, each through the cover strategy,
+  // and the candidate that covers most of the part's uncovered area wins (ties: the first).
+  template <class Draw>
+  std::optional<std::pair<Point, Region>> best_of_samples(const ComponentSet& set, double mu, Draw draw) {
+    std::optional<std::pair<Point, Region>> best;
+    double best_area = -1;
+    for (int i = 0; i < samples_; ++i) {
+      const auto [component, p] = draw(set);
+      const auto g = cover(p, component->region, mu, set);
+      if (!g) continue;
+      Region seen = visible(*g);
+      if (samples_ == 1) return std::make_pair(*g, std::move(seen));
+      ++boolean_ops_;
+      const double a = set.covered_area(seen);
+      if (a > best_area) best_area = a, best = std::make_pair(*g, std::move(seen));
+    }
+    return best;
+  }
+
   // Eq. 2: the large region strategy for a component of at least μπd², else the small one.
-  std::optional<Point> cover(Point sample, const Region& component, double mu) {
+  std::optional<Point> cover(Point sample, const Region& component, double mu, const ComponentSet& part) {
     const auto p = in_.index.nudge_into(sample);
     if (!p) {
       fail("a border point outside W");
@@ -325,12 +360,13 @@ class BpRun {
       }
       ++large_fallbacks_;
     }
-    return small_region(*p, component);
+    return small_region(*p, component, part);
   }
 
   // §6.6: the midpoint between p and the middle of the longest run of the radius-2d k-gon's
   // vertices that lie in the component.
   std::optional<Point> large_region(Point p, const Region& component) {
+    if (exact_arc_) return large_region_arc(p, component);
     const int k = in_.range.disk_vertices;
     const geometry::RangeModel circle{2 * in_.range.range, k};
     std::vector<bool> inside(static_cast<std::size_t>(k));
@@ -358,9 +394,27 @@ class BpRun {
     return g;
   }
 
+  // §6.6 with the exact circle (`large_region_circle = arc`), see longest_arc_inside.
+  std::optional<Point> large_region_arc(Point p, const Region& component) {
+    const auto middle = longest_arc_inside(component, p, 2 * in_.range.range);
+    if (!middle) return std::nullopt;
+    const double r = 2 * in_.range.range;
+    return large_region_guard(p, {p.x + r * std::cos(*middle), p.y + r * std::sin(*middle)}, component);
+  }
+
+  // The guard in the middle of (p, c), when it lies in W and sees some of the component.
+  std::optional<Point> large_region_guard(Point p, Point c, const Region& component) {
+    const Point g = 0.5 * (p + c);
+    if (!in_.index.contains(g)) return std::nullopt;
+    ++boolean_ops_;
+    if ((component & visible(g)).area() <= tolerance_) return std::nullopt;
+    log("large", g, p, c);
+    return g;
+  }
+
   // §6.7: move the nearest guard that sees p towards p until it covers what p would cover of
   // the component; p itself when no guard sees p.
-  std::optional<Point> small_region(Point p, const Region& component) {
+  std::optional<Point> small_region(Point p, const Region& component, const ComponentSet& part) {
     const Ring view = in_.index.visible(p, geometry::RangeModel{});
     ++queries_;
     int nearest = -1;
@@ -375,7 +429,16 @@ class BpRun {
       return p;
     }
     ++boolean_ops_;
-    const Region target = component & visible(p);
+    // The literal target: "Only this particular region is considered to be covered, i.e. only its
+    // area covered by p is considered" (§4.3). Option `part`: "The new guard should cover same
+    // portion of the uncovered free space as the point p", read as all of the current part's
+    // uncovered components (I or E) that p sees, so that one guard may clear several pieces.
+    const Region seen_from_p = visible(p);
+    Region target = component & seen_from_p;
+    if (target_part_)
+      for (const Component& c : part.parts())
+        if (&c.region != &component && c.region.bbox().overlaps(seen_from_p.bbox()))
+          target.unite(c.region & seen_from_p);
     if (target.area() <= tolerance_) {
       // p sees nothing of the component: a degenerate sample, draw again.
       fail("a border point that sees none of its component");
@@ -442,6 +505,8 @@ class BpRun {
   std::uint64_t large_ = 0, large_fallbacks_ = 0, small_at_p_ = 0, small_shifted_ = 0, no_frontier_ = 0;
   std::uint64_t failures_ = 0, queries_ = 0, boolean_ops_ = 0;
   int failures_in_a_row_ = 0, max_failures_ = 1000;
+  int samples_ = 1;
+  bool exact_arc_ = false, target_part_ = false;
   nlohmann::json timing_ = nlohmann::json::object();
 };
 
@@ -454,6 +519,9 @@ class BpPlanner final : public GuardPlanner {
             {"length_tolerance", 1e-6},
             {"max_failures", 1000},
             {"trace", false},   // record every strategy decision in stats.planner.trace
+            {"samples", 1},     // m of Parts II-III (RDS schema, §4.3); 1 = Algorithm 3 as run in the paper
+            {"large_region_circle", "vertices"},  // or "arc": the exact longest arc of the 2d circle in R (§6.6)
+            {"small_region_target", "component"},  // or "part": what p sees of all of I (or E), §6.7
             {"reduce", true}};  // Part IV; false gives BP-notopt
   }
 
@@ -461,6 +529,57 @@ class BpPlanner final : public GuardPlanner {
 };
 
 }  // namespace
+
+std::optional<double> longest_arc_inside(const Region& region, Point p, double radius) {
+  std::vector<double> angles;  // where the circle crosses the region's rings
+  for (const Ring& ring : region.rings())
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point a = ring[i] - p, b = ring[(i + 1) % ring.size()] - p, ab = b - a;
+      const double qa = geometry::dot(ab, ab), qb = 2 * geometry::dot(a, ab),
+                   qc = geometry::dot(a, a) - radius * radius;
+      const double disc = qb * qb - 4 * qa * qc;
+      if (qa == 0 || disc < 0) continue;
+      for (double t : {(-qb - std::sqrt(disc)) / (2 * qa), (-qb + std::sqrt(disc)) / (2 * qa)})
+        if (t >= 0 && t <= 1) {
+          const Point x = a + t * ab;
+          double angle = std::atan2(x.y, x.x);
+          if (angle < 0) angle += 2 * M_PI;
+          angles.push_back(angle);
+        }
+    }
+  auto on_circle = [&](double angle) { return Point{p.x + radius * std::cos(angle), p.y + radius * std::sin(angle)}; };
+  std::sort(angles.begin(), angles.end());
+  angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+  if (angles.size() < 2) {  // no crossing (a tangent point at most): all inside or all outside
+    if (region.locate(on_circle(0)) > 0) return 0.0;
+    return std::nullopt;
+  }
+  const std::size_t n = angles.size();
+  std::vector<bool> inside(n);  // arc i runs from angles[i] to angles[i + 1] (cyclic)
+  std::vector<double> span(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double from = angles[i], to = i + 1 < n ? angles[i + 1] : angles[0] + 2 * M_PI;
+    span[i] = to - from;
+    inside[i] = region.locate(on_circle(0.5 * (from + to))) > 0;
+  }
+  std::size_t first = n;  // a run of inside arcs starts after an outside arc
+  for (std::size_t i = 0; i < n; ++i)
+    if (!inside[(i + n - 1) % n]) first = i;
+  if (first == n) return 0.0;  // every arc inside: the whole circle, c at angle 0 (§6.6 [interpretation])
+  double best = 0, best_from = 0;
+  for (std::size_t k = 0; k < n;) {
+    if (!inside[(first + k) % n]) {
+      ++k;
+      continue;
+    }
+    const double from = angles[(first + k) % n];
+    double length = 0;
+    while (k < n && inside[(first + k) % n]) length += span[(first + k) % n], ++k;
+    if (length > best) best = length, best_from = from;
+  }
+  if (best == 0) return std::nullopt;
+  return std::fmod(best_from + 0.5 * best, 2 * M_PI);
+}
 
 std::unique_ptr<GuardPlanner> make_bp_planner() { return std::make_unique<BpPlanner>(); }
 
