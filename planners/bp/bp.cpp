@@ -212,8 +212,8 @@ class BpRun {
 
     // Part I (§6.1): cover δB = ∂(W ⊖ disk(b)), cutting away what each new guard sees.
     auto start = Clock::now();
-    geometry::PolylineSet boundary =
-        geometry::PolylineSet::from_rings(in_.workspace.region.eroded(b).rings());
+    const Region shrunk = in_.workspace.region.eroded(b);  // W ⊖ disk(b), whose border is δB
+    geometry::PolylineSet boundary = geometry::PolylineSet::from_rings(shrunk.rings());
     boundary.drop_shorter_than(length_tolerance);
     const double boundary_length = boundary.length();
     while (!boundary.empty() && boundary.length() > length_tolerance) {
@@ -229,6 +229,12 @@ class BpRun {
     }
     timing_["part1"] = seconds_since(start);
     uncovered_.drop_slivers(tolerance_);
+    // Where Part I leaves space uncovered (for the README's account of Parts II-III): the part
+    // within b of the walls (outside W ⊖ disk(b): wall strips, corners, passages narrower than 2b
+    // where δB vanishes) and the rest (shadows far from the walls).
+    const double left_after_part1 = uncovered_.area();
+    const double left_away_from_walls = (uncovered_ & shrunk).area();
+    const auto pieces_after_part1 = uncovered_.components().size();
 
     // Part II (§6.3): the interior components, those with no stretch of wall on their border.
     start = Clock::now();
@@ -275,6 +281,9 @@ class BpRun {
     placement.stats = {{"boundary", b},
                        {"boundary_length", boundary_length},
                        {"guards_part1", part_guards_[0]},
+                       {"part1_uncovered_area", left_after_part1},
+                       {"part1_uncovered_near_walls", left_after_part1 - left_away_from_walls},
+                       {"part1_uncovered_pieces", pieces_after_part1},
                        {"guards_part2", part_guards_[1]},
                        {"guards_part3", part_guards_[2]},
                        {"large_region", large_},
