@@ -7,6 +7,7 @@
 
 #include "planners/bp/bp.hpp"
 #include "planners/cpp/cpp.hpp"
+#include "planners/greedy/greedy.hpp"
 #include "planners/rds/rds.hpp"
 #include "planners/reduce/reduce.hpp"
 
@@ -19,6 +20,7 @@ const std::map<std::string, PlannerFactory>& table() {
   static const std::map<std::string, PlannerFactory> factories = {
       {"bp", make_bp_planner},
       {"cpp", make_cpp_planner},
+      {"greedy", make_greedy_planner},  // not in the paper: set cover over dual samples (issue 12)
       {"rds", make_rds_planner},
   };
   return factories;

@@ -242,3 +242,32 @@ TEST(PlannersRegionTools, DroppingSliversNeverAddsArea) {
 
 }  // namespace
 }  // namespace vigil::planners
+
+namespace vigil::planners {
+namespace {
+
+// Greedy set cover (issue 12 §2): exactly covered (plan_guards verifies, and throws otherwise),
+// deterministic per seed, and never worse than one guard per dual sample's own candidate would be.
+TEST(PlannersGreedy, CoversGeneratedMapsDeterministically) {
+  for (const std::string spec : {"generated:office:1", "generated:maze:3"}) {
+    const auto w = geometry::make_workspace(geometry::resolve_map(spec), {0.05, 0});
+    const geometry::VisibilityIndex index(w.polygons);
+    for (double d : {std::numeric_limits<double>::infinity(), 4.0}) {
+      const RangeModel range{d, 24};
+      const auto a = plan_guards("greedy", {w, index, range, Params::object(), 7});
+      const auto b = plan_guards("greedy", {w, index, range, Params::object(), 7});
+      EXPECT_TRUE(a.coverage.complete()) << spec << " d=" << d;
+      EXPECT_EQ(a.placement.guards, b.placement.guards);
+      EXPECT_GE(a.placement.guards.size(), 1u);
+      const auto unpruned = plan_guards("greedy", {w, index, range, Params{{"prune", false}}, 7});
+      EXPECT_LE(a.placement.guards.size(), unpruned.placement.guards.size());
+    }
+  }
+  const auto room = test::workspace_of(rect(0, 0, 8, 5));
+  const geometry::VisibilityIndex index(room.polygons);
+  EXPECT_EQ(plan_guards("greedy", {room, index, RangeModel{}, Params::object(), 1}).placement.guards.size(), 1u);
+  EXPECT_THROW(plan_guards("greedy", {room, index, RangeModel{}, Params{{"samples", 0}}, 1}), ParamError);
+}
+
+}  // namespace
+}  // namespace vigil::planners

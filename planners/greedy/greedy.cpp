@@ -1,0 +1,163 @@
+#include "planners/greedy/greedy.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <queue>
+
+#include "common/random.hpp"
+#include "geometry/region/region.hpp"
+#include "planners/region_tools.hpp"
+
+namespace vigil::planners {
+
+namespace {
+
+using geometry::Point;
+using geometry::Region;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct Candidate {
+  Point at;
+  Region view;      // visible(W, d, at), computed once
+  double gain = 0;  // |view ∩ U| when last evaluated; U only shrinks, so this is an upper bound
+  bool discarded = false;  // its gain fell to ε_A: it can never be useful again
+};
+
+// Max-heap order on (gain, earlier index first), so that ties never depend on the heap's layout.
+struct ByGain {
+  const std::vector<Candidate>* pool;
+  bool operator()(std::size_t a, std::size_t b) const {
+    const double ga = (*pool)[a].gain, gb = (*pool)[b].gain;
+    return ga != gb ? ga < gb : a > b;
+  }
+};
+
+class GreedyPlanner final : public GuardPlanner {
+ public:
+  Params default_params() const override {
+    return {{"samples", 20}, {"candidates", 10}, {"prune", true}, {"max_rounds", 100000}};
+  }
+
+  Placement place(const PlannerInput& input) const override {
+    const int samples = input.params["samples"].get<int>();
+    const int per_sample = input.params["candidates"].get<int>();
+    const bool prune = input.params["prune"].get<bool>();
+    const int max_rounds = input.params["max_rounds"].get<int>();
+    const double tol = input.params["area_tolerance"].get<double>();
+    if (samples < 1) throw ParamError("samples must be at least 1");
+    if (per_sample < 0) throw ParamError("candidates must be non-negative");
+    if (max_rounds < 1) throw ParamError("max_rounds must be at least 1");
+
+    const auto start = Clock::now();
+    Rng rng(input.seed);
+    WorkCounters work;
+    Region uncovered = input.workspace.region;  // U ← W
+    drop_slivers_by_subtraction(uncovered, tol);
+
+    std::vector<Candidate> pool;
+    std::priority_queue<std::size_t, std::vector<std::size_t>, ByGain> heap(ByGain{&pool});
+    constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+    auto add_candidate = [&](Point g) -> std::size_t {
+      if (!input.index.contains(g)) return kNone;
+      ++work.visibility_queries;
+      Candidate c{g, Region::from_ring(input.index.visible(g, input.range)), 0};
+      ++work.boolean_ops;
+      c.gain = (c.view & uncovered).area();
+      if (c.gain <= tol) return kNone;
+      pool.push_back(std::move(c));
+      heap.push(pool.size() - 1);
+      return pool.size() - 1;
+    };
+
+    std::vector<Point> guards;
+    std::vector<std::size_t> chosen;  // pool indices of the guards
+    std::uint64_t rounds = 0, evaluations = 0, since_slivers = 0;
+    while (uncovered.area() > tol) {
+      if (++rounds > static_cast<std::uint64_t>(max_rounds))
+        throw PlannerError("greedy: " + std::to_string(max_rounds) + " rounds, " + std::to_string(uncovered.area()) +
+                               " m^2 still uncovered",
+                           {{"guards", guards.size()}});
+      // Dual samples: points of U, and for each, candidate guards that see it.
+      const std::vector<Point> dual = uncovered.random_interior_points(rng, static_cast<std::size_t>(samples));
+      std::vector<std::size_t> own;  // each dual sample's own candidate (the sample as a guard)
+      for (const Point& q : dual) {
+        own.push_back(add_candidate(q));
+        if (per_sample == 0 || !input.index.contains(q)) continue;
+        ++work.visibility_queries;
+        const Region seen_from_q = Region::from_ring(input.index.visible(q, input.range));
+        for (const Point& g : seen_from_q.random_interior_points(rng, static_cast<std::size_t>(per_sample)))
+          add_candidate(g);
+      }
+      // Lazy greedy until every dual sample of this round is seen. A sample in U is seen by its
+      // own candidate, which keeps a gain while its neighbourhood is uncovered; a sample whose own
+      // candidate fell to ε_A lies in a sliver and no longer counts.
+      auto unseen = [&] {
+        for (std::size_t i = 0; i < dual.size(); ++i)
+          if (own[i] != kNone && !pool[own[i]].discarded && uncovered.locate(dual[i]) > 0) return true;
+        return false;
+      };
+      while (!heap.empty() && unseen()) {
+        const std::size_t top = heap.top();
+        heap.pop();
+        Candidate& c = pool[top];
+        ++evaluations;
+        ++work.boolean_ops;
+        c.gain = (c.view & uncovered).area();
+        if (c.gain <= tol) {  // gains only fall: never useful again
+          c.discarded = true;
+          continue;
+        }
+        if (!heap.empty() && c.gain < pool[heap.top()].gain) {
+          heap.push(top);  // another candidate may be better now
+          continue;
+        }
+        guards.push_back(c.at);
+        chosen.push_back(top);
+        ++work.boolean_ops;
+        uncovered.subtract(c.view);
+        if (++since_slivers % 64 == 0) drop_slivers_by_subtraction(uncovered, tol);
+      }
+      drop_slivers_by_subtraction(uncovered, tol);
+    }
+
+    // Pruning: a guard whose view the other guards see entirely adds nothing; the last chosen
+    // (smallest gains) are tried first. Each removal keeps W covered, so the result stays exact.
+    std::uint64_t pruned = 0;
+    if (prune && guards.size() > 1) {
+      std::vector<bool> alive(guards.size(), true);
+      for (std::size_t i = guards.size(); i-- > 0;) {
+        const Region& view = pool[chosen[i]].view;
+        const geometry::BBox box = view.bbox();
+        std::vector<geometry::Ring> others;
+        for (std::size_t j = 0; j < guards.size(); ++j)
+          if (j != i && alive[j] && pool[chosen[j]].view.bbox().overlaps(box))
+            for (auto& ring : pool[chosen[j]].view.rings()) others.push_back(std::move(ring));
+        ++work.boolean_ops;
+        if ((view - Region::union_of(others)).area() <= tol) alive[i] = false, ++pruned;
+      }
+      std::vector<Point> kept;
+      for (std::size_t i = 0; i < guards.size(); ++i)
+        if (alive[i]) kept.push_back(guards[i]);
+      guards = std::move(kept);
+    }
+
+    Placement placement;
+    placement.guards = std::move(guards);
+    placement.stats = work.to_json();
+    placement.stats["rounds"] = rounds;
+    placement.stats["candidates"] = pool.size();
+    placement.stats["evaluations"] = evaluations;
+    placement.stats["pruned"] = pruned;
+    placement.stats["guards"] = placement.guards.size();
+    placement.stats["timing_s"] = {{"total", seconds_since(start)}};
+    return placement;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<GuardPlanner> make_greedy_planner() { return std::make_unique<GreedyPlanner>(); }
+
+}  // namespace vigil::planners
