@@ -1,0 +1,327 @@
+// Coverage checked by an oracle that shares no code with the region, visibility, distance or
+// planner stages (tests/coverage_oracle.hpp): 8,000 points sampled uniformly in W, each must be
+// seen by some guard (in its 24-gon, segment in closed W). First the oracle itself on hand-made
+// cases with known answers, then every planner through the public pipeline on the shared maps,
+// and a negative control (one guard with a private region removed) so that the check can fail.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/pipeline/pipeline.hpp"
+#include "geometry/visibility/coverage.hpp"
+#include "tests/coverage_oracle.hpp"
+#include "tests/test_support.hpp"
+
+namespace vigil::oracle {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Part square(double x0, double y0, double x1, double y1) { return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}}; }
+std::vector<P> box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+// Independent of the oracle: does segment [a, b] meet the OPEN axis-aligned box? (Liang-Barsky
+// clipping; the parameter interval inside the open box must have positive length.)
+bool meets_open_box(P a, P b, double x0, double y0, double x1, double y1) {
+  double t0 = 0, t1 = 1;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  auto clip = [&](double p, double q) {  // keep t with p t < q
+    if (p == 0) return q > 0;
+    const double t = q / p;
+    if (p < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    return true;
+  };
+  if (!clip(-dx, a.x - x0) || !clip(dx, x1 - a.x) || !clip(-dy, a.y - y0) || !clip(dy, y1 - a.y)) return false;
+  return t1 - t0 > 1e-12;
+}
+
+TEST(Oracle, ConvexSquareEveryGuardPositionSeesAll) {
+  const CoverageOracle o({square(0, 0, 10, 10)});
+  EXPECT_DOUBLE_EQ(o.area(), 100.0);
+  for (const P g : {P{5, 5}, P{0, 0}, P{5, 0}, P{10, 10}, P{0, 3.3}}) {
+    const auto report = o.check({g}, {}, 2000, 1);
+    EXPECT_EQ(report.samples, 2000u);
+    EXPECT_TRUE(report.unseen.empty()) << g.x << " " << g.y;
+    EXPECT_TRUE(report.guards_outside.empty());
+  }
+  EXPECT_FALSE(o.in_w({10.5, 5}));
+  EXPECT_TRUE(o.in_w({10, 5}));  // closed
+  EXPECT_EQ(o.check({{11, 5}}, {}, 10, 1).guards_outside.size(), 1u);
+  // Along the wall and corner to corner: inside (W is closed).
+  EXPECT_TRUE(o.segment_in_w({0, 0}, {10, 0}));
+  EXPECT_TRUE(o.segment_in_w({0, 0}, {10, 10}));
+  EXPECT_TRUE(o.segment_in_w({2, 0}, {7, 0}));
+}
+
+TEST(Oracle, PillarShadowMatchesClipping) {
+  Part room = square(0, 0, 10, 10);
+  room.holes.push_back(box(4, 4, 6, 6));
+  const CoverageOracle o({room});
+  EXPECT_DOUBLE_EQ(o.area(), 96.0);
+  const P g{1, 1};
+  const auto points = o.sample(4000, 7);
+  int shadowed = 0;
+  for (const P& p : points) {
+    EXPECT_FALSE(p.x > 4 && p.x < 6 && p.y > 4 && p.y < 6) << "sample in the pillar";
+    const bool blocked = meets_open_box(g, p, 4, 4, 6, 6);
+    shadowed += blocked;
+    EXPECT_EQ(o.sees(g, p, {}), !blocked) << p.x << " " << p.y;
+  }
+  // Shadow of the pillar from (1, 1): polygon (4,6) (6,6) (6,4) (10,6.4) (10,10) (6.4,10), area
+  // 22.4 m^2 of 96: about 933 of 4000 samples (4 standard deviations allowed).
+  EXPECT_NEAR(shadowed, 4000 * 22.4 / 96, 4 * std::sqrt(4000 * (22.4 / 96) * (1 - 22.4 / 96)));
+  const auto report = o.check({g}, {}, 4000, 7);
+  EXPECT_EQ(report.unseen.size(), static_cast<std::size_t>(shadowed));
+  // A second guard in the opposite corner sees the whole shadow.
+  EXPECT_TRUE(o.check({g, {9, 9}}, {}, 4000, 7).unseen.empty());
+  // Grazing and along walls count as seen; through the pillar does not.
+  EXPECT_TRUE(o.sees({0, 4}, {10, 4}, {}));     // along the pillar's bottom edge
+  EXPECT_TRUE(o.sees({2, 2}, {10, 6}, {}));     // touches the corner (6, 4) only
+  EXPECT_TRUE(o.sees({4, 4}, {6, 4}, {}));      // the pillar's edge itself
+  EXPECT_FALSE(o.sees({1, 1}, {9, 9}, {}));     // through two corners and the interior
+  EXPECT_FALSE(o.sees({4, 6}, {6, 4}, {}));     // corner to corner, across the pillar
+  EXPECT_FALSE(o.sees({5, 1}, {5, 9}, {}));     // properly across two edges
+  EXPECT_FALSE(o.sees({5, 4}, {5, 9}, {}));     // from an edge into the pillar
+  EXPECT_TRUE(o.sees({5, 4}, {5, 0}, {}));      // from an edge away from it
+  EXPECT_FALSE(o.sees({5, 5}, {0, 0}, {}));     // from inside the pillar
+}
+
+TEST(Oracle, ReflexCornerOfAnLShapedRoom) {
+  const CoverageOracle o({Part{{{0, 0}, {10, 0}, {10, 4}, {4, 4}, {4, 10}, {0, 10}}, {}}});
+  EXPECT_DOUBLE_EQ(o.area(), 64.0);
+  EXPECT_TRUE(o.check({{4, 4}}, {}, 3000, 3).unseen.empty());  // the reflex vertex sees all of W
+  EXPECT_TRUE(o.sees({1, 7}, {7, 1}, {}));    // grazes the reflex vertex (4, 4)
+  EXPECT_FALSE(o.sees({2, 8}, {8, 2}, {}));   // cuts the corner outside W
+  EXPECT_FALSE(o.sees({2, 8}, {6, 2}, {}));   // crosses the wall x = 4 properly
+  EXPECT_TRUE(o.sees({4, 10}, {4, 4}, {}));   // along the wall
+  EXPECT_FALSE(o.sees({4, 4}, {10, 10}, {}));  // from the vertex straight out of W
+  EXPECT_FALSE(o.sees({10, 4}, {4, 10}, {}));  // between two boundary points, outside
+  // Guard in the upper arm: unseen points are exactly those with x > 4 that the segment reaches
+  // only by leaving W; check against the analytic rule "segment stays in x <= 4 or y <= 4".
+  const P g{2, 8};
+  for (const P& p : o.sample(3000, 5)) {
+    // From (2, 8) the visible part of the lower arm is below the ray through (4, 4): y <= 4 and
+    // the segment passes x = 4 at height <= 4, i.e. (p - g) crosses x = 4 at y <= 4.
+    bool visible = p.x <= 4;
+    if (!visible) visible = g.y + (p.y - g.y) * (4 - g.x) / (p.x - g.x) <= 4 + 1e-12;
+    const double slack = std::abs(g.y + (p.y - g.y) * (4 - g.x) / (p.x - g.x) - 4);
+    if (p.x > 4 && slack < 1e-9) continue;  // too close to the shadow ray to decide in doubles
+    EXPECT_EQ(o.sees(g, p, {}), visible) << p.x << " " << p.y;
+  }
+}
+
+TEST(Oracle, RangeIsTheInscribedKGonNotTheCircle) {
+  const P g{0, 0};
+  const Range r{10, 24};
+  const double mid = M_PI / 24;  // the direction of the middle of the first edge
+  const double inradius = 10 * std::cos(mid);
+  EXPECT_TRUE(in_range(g, {9.999999 * std::cos(0.0), 0}, r));  // towards vertex 0
+  EXPECT_TRUE(in_range(g, {10, 0}, r));                         // vertex 0 itself (closed)
+  EXPECT_FALSE(in_range(g, {10.000001, 0}, r));
+  EXPECT_TRUE(in_range(g, {(inradius - 1e-6) * std::cos(mid), (inradius - 1e-6) * std::sin(mid)}, r));
+  EXPECT_FALSE(in_range(g, {(inradius + 1e-6) * std::cos(mid), (inradius + 1e-6) * std::sin(mid)}, r));
+  EXPECT_FALSE(in_range(g, {9.95 * std::cos(mid), 9.95 * std::sin(mid)}, r));  // inside the circle
+  EXPECT_TRUE(in_range(g, {9.95 * std::cos(0.01), 9.95 * std::sin(0.01)}, r));   // near a vertex
+  const Range diamond{10, 4};
+  EXPECT_TRUE(in_range(g, {5, 5}, diamond));  // on the edge from (10, 0) to (0, 10)
+  EXPECT_FALSE(in_range(g, {5.0001, 5}, diamond));
+  EXPECT_TRUE(in_range({100, 100}, {95, 95}, diamond));  // centred on the guard
+  EXPECT_FALSE(in_range({100, 100}, {95.0001, 94.9}, diamond));
+  EXPECT_TRUE(in_range(g, {1e6, 1e6}, {}));  // d = inf
+
+  // Sampled: in a big convex room the unseen points are exactly those outside the 24-gon,
+  // including those between its edges and the circle.
+  const CoverageOracle o({square(-20, -20, 20, 20)});
+  const auto report = o.check({g}, r, 4000, 11);
+  std::size_t outside = 0, between_gon_and_circle = 0;
+  for (const P& p : o.sample(4000, 11)) {
+    const double rho = std::hypot(p.x, p.y);
+    double theta = std::atan2(p.y, p.x);
+    if (theta < 0) theta += 2 * M_PI;
+    const double sector = std::floor(theta / (2 * M_PI / 24));
+    const double edge_mid = (sector + 0.5) * (2 * M_PI / 24);
+    const double limit = inradius / std::cos(theta - edge_mid);  // distance to the k-gon's edge
+    outside += rho > limit;
+    between_gon_and_circle += rho > limit && rho <= 10;
+  }
+  EXPECT_EQ(report.unseen.size(), outside);
+  EXPECT_GT(between_gon_and_circle, 0u);  // about 4000 * (pi - 12 sin 15 deg) * 100 / 1600 = 9
+  EXPECT_NEAR(static_cast<double>(outside), 4000 * (1600 - 1200 * std::sin(M_PI / 12)) / 1600, 100);
+  for (const P& p : report.unseen) EXPECT_FALSE(in_range(g, p, r));
+}
+
+TEST(Oracle, OverlappingHolesTouchingRingsAndSeveralParts) {
+  // Raw maps may have overlapping obstacles: W = outer minus the union of the holes' interiors.
+  Part room = square(0, 0, 10, 10);
+  room.holes.push_back(box(2, 2, 5, 5));
+  std::vector<P> ccw_hole = box(4, 4, 7, 7);  // overlaps the first; given counter-clockwise
+  room.holes.push_back(ccw_hole);
+  std::reverse(room.holes[0].begin(), room.holes[0].end());  // the other one clockwise
+  room.holes.push_back(box(0, 8, 2, 10));  // touches the outer ring along two edges (a corner notch)
+  const CoverageOracle o({room, square(20, 0, 30, 10)});
+  EXPECT_FALSE(o.in_w({4.5, 4.5}));  // in both holes
+  EXPECT_FALSE(o.in_w({6, 6}));
+  EXPECT_TRUE(o.in_w({5, 2}));  // on a hole's boundary
+  EXPECT_FALSE(o.in_w({1, 9}));
+  EXPECT_TRUE(o.in_w({25, 5}));
+  EXPECT_FALSE(o.in_w({15, 5}));
+  EXPECT_FALSE(o.sees({1, 1}, {8, 8}, {}));        // through both holes
+  EXPECT_FALSE(o.sees({3, 1}, {3, 9}, {}));        // through the first hole only
+  EXPECT_TRUE(o.sees({1, 5}, {1, 7.5}, {}));
+  EXPECT_FALSE(o.sees({1, 5}, {1, 9}, {}));        // into the notch
+  EXPECT_TRUE(o.sees({0, 8}, {2, 8}, {}));         // along the notch's edge
+  EXPECT_FALSE(o.sees({5, 5}, {25, 5}, {}));       // other part
+  EXPECT_TRUE(o.sees({21, 1}, {29, 9}, {}));
+  EXPECT_FALSE(o.sees({9, 1}, {21, 1}, {}));       // across the gap between parts
+  // Sampling covers both parts in proportion to their areas (79 and 100 m^2).
+  const auto points = o.sample(4000, 2);
+  const auto right = std::count_if(points.begin(), points.end(), [](P p) { return p.x > 15; });
+  EXPECT_NEAR(static_cast<double>(right), 4000 * 100.0 / 179.0, 150);
+  EXPECT_NEAR(o.area(), 100 - 9 - 9 - 4 + 100, 1e-12);  // ring areas: overlap counted twice
+}
+
+TEST(Oracle, ReaderParsesTheMapFormat) {
+  const auto file = std::filesystem::temp_directory_path() / ("vigil_oracle_map_" + std::to_string(::getpid()) + ".txt");
+  {
+    std::ofstream out(file);
+    out << "[SCALE]\n0.01\n\n[BORDER]\n0 0\n1000 0 1000\n1000\n0 1000\n\n[OBSTACLE]\n400 400\n400 600\n600 600\n600 400\n";
+  }
+  const Part part = read_trivis_map(file.string());
+  std::filesystem::remove(file);
+  ASSERT_EQ(part.outer.size(), 4u);
+  ASSERT_EQ(part.holes.size(), 1u);
+  EXPECT_EQ(part.outer[2], (P{10, 10}));
+  EXPECT_NEAR(CoverageOracle({part}).area(), 96.0, 1e-12);
+}
+
+TEST(Oracle, ReaderAgreesWithTheSharedMapsTable) {
+  VIGIL_REQUIRE_SHARED(shared);
+  // ../shared/maps/README.md: free-space area (m^2) as computed by shapely.
+  EXPECT_NEAR(CoverageOracle({read_trivis_map((shared / "maps/dense.txt").string())}).area(), 298.839, 5e-4);
+  EXPECT_NEAR(CoverageOracle({read_trivis_map((shared / "maps/potholes.txt").string())}).area(), 366.470, 5e-4);
+  EXPECT_NEAR(CoverageOracle({read_trivis_map((shared / "maps/ironharvest/pol01_smoothed.txt").string())}).area(), 12838.540, 5e-3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Every planner on the shared maps, through the pipeline that `vigil place` / `vigil plan` run.
+
+constexpr std::size_t kSamples = 8000;
+
+std::vector<Part> parts_of(const geometry::Workspace& w) {
+  std::vector<Part> parts;
+  for (const auto& poly : w.polygons) {
+    Part part;
+    for (const auto& v : poly.outer) part.outer.push_back({v.x, v.y});
+    for (const auto& hole : poly.holes) {
+      part.holes.emplace_back();
+      for (const auto& v : hole) part.holes.back().push_back({v.x, v.y});
+    }
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
+std::string describe(const std::vector<P>& points, std::size_t max = 10) {
+  std::string s;
+  char buf[64];
+  for (std::size_t i = 0; i < points.size() && i < max; ++i) {
+    std::snprintf(buf, sizeof buf, " (%.9g, %.9g)", points[i].x, points[i].y);
+    s += buf;
+  }
+  return s;
+}
+
+struct MapCase {
+  const char* file;  // under ../shared/maps
+  std::vector<double> ranges;
+};
+
+// The first sample only one guard sees, and that guard: removing it must leave the sample unseen.
+std::optional<std::pair<P, std::size_t>> private_sample(const CoverageOracle& o, const std::vector<P>& guards, Range r) {
+  for (const P& p : o.sample(kSamples, 99)) {
+    std::size_t viewers = 0, last = 0;
+    for (std::size_t g = 0; g < guards.size() && viewers < 2; ++g)
+      if (o.sees(guards[g], p, r)) ++viewers, last = g;
+    if (viewers == 1) return std::make_pair(p, last);
+  }
+  return std::nullopt;
+}
+
+void check_map(const std::filesystem::path& shared, const MapCase& c) {
+  const auto env = experiments::load_environment((shared / "maps" / c.file).string(), {}, {experiments::kPaperRelevance, 0});
+  const CoverageOracle oracle(parts_of(env.workspace));
+  EXPECT_NEAR(oracle.area(), env.workspace.area, 1e-6 * env.workspace.area) << c.file;
+  bool control_done = false;
+  for (const double d : c.ranges) {
+    for (const std::string algorithm : {"cpp", "rds", "bp"}) {
+      for (const bool reduce : {false, true}) {
+        const auto t0 = std::chrono::steady_clock::now();
+        nlohmann::json solution;
+        const experiments::PlacementSpec spec{algorithm, {d, 24}, {{"reduce", reduce}}, 1};
+        ASSERT_NO_THROW(solution = experiments::place_guards(env, spec)) << c.file << " " << algorithm << " d=" << d;
+        const auto t1 = std::chrono::steady_clock::now();
+        std::vector<P> guards;
+        for (const auto& g : experiments::solution_guards(solution, "solution")) guards.push_back({g.x, g.y});
+        const Range range{d, 24};
+        const auto report = oracle.check(guards, range, kSamples, 42);
+        const auto t2 = std::chrono::steady_clock::now();
+        std::printf("oracle %-26s d=%-4g %-3s reduce=%d: %5zu guards, %zu/%zu unseen, %zu guards outside W (plan %.2f s, oracle %.2f s)\n",
+                    c.file, d, algorithm.c_str(), reduce, guards.size(), report.unseen.size(), report.samples,
+                    report.guards_outside.size(), std::chrono::duration<double>(t1 - t0).count(),
+                    std::chrono::duration<double>(t2 - t1).count());
+        EXPECT_EQ(report.samples, kSamples);
+        EXPECT_TRUE(report.unseen.empty())
+            << report.unseen.size() << " unseen:" << describe(report.unseen) << "\n  reproduce: vigil place "
+            << (shared / "maps" / c.file).string() << " --algorithm " << algorithm << " --range " << d
+            << " --seed 1 --relevance 0.05 " << (reduce ? "--reduce" : "--no-reduce") << " -o SOLUTION.json";
+        EXPECT_TRUE(report.guards_outside.empty()) << c.file << " " << algorithm << ":" << describe(report.guards_outside);
+
+        // Negative control, once per map: drop a guard that alone sees some point.
+        if (control_done || guards.size() < 2) continue;
+        const auto priv = private_sample(oracle, guards, range);
+        ASSERT_TRUE(priv.has_value()) << c.file << ": no guard with a private sample";
+        auto fewer = guards;
+        fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(priv->second));
+        const auto control = oracle.check(fewer, range, kSamples, 99);
+        EXPECT_FALSE(control.unseen.empty()) << c.file << ": removing guard " << priv->second << " left nothing unseen";
+        EXPECT_NE(std::find(control.unseen.begin(), control.unseen.end(), priv->first), control.unseen.end());
+        // The production verification agrees that W is no longer covered.
+        std::vector<geometry::Point> fewer_points;
+        for (const P& g : fewer) fewer_points.push_back({g.x, g.y});
+        EXPECT_FALSE(geometry::verify_coverage(env.workspace, *env.index, fewer_points, {d, 24}).complete());
+        std::printf("oracle %-26s negative control: without guard %zu, %zu/%zu unseen\n", c.file, priv->second,
+                    control.unseen.size(), control.samples);
+        control_done = true;
+      }
+    }
+  }
+}
+
+TEST(OracleCoverage, Dense) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"dense.txt", {4.0, 2.0}});
+}
+
+TEST(OracleCoverage, Potholes) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"potholes.txt", {2.0, kInf}});
+}
+
+// The two smallest Iron Harvest maps by free area (`vigil map info`: pol01 12,839 m^2, rus02
+// 31,114 m^2), at d = 10 and d = 5.
+TEST(OracleCoverage, IronHarvestPol01) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/pol01_smoothed.txt", {10.0, 5.0}});
+}
+
+TEST(OracleCoverage, IronHarvestRus02) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/rus02_smoothed.txt", {10.0, 5.0}});
+}
+
+}  // namespace
+}  // namespace vigil::oracle
