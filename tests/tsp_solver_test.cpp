@@ -124,24 +124,77 @@ TEST(ChainedLk, TimeLimitStopsEarly) {
   EXPECT_TRUE(is_permutation_of(r.order, 400));
 }
 
-class TsplibOptimum : public ::testing::TestWithParam<std::pair<const char*, double>> {};
-
-TEST_P(TsplibOptimum, ReachedWithDefaultBudget) {
-  VIGIL_REQUIRE_SHARED(shared);
-  const auto [name, optimum] = GetParam();
-  const TsplibInstance inst = read_tsplib((shared / "tsplib" / (std::string(name) + ".tsp")).string());
-  LkOptions o;
-  o.seed = 1;
-  const TspResult r = solve_tsp(inst.cost, o);
-  EXPECT_TRUE(is_permutation_of(r.order, inst.cost.size()));
-  EXPECT_EQ(r.length, tour_length(inst.cost, r.order));
-  EXPECT_EQ(r.length, optimum);
-  EXPECT_LE(r.lower_bound, optimum);
+// The closed tour's length summed here, edge by edge, independently of tour_length.
+double resum(const CostFunction& c, const std::vector<int>& order) {
+  double sum = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) sum += c(order[i], order[(i + 1) % order.size()]);
+  return sum;
 }
 
-INSTANTIATE_TEST_SUITE_P(Tsplib, TsplibOptimum,
-                         ::testing::Values(std::make_pair("berlin52", 7542.0), std::make_pair("eil101", 629.0),
-                                           std::make_pair("rat195", 2323.0)),
-                         [](const auto& info) { return std::string(info.param.first); });
+// Nearest-neighbour tour from node 0 (lowest index on ties), built here as an explicit start tour.
+std::vector<int> nearest_neighbour(const CostFunction& c) {
+  const int n = c.size();
+  std::vector<int> order{0};
+  std::vector<bool> used(static_cast<std::size_t>(n), false);
+  used[0] = true;
+  while (static_cast<int>(order.size()) < n) {
+    int best = -1;
+    for (int j = 0; j < n; ++j)
+      if (!used[j] && (best < 0 || c(order.back(), j) < c(order.back(), best))) best = j;
+    used[best] = true;
+    order.push_back(best);
+  }
+  return order;
+}
+
+struct TsplibCase {
+  const char* name;
+  double optimum;     // ../shared/tsplib/optima.csv
+  double max_gap_pct; // bound on 100 (length - optimum) / optimum, for EVERY seed 1..5
+};
+
+class TsplibEverySeed : public ::testing::TestWithParam<TsplibCase> {};
+
+// A property of the solver, not of one lucky seed: for every seed 1..5 the tour is a valid
+// permutation, its length re-summed equals the reported one, it is never shorter than the
+// optimum nor longer than the stated gap bound, and, started from an explicit tour, it never
+// returns anything worse than that start. Bounds: berlin52 and eil101 reach the optimum on every
+// seed; rat195 reaches it on two of five (2328 = +0.215 % on the others, `bm_tsp --seed-spread 5
+// rat195`), bounded here by 0.5 %. The spread itself is the benchmark's output, not a test's.
+TEST_P(TsplibEverySeed, ValidAndWithinTheGapBound) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const TsplibCase c = GetParam();
+  const TsplibInstance inst = read_tsplib((shared / "tsplib" / (std::string(c.name) + ".tsp")).string());
+  const int n = inst.cost.size();
+  const std::vector<int> start = nearest_neighbour(inst.cost);
+  const double start_length = resum(inst.cost, start);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    LkOptions o;
+    o.seed = seed;
+    o.lower_bound = seed == 1;
+    const TspResult r = solve_tsp(inst.cost, o);
+    EXPECT_TRUE(is_permutation_of(r.order, n)) << "seed " << seed;
+    EXPECT_EQ(r.order.front(), 0);
+    EXPECT_DOUBLE_EQ(r.length, resum(inst.cost, r.order)) << "seed " << seed;
+    EXPECT_GE(r.length, c.optimum) << "seed " << seed;
+    EXPECT_LE(100 * (r.length - c.optimum) / c.optimum, c.max_gap_pct) << "seed " << seed << ": " << r.length;
+    if (seed == 1) {
+      EXPECT_LE(r.lower_bound, c.optimum);
+      EXPECT_GT(r.lower_bound, 0.95 * c.optimum);
+    }
+    o.lower_bound = false;
+    o.initial_tour = start;
+    const TspResult from_start = solve_tsp(inst.cost, o);
+    EXPECT_TRUE(is_permutation_of(from_start.order, n)) << "seed " << seed;
+    EXPECT_DOUBLE_EQ(from_start.length, resum(inst.cost, from_start.order));
+    EXPECT_LE(from_start.length, start_length) << "seed " << seed;
+    EXPECT_LE(100 * (from_start.length - c.optimum) / c.optimum, c.max_gap_pct) << "seed " << seed << " from NN";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Tsplib, TsplibEverySeed,
+                         ::testing::Values(TsplibCase{"berlin52", 7542.0, 0.0}, TsplibCase{"eil101", 629.0, 0.0},
+                                           TsplibCase{"rat195", 2323.0, 0.5}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -1,10 +1,12 @@
 // Benchmarks of the tsp/ stage on the TSPLIB set in $VIGIL_SHARED_DIR/tsplib (default
 // ../shared): one Google Benchmark per instance with length, gap and bound as counters, and a
-// `--quality-table [SEEDS [INSTANCE|all [mm]]]` mode that prints the README's markdown table (median over seeds).
+// `--quality-table [SEEDS [INSTANCE|all [mm]]]` mode that prints the README's markdown table (median over seeds),
+// and `--seed-spread [SEEDS [INSTANCE|all]]`: the tour length of every seed and how many reach the optimum.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -166,6 +168,42 @@ int quality_table(int seeds, const std::string& only, bool mak_morton) {
   return 0;
 }
 
+// One line per instance: the tour length for each seed 1..SEEDS (default budget, no bound), how
+// many seeds reach the optimum, and the spread of the gap. The tests check a gap bound that holds
+// for every seed (tests/tsp_solver_test.cpp); the spread is reported here instead.
+int seed_spread(int seeds, const std::string& only) {
+  const auto optima = read_optima();
+  if (optima.empty()) {
+    std::fprintf(stderr, "no %s (set VIGIL_SHARED_DIR)\n", (tsplib_dir() / "optima.csv").string().c_str());
+    return 1;
+  }
+  std::printf("| instance | n | optimum | length per seed 1..%d | seeds at optimum | min gap %% | max gap %% |\n", seeds);
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const Known& k : optima) {
+    if (!only.empty() && k.name != only) continue;
+    const TsplibInstance inst = read_tsplib((tsplib_dir() / (k.name + ".tsp")).string());
+    std::string lengths;
+    int at_optimum = 0;
+    double min_gap = INFINITY, max_gap = -INFINITY;
+    for (int s = 1; s <= seeds; ++s) {
+      LkOptions o;
+      o.seed = static_cast<std::uint64_t>(s);
+      o.lower_bound = false;
+      const TspResult r = solve_tsp(inst.cost, o);
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.0f", s == 1 ? "" : " ", r.length);
+      lengths += buf;
+      at_optimum += r.length == k.optimum;
+      const double gap = 100.0 * (r.length - k.optimum) / k.optimum;
+      min_gap = std::min(min_gap, gap), max_gap = std::max(max_gap, gap);
+    }
+    std::printf("| %s | %d | %.0f | %s | %d/%d | %.3f | %.3f |\n", k.name.c_str(), k.n, k.optimum, lengths.c_str(),
+                at_optimum, seeds, min_gap, max_gap);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,6 +212,12 @@ int main(int argc, char** argv) {
     const int seeds = argc >= 3 ? std::atoi(argv[2]) : 5;
     const std::string only = argc >= 4 && std::strcmp(argv[3], "all") != 0 ? argv[3] : "";
     return quality_table(seeds > 0 ? seeds : 5, only, argc >= 5 && std::strcmp(argv[4], "mm") == 0);
+  }
+  // bm_tsp --seed-spread [SEEDS [INSTANCE|all]]: tour length per seed, seeds at the optimum.
+  if (argc >= 2 && std::strcmp(argv[1], "--seed-spread") == 0) {
+    const int seeds = argc >= 3 ? std::atoi(argv[2]) : 5;
+    const std::string only = argc >= 4 && std::strcmp(argv[3], "all") != 0 ? argv[3] : "";
+    return seed_spread(seeds > 0 ? seeds : 5, only);
   }
   for (const Known& k : read_optima()) {
     benchmark::RegisterBenchmark(("chained_lk/" + k.name).c_str(), bm_chained_lk, k)->Unit(benchmark::kMillisecond)->Iterations(3);
