@@ -153,6 +153,8 @@ struct TsplibCase {
   double max_gap_pct; // bound on 100 (length - optimum) / optimum, for EVERY seed 1..5
 };
 
+void PrintTo(const TsplibCase& c, std::ostream* os) { *os << c.name; }  // readable test names in CTest
+
 class TsplibEverySeed : public ::testing::TestWithParam<TsplibCase> {};
 
 // A property of the solver, not of one lucky seed: for every seed 1..5 the tour is a valid
