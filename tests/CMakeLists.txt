@@ -1,5 +1,6 @@
 # One GoogleTest executable per tests/<stage>_*_test.cpp file. Tests that need ../shared read
-# VIGIL_SHARED_DIR and skip with a printed reason when it does not exist.
+# VIGIL_SHARED_DIR and skip with a printed reason when it does not exist; tests that run the
+# vigil executable fail when it is missing.
 set(VIGIL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared data (maps, tsplib, paper)")
 include(GoogleTest)
 file(GLOB VIGIL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -15,7 +16,12 @@ foreach(source ${VIGIL_TEST_SOURCES})
   if(name MATCHES "^experiments_tables")  # experiments/tables (runs.jsonl -> tables)
     target_link_libraries(${name} PRIVATE vigil_tables)
   endif()
-  if(name MATCHES "^cli_")  # only the end-to-end tests run the vigil executable
+  # Every test file that runs the vigil executable (run_vigil / VIGIL_EXE) depends on it, so that
+  # building the test builds the binary; such tests fail, never skip, when it is missing.
+  file(READ ${source} test_text)
+  string(FIND "${test_text}" "run_vigil(" runs_vigil)
+  string(FIND "${test_text}" "VIGIL_EXE" names_exe)
+  if(runs_vigil GREATER -1 OR names_exe GREATER -1)
     add_dependencies(${name} vigil)
   endif()
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}" TIMEOUT 300

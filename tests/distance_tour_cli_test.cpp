@@ -1,6 +1,6 @@
 // End-to-end `vigil tour` (ALGORITHMS.md §7): other keys of the solution file survive, the tour is
 // a permutation with a closed path inside W whose length is the reported one, and bad inputs give
-// clear messages. Skips when the vigil executable has not been built.
+// clear messages. Fails when the vigil executable is missing (it is a build dependency).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -19,9 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using geometry::Point;
-
-#define VIGIL_REQUIRE_EXE() \
-  if (!fs::exists(VIGIL_EXE)) GTEST_SKIP() << "vigil executable not built: " << VIGIL_EXE
 
 struct TempDir {
   fs::path path;

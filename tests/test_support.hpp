@@ -39,9 +39,19 @@ struct CommandResult {
   std::string output;  // stdout and stderr, interleaved
 };
 
-// Runs `vigil ARGS` through the shell; ARGS is passed verbatim.
+// Fails the current test (never skips) when the vigil executable is missing: every test file
+// that runs it gets the build dependency in tests/CMakeLists.txt, so a missing binary is a bug.
+#define VIGIL_REQUIRE_EXE() \
+  ASSERT_TRUE(std::filesystem::exists(VIGIL_EXE)) << "vigil executable missing: " << VIGIL_EXE
+
+// Runs `vigil ARGS` through the shell; ARGS is passed verbatim. A missing executable is a test
+// failure (exit_code -1), not a skip.
 inline CommandResult run_vigil(const std::string& args) {
   CommandResult result;
+  if (!std::filesystem::exists(VIGIL_EXE)) {
+    ADD_FAILURE() << "vigil executable missing: " << VIGIL_EXE;
+    return result;
+  }
   const std::string command = std::string(VIGIL_EXE) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
