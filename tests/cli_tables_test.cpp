@@ -1,14 +1,19 @@
 // vigil tables end to end on fixture sweep directories: every table file, the comparison sheet
 // and the Fig. 8 charts are written; shuffled runs.jsonl lines give byte-identical output (the
-// Fig. 10 timing table aside); bad records exit 1 naming file and line.
+// Fig. 10 timing table aside); bad records exit 1 naming file and line; and the tables of a real
+// smoke sweep agree with its runs.jsonl.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -131,6 +136,121 @@ TEST(CliTables, ComparisonWithTheSharedPaperTables) {
   EXPECT_NE(comparison.find("GR (paper)"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "tables" / "table3_rds_samples.md"));
   EXPECT_TRUE(fs::exists(dir / "tables_stale.md"));
+}
+
+// CSV as written by the tables (cells quoted only when they contain a comma or a quote).
+std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(vigil::test::read_text(file));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::string cell;
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted) {
+        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cell += '"', ++i;
+        else if (c == '"') quoted = false;
+        else cell += c;
+      } else if (c == '"') {
+        quoted = true;
+      } else if (c == ',') {
+        row.push_back(cell), cell.clear();
+      } else {
+        cell += c;
+      }
+    }
+    row.push_back(cell);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string range_key(const json& range) {
+  if (range.is_string()) return range.get<std::string>();
+  std::ostringstream s;
+  s << range.get<double>();
+  return s.str();
+}
+
+// A real sweep, not hand-built records: `vigil sweep configs/smoke.json` into a temp folder,
+// then `vigil tables` on it; Tables 9-11 (mean guards and tour length per map, range and
+// algorithm) and Table 2 (map properties) must match values recomputed here from runs.jsonl.
+TEST(CliTables, RealSweepTablesMatchItsRecords) {
+  const fs::path config = fs::path(VIGIL_TEST_DATA).parent_path().parent_path() / "configs" / "smoke.json";
+  const fs::path out = temp_root() / "smoke";
+  fs::remove_all(out);
+  const auto sweep = run_vigil("sweep " + config.string() + " --out " + out.string() + " -j 1");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+  const auto tables = run_vigil("tables " + out.string());
+  ASSERT_EQ(tables.exit_code, 0) << tables.output;
+
+  // The records: every job ok; group by (map label, range, algorithm label).
+  struct Cell {
+    std::vector<double> guards, lengths;
+  };
+  std::map<std::string, std::map<std::string, std::map<std::string, Cell>>> cells;  // map -> range -> algorithm
+  std::map<std::string, json> properties;
+  std::size_t records = 0;
+  std::stringstream runs(vigil::test::read_text(out / "runs.jsonl"));
+  std::string line;
+  while (std::getline(runs, line)) {
+    const json r = json::parse(line);
+    ++records;
+    ASSERT_EQ(r.at("status"), "ok") << line;
+    auto& c = cells[r.at("map_label")][range_key(r.at("range"))][r.at("algorithm")];
+    c.guards.push_back(r.at("guards").get<double>());
+    c.lengths.push_back(r.at("tour").at("length").get<double>());
+    properties.emplace(r.at("map_label"), r.at("map_properties"));
+  }
+  // smoke.json: 2 maps x 2 ranges x (2 CPP variants x 1 seed + 5 variants x 2 seeds).
+  EXPECT_EQ(records, 2u * 2u * (2u + 5u * 2u));
+  ASSERT_EQ(cells.size(), 2u);
+
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  for (const auto& [map_label, by_range] : cells) {
+    const auto csv = read_csv(out / "tables" / ("table9_11_" + map_label + ".csv"));
+    ASSERT_GE(csv.size(), 1u + by_range.size()) << map_label;
+    const auto& header = csv[0];
+    EXPECT_EQ(header[0], "d [m]");
+    std::size_t checked = 0;
+    for (std::size_t row = 1; row < csv.size(); ++row) {
+      const auto it = by_range.find(csv[row][0]);
+      ASSERT_NE(it, by_range.end()) << map_label << ": table row for range " << csv[row][0] << " without records";
+      for (const auto& [algorithm, cell] : it->second) {
+        const auto guards_col = std::find(header.begin(), header.end(), algorithm + " guards");
+        const auto length_col = std::find(header.begin(), header.end(), algorithm + " length [m]");
+        ASSERT_NE(guards_col, header.end()) << algorithm;
+        ASSERT_NE(length_col, header.end()) << algorithm;
+        // One decimal in the table: within half a unit of the mean recomputed here.
+        EXPECT_NEAR(std::stod(csv[row][guards_col - header.begin()]), mean(cell.guards), 0.05 + 1e-9)
+            << map_label << " d=" << csv[row][0] << " " << algorithm;
+        EXPECT_NEAR(std::stod(csv[row][length_col - header.begin()]), mean(cell.lengths), 0.05 + 1e-9)
+            << map_label << " d=" << csv[row][0] << " " << algorithm;
+        checked += 2;
+      }
+    }
+    EXPECT_EQ(checked, 2u * 2u * 7u) << map_label;  // 2 ranges x 7 algorithms x (guards, length)
+  }
+
+  // Table 2: one row per map, holes and vertices as the records report them.
+  const auto table2 = read_csv(out / "tables" / "table2_map_properties.csv");
+  ASSERT_EQ(table2.size(), 1u + properties.size());
+  const auto& header = table2[0];
+  const auto holes_col = std::find(header.begin(), header.end(), "holes") - header.begin();
+  const auto vertices_col = std::find(header.begin(), header.end(), "vertices") - header.begin();
+  ASSERT_LT(static_cast<std::size_t>(holes_col), header.size());
+  ASSERT_LT(static_cast<std::size_t>(vertices_col), header.size());
+  for (std::size_t row = 1; row < table2.size(); ++row) {
+    const json& p = properties.at(table2[row][0]);
+    EXPECT_EQ(table2[row][holes_col], std::to_string(p.at("holes").get<long long>()));
+    EXPECT_EQ(table2[row][vertices_col], std::to_string(p.at("vertices").get<long long>()));
+  }
 }
 
 }  // namespace
