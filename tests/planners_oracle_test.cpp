@@ -1,8 +1,9 @@
 // Coverage checked by an oracle that shares no code with the region, visibility, distance or
 // planner stages (tests/coverage_oracle.hpp): 8,000 points sampled uniformly in W, each must be
 // seen by some guard (in its 24-gon, segment in closed W). First the oracle itself on hand-made
-// cases with known answers, then every planner through the public pipeline on the shared maps,
-// and a negative control (one guard with a private region removed) so that the check can fail.
+// cases with known answers, then every planner through the public pipeline on the shared maps
+// (and one tour per range, every path segment in W), and a negative control (one guard with a
+// private region removed) so that the check can fail.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -279,6 +280,26 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
             << (shared / "maps" / c.file).string() << " --algorithm " << algorithm << " --range " << d
             << " --seed 1 --relevance 0.05 " << (reduce ? "--reduce" : "--no-reduce") << " -o SOLUTION.json";
         EXPECT_TRUE(report.guards_outside.empty()) << c.file << " " << algorithm << ":" << describe(report.guards_outside);
+
+        // The inspection tour of one plan per range (BP with Part IV): every segment of its path
+        // lies in closed W by the oracle's segment test (shortest paths run vertex to vertex along
+        // walls, so this exercises the grazing cases), and the path is closed.
+        if (algorithm == "bp" && reduce) {
+          experiments::add_tour(solution, env, {});
+          const auto& path = solution.at("tour").at("path");
+          ASSERT_GE(path.size(), 2u);
+          EXPECT_EQ(path.front(), path.back()) << c.file << ": tour path not closed";
+          std::size_t legs_outside = 0;
+          for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+            const P a{path[i][0].get<double>(), path[i][1].get<double>()}, b{path[i + 1][0].get<double>(), path[i + 1][1].get<double>()};
+            if (!oracle.segment_in_w(a, b)) {
+              ++legs_outside;
+              ADD_FAILURE() << c.file << " d=" << d << ": tour path segment " << i << " leaves W:" << describe({a, b});
+            }
+          }
+          std::printf("oracle %-26s d=%-4g bp  reduce=1: tour path of %zu segments, %zu outside W\n", c.file, d,
+                      path.size() - 1, legs_outside);
+        }
 
         // Negative control, once per map: drop a guard that alone sees some point.
         if (control_done || guards.size() < 2) continue;
