@@ -1,6 +1,7 @@
-// Every placement algorithm covers W completely (per verify_coverage, which plan_guards runs and
-// this test re-runs independently) on generated maps and, when shared data exists, on the
-// paper-style maps dense.txt and potholes.txt (d in {inf, 5, 2, 1}) and two Iron Harvest maps.
+// Every placement algorithm covers W completely per verify_coverage on generated maps and, when
+// shared data exists, on the paper-style maps dense.txt and potholes.txt (d in {inf, 5, 2, 1}) and
+// two Iron Harvest maps. This re-runs the same verification plan_guards ran, so it cannot fail
+// independently of it; the independent check is tests/planners_oracle_test.cpp (sampling oracle).
 #include <gtest/gtest.h>
 
 #include "geometry/map/map_source.hpp"
