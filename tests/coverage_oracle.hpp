@@ -46,7 +46,7 @@ inline bool between(P a, P b, P c) {
 }
 
 // One connected part of W: an outer ring and hole rings, any orientation, no repeated first
-// vertex. Holes may overlap each other or touch the outer ring: W = closed(outer) minus the open
+// vertex, no spikes (a vertex whose two edges overlap); a ring may touch itself at a vertex. Holes may overlap each other or touch the outer ring: W = closed(outer) minus the open
 // interiors of the holes, which is the set the raw map file describes.
 struct Part {
   std::vector<P> outer;
@@ -166,7 +166,7 @@ class CoverageOracle {
   // The closed segment [a, b] lies in closed W: inside one part's closed outer ring, meeting no
   // hole's open interior. Grazing a vertex or running along a wall is inside. A segment that
   // would pass from one part into another through a point where they touch counts as outside
-  // (stricter than W's union; vigil's workspaces never have parts that touch).
+  // (stricter than W's union: such a case would show up as an unseen point, to be looked at).
   bool segment_in_w(P a, P b) const {
     for (int part : parts_containing(a))
       if (in_part(parts_[part], b) && segment_in_part(part, a, b)) return true;
