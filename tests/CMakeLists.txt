@@ -21,3 +21,14 @@ foreach(source ${VIGIL_TEST_SOURCES})
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}" TIMEOUT 300
                        DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The sweep on real cluster engines (issue 11 item 5): a one-node Slurm cluster (scripts/slurm-local,
+# needs root and the Debian packages slurm-wlm and munge) and GNU Parallel, each running
+# configs/smoke.json as 4 shards with one killed mid-run and resumed. They fail, never skip, when the
+# packages or the daemons are missing (.ci/run installs them). ctest -L slurm / -L parallel.
+foreach(engine slurm parallel)
+  add_test(NAME sweep_engine_${engine}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/sweep-engine-test ${engine} $<TARGET_FILE:vigil>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep-engine-${engine})
+  set_tests_properties(sweep_engine_${engine} PROPERTIES LABELS ${engine} TIMEOUT 300)
+endforeach()
