@@ -258,7 +258,7 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
   EXPECT_NEAR(oracle.area(), env.workspace.area, 1e-6 * env.workspace.area) << c.file;
   bool control_done = false;
   for (const double d : c.ranges) {
-    for (const std::string algorithm : {"cpp", "rds", "bp"}) {
+    for (const std::string algorithm : {"cpp", "rds", "bp", "greedy"}) {
       for (const bool reduce : {false, true}) {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json solution;
