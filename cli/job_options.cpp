@@ -35,7 +35,10 @@ void add_placement_options(po::options_description& options) {
       "mu-exterior", po::value<double>(), "BP: mu_E of the exterior part (default 0.66)")(
       "reduce", po::bool_switch(), "run Part IV guard reduction (CPP-opt, RDS-opt; BP's default)")(
       "no-reduce", po::bool_switch(), "no guard reduction (CPP's and RDS's default; BP-notopt)")(
-      "param", po::value<std::vector<std::string>>()->composing(), "planner parameter KEY=VALUE (repeatable)");
+      "param", po::value<std::vector<std::string>>()->composing(),
+      "planner parameter KEY=VALUE (repeatable; configs/SCHEMA.md lists them), e.g. CPP's partition=trapezoids "
+      "(the paper's Seidel trapezoidal decomposition), trapezoids_merged, hertel_mehlhorn (the planner's default) "
+      "or triangles");
 }
 
 experiments::PlacementSpec placement_spec(const po::variables_map& vm) {

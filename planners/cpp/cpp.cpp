@@ -7,7 +7,6 @@
 #include <optional>
 #include <tuple>
 
-#include "geometry/triangulation/triangle_mesh.hpp"
 
 namespace vigil::planners {
 
@@ -15,25 +14,6 @@ namespace {
 
 using geometry::Point;
 using geometry::Ring;
-
-bool convex_without_repeats(const std::vector<int>& ids, const geometry::TriangleMesh& mesh) {
-  const std::size_t n = ids.size();
-  std::vector<int> sorted = ids;
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;
-  for (std::size_t i = 0; i < n; ++i)
-    if (geometry::orientation(mesh.vertex(ids[i]), mesh.vertex(ids[(i + 1) % n]), mesh.vertex(ids[(i + 2) % n])) < 0)
-      return false;
-  return true;
-}
-
-// Rotates `ids` so that it starts at `first`.
-std::vector<int> starting_at(const std::vector<int>& ids, int first) {
-  const auto it = std::find(ids.begin(), ids.end(), first);
-  std::vector<int> out(it, ids.end());
-  out.insert(out.end(), ids.begin(), it);
-  return out;
-}
 
 // Intersection of edge ab with the line f = 0, computed from the lexicographically smaller end so
 // that the two pieces of a cut get bit-identical vertices.
@@ -101,7 +81,9 @@ Circle circle_of_three(Point a, Point b, Point c) {
 class CppPlanner final : public GuardPlanner {
  public:
   Params default_params() const override {
-    return {{"partition", "hertel_mehlhorn"},  // or "triangles" (no merging), §3 [ambiguity]
+    // The planner's own default stays the merged triangulation (what `vigil place` users have
+    // always got); the paper's variants ask for "trapezoids" in their configs (README, CPP row).
+    return {{"partition", "hertel_mehlhorn"},  // or "triangles", "trapezoids", "trapezoids_merged", §3
             {"guard_position", "mec"},        // or "centroid" (CPP-centroid), §3 [ambiguity]
             {"feasibility", "inradius"},      // or "range" (the paper's literal |g v| <= d)
             {"max_depth", 64}};               // recursion limit before the grid fallback
@@ -113,8 +95,9 @@ class CppPlanner final : public GuardPlanner {
     const std::string feasibility = input.params["feasibility"].get<std::string>();
     const int max_depth = input.params["max_depth"].get<int>();
     const double tol = input.params["area_tolerance"].get<double>();
-    if (partition != "hertel_mehlhorn" && partition != "triangles")
-      throw ParamError("partition must be 'hertel_mehlhorn' or 'triangles'");
+    const auto partition_kind = partition_from_name(partition);
+    if (!partition_kind)
+      throw ParamError("partition must be 'hertel_mehlhorn', 'triangles', 'trapezoids' or 'trapezoids_merged'");
     if (position != "mec" && position != "centroid") throw ParamError("guard_position must be 'mec' or 'centroid'");
     if (feasibility != "inradius" && feasibility != "range") throw ParamError("feasibility must be 'inradius' or 'range'");
 
@@ -125,10 +108,14 @@ class CppPlanner final : public GuardPlanner {
                   ? std::numeric_limits<double>::infinity()
                   : (feasibility == "inradius" ? input.range.inradius() : input.range.range) * (1 - 1e-12);
 
-    const auto pieces = primal_convex_partition(input.workspace.polygons, partition == "hertel_mehlhorn");
+    // §4.1: "The primal convex partition is found by Seidel's algorithm [23]" = "trapezoids".
+    const auto partitioned = convex_partition(input.workspace.polygons, *partition_kind);
+    const auto& pieces = partitioned.pieces;
     Placement placement;
     for (const Ring& piece : pieces) s.place_piece(piece, 0, placement.guards);
-    placement.stats = {{"primal_pieces", pieces.size()},
+    placement.stats = {{"partition", partition},
+                       {"primal_pieces", pieces.size()},
+                       {"primal_degenerate_dropped", partitioned.degenerate_dropped},
                        {"final_pieces", s.final_pieces},
                        {"splits", s.splits},
                        {"grid_fallbacks", s.grid_fallbacks},
@@ -230,67 +217,6 @@ Circle min_enclosing_circle(const std::vector<Point>& points) {
     }
   }
   return c;
-}
-
-std::vector<Ring> primal_convex_partition(const std::vector<geometry::PolygonWithHoles>& workspace, bool merge) {
-  std::vector<Ring> rings;
-  for (const auto& polygon : workspace) {
-    rings.push_back(polygon.outer);
-    for (const Ring& h : polygon.holes) rings.push_back(h);
-  }
-  const geometry::TriangleMesh mesh(rings);
-  const int nt = static_cast<int>(mesh.triangle_count());
-  std::vector<std::vector<int>> piece(nt);
-  std::vector<int> owner(nt);
-  for (int t = 0; t < nt; ++t) {
-    const auto& tri = mesh.triangle(t);
-    piece[t] = {tri[0], tri[1], tri[2]};
-    owner[t] = t;
-  }
-  auto find = [&](int t) {
-    while (owner[t] != t) t = owner[t] = owner[owner[t]];
-    return t;
-  };
-  if (merge) {
-    // Hertel-Mehlhorn: remove every diagonal whose removal keeps both sides' union convex.
-    // Longest diagonals first (a deterministic order that tends to leave fewer pieces).
-    struct Diagonal {
-      int t, u, a, b;
-      double length;
-    };
-    std::vector<Diagonal> diagonals;
-    for (int t = 0; t < nt; ++t)
-      for (int i = 0; i < 3; ++i) {
-        const int u = mesh.neighbor(t, i);
-        if (u < 0 || u < t) continue;
-        const int a = mesh.triangle(t)[i], b = mesh.triangle(t)[(i + 1) % 3];
-        diagonals.push_back({t, u, a, b, geometry::distance(mesh.vertex(a), mesh.vertex(b))});
-      }
-    std::stable_sort(diagonals.begin(), diagonals.end(),
-                     [](const Diagonal& x, const Diagonal& y) { return x.length > y.length; });
-    for (const Diagonal& d : diagonals) {
-      const int pa = find(d.t), pb = find(d.u);
-      if (pa == pb) continue;
-      // In pa's CCW ring the diagonal runs a -> b, in pb's b -> a.
-      const std::vector<int> ra = starting_at(piece[pa], d.b);  // b ... a
-      const std::vector<int> rb = starting_at(piece[pb], d.a);  // a ... b
-      if (ra.empty() || ra.back() != d.a || rb.empty() || rb.back() != d.b) continue;
-      std::vector<int> merged = ra;
-      merged.insert(merged.end(), rb.begin() + 1, rb.end() - 1);
-      if (!convex_without_repeats(merged, mesh)) continue;
-      piece[pa] = std::move(merged);
-      piece[pb].clear();
-      owner[pb] = pa;
-    }
-  }
-  std::vector<Ring> out;
-  for (int t = 0; t < nt; ++t) {
-    if (find(t) != t) continue;
-    Ring ring;
-    for (int v : piece[t]) ring.push_back(mesh.vertex(v));
-    out.push_back(std::move(ring));
-  }
-  return out;
 }
 
 std::unique_ptr<GuardPlanner> make_cpp_planner() { return std::make_unique<CppPlanner>(); }

@@ -1,25 +1,22 @@
-// CPP, convex polygon partitioning (ALGORITHMS.md §3): split W into convex pieces (constrained
-// triangulation merged Hertel-Mehlhorn style = the "primal convex partition"), split every piece
-// that one guard cannot cover within range, and put one guard in each piece.
+// CPP, convex polygon partitioning (ALGORITHMS.md §3): split W into convex pieces (the "primal
+// convex partition", partition.hpp), split every piece that one guard cannot cover within range,
+// and put one guard in each piece.
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "geometry/polygon.hpp"
+#include "planners/cpp/partition.hpp"
 #include "planners/guard_planner.hpp"
 
 namespace vigil::planners {
 
-// Parameters: partition ("hertel_mehlhorn" | "triangles"), guard_position ("mec" | "centroid"),
+// Parameters: partition ("hertel_mehlhorn" | "triangles" | "trapezoids" | "trapezoids_merged",
+// partition.hpp), guard_position ("mec" | "centroid"),
 // feasibility ("inradius": distance <= d cos(pi/k), default; "range": <= d, the paper's literal
 // test, which the 24-gon does not always honour), max_depth (64), grid fallback always on.
 std::unique_ptr<GuardPlanner> make_cpp_planner();
-
-// The convex pieces of W (CCW rings) before any range split: triangles of the constrained
-// triangulation merged across every diagonal whose removal keeps the union convex.
-std::vector<geometry::Ring> primal_convex_partition(const std::vector<geometry::PolygonWithHoles>& workspace,
-                                                    bool merge = true);
 
 // Minimum enclosing circle of a point set (centre, radius).
 struct Circle {
