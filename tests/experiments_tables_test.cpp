@@ -193,6 +193,28 @@ TEST(Tables, SeveralCppLabelsAreNamedInTheNotes) {
   EXPECT_TRUE(mentions(table(mixed, "table5_ratios_by_range"), "More than one label qualifies as the CPP reference (CPP, CPP-alt)"));
 }
 
+// Every CPP count depends on the primal convex partition, so the notes name the reference's.
+TEST(Tables, TheCppReferencePartitionIsNamed) {
+  auto mentions = [](const std::vector<std::string>& notes, const std::string& what) {
+    return std::any_of(notes.begin(), notes.end(), [&](const std::string& n) { return n.find(what) != std::string::npos; });
+  };
+  auto lines = fixture();
+  for (auto& l : lines)
+    if (l["planner"] == "cpp") l["params"]["partition"] = "trapezoids";
+  const auto set = build(lines, "partition");
+  EXPECT_TRUE(mentions(table(set, "table5_ratios_by_range").notes, "The CPP reference used partition=trapezoids."));
+  EXPECT_TRUE(mentions(table(set, "table6_overall").notes, "partition=trapezoids"));
+  EXPECT_TRUE(mentions(set.comparison_notes, "that reference used partition=trapezoids"));
+  // One map on another partition: the notes say the references are mixed.
+  for (auto& l : lines)
+    if (l["planner"] == "cpp" && l["map_label"] == "beta") l["params"]["partition"] = "hertel_mehlhorn";
+  const auto mixed = build(lines, "partition_mixed");
+  EXPECT_TRUE(mentions(table(mixed, "table5_ratios_by_range").notes, "mixes partitions (hertel_mehlhorn, trapezoids)"));
+  // Records from before the parameter existed.
+  for (auto& l : lines) l["params"].erase("partition");
+  EXPECT_TRUE(mentions(table(build(lines, "partition_old"), "table5_ratios_by_range").notes, "partition=not recorded"));
+}
+
 TEST(Tables, ShuffledLinesGiveIdenticalTables) {
   auto lines = fixture();
   lines.push_back(failed("alpha", "5", "RDS", 4, "rds: stuck"));

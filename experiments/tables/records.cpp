@@ -183,6 +183,11 @@ bool is_cpp_reference(const JobRecord& r) {
   return it == r.params.end() || (it->is_boolean() && !it->get<bool>());
 }
 
+std::string cpp_partition(const JobRecord& r) {
+  const auto it = r.params.find("partition");
+  return it != r.params.end() && it->is_string() ? it->get<std::string>() : "not recorded";
+}
+
 std::optional<int> rds_samples(const JobRecord& r) {
   if (r.planner != "rds") return std::nullopt;
   const auto reduce = r.params.find("reduce");

@@ -57,6 +57,10 @@ std::vector<JobRecord> load_runs(const std::filesystem::path& file);
 // The CPP reference of every ratio (ALGORITHMS.md §7): planner "cpp" without Part IV reduction.
 bool is_cpp_reference(const JobRecord& r);
 
+// The CPP partition a record ran with (params "partition", e.g. "trapezoids"), or "not recorded"
+// for records written before the parameter existed (those ran the merged triangulation).
+std::string cpp_partition(const JobRecord& r);
+
 // The RDS sample count m of Table 3, when the record is plain RDS (no reduction).
 std::optional<int> rds_samples(const JobRecord& r);
 

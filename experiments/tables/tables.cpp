@@ -59,6 +59,20 @@ std::vector<double> ranges_of(const std::vector<JobRecord>& records) {
   return out;
 }
 
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out;
+}
+
+// Which primal convex partition (params "partition", ALGORITHMS.md §3) the CPP runs used: every
+// CPP count, and so every GR and LR, depends on it.
+std::string partition_note(const std::vector<std::string>& partitions, const std::string& who) {
+  if (partitions.empty()) return "";
+  if (partitions.size() == 1) return " " + who + " used partition=" + partitions.front() + ".";
+  return " " + who + " mixes partitions (" + joined(partitions) + "): its ratios are not like for like.";
+}
+
 std::string reference_note(const Ratios& ratios) {
   std::string note =
       "GR = guards / guards(CPP), LR = length / length(CPP), CPP (planner cpp, reduce off) on the same map and range; "
@@ -70,6 +84,7 @@ std::string reference_note(const Ratios& ratios) {
     for (std::size_t i = 0; i < ratios.reference_labels.size(); ++i) note += (i ? ", " : "") + ratios.reference_labels[i];
     note += "); per instance the lowest seed, then the job id, decides.";
   }
+  note += partition_note(ratios.reference_partitions, "The CPP reference");
   return note;
 }
 
@@ -130,9 +145,10 @@ Ratios compute_ratios(const std::vector<JobRecord>& records) {
     if (best == nullptr || r.seed < best->seed) best = &r;
   }
   for (const auto& [key, count] : reference_count) ratios.several_reference_seeds |= count > 1;
-  std::set<std::string> labels;
-  for (const auto& [key, ref] : ratios.references) labels.insert(ref->algorithm);
+  std::set<std::string> labels, partitions;
+  for (const auto& [key, ref] : ratios.references) labels.insert(ref->algorithm), partitions.insert(cpp_partition(*ref));
   ratios.reference_labels.assign(labels.begin(), labels.end());
+  ratios.reference_partitions.assign(partitions.begin(), partitions.end());
   for (const auto& r : records) {
     if (!r.ok) continue;
     const auto it = ratios.references.find(instance_of(r));
@@ -530,6 +546,13 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     auto t = compare_values("comparison_appendixB", "Appendix B (Figs. 11-14): guards and tour length", csv, keys, means, "guards", "length_m");
     if (t.rows.empty()) t.notes.push_back("No successful record on a map labelled dense or potholes with algorithm CPP, RDS or BP at the paper's d (dense 4 m, potholes 2 m).");
     t.notes.push_back("Maps matched by label (dense, potholes, ...), algorithms by label (CPP, RDS, BP), at the paper's d. The paper's BP uses b = 0.5 m on dense and 1 m on potholes; compare the BP row only if the config sets the same b.");
+    std::set<std::string> partitions;
+    for (const auto& r : records)
+      if (r.ok && r.algorithm == "CPP" && r.planner == "cpp" && (r.map_label == "dense" || r.map_label == "potholes"))
+        partitions.insert(cpp_partition(r));
+    if (!partitions.empty())
+      t.notes.push_back("CPP row:" + partition_note({partitions.begin(), partitions.end()}, "CPP") +
+                        " The paper's CPP partition is Seidel's trapezoidal decomposition (§4.1), i.e. partition=trapezoids.");
     t.notes.push_back("Figs. 13 and 14 print identical guard counts for two maps (NOTES.md: a likely copy-paste error); do not read their guard columns as targets.");
     out.push_back(std::move(t));
   }
@@ -722,6 +745,10 @@ TableSet build_tables(const std::vector<JobRecord>& records, const PaperTables* 
     set.comparison_notes.push_back("Paper values from " + paper->dir.string() + " (as printed; NOTES.md lists the doubtful cells).");
     if (!paper_note.empty()) set.comparison_notes.push_back(paper_note);
   }
+  if (!ratios.reference_partitions.empty())
+    set.comparison_notes.push_back(
+        "GR and LR divide by CPP (planner cpp, reduce off);" + partition_note(ratios.reference_partitions, "that reference") +
+        " The paper's is Seidel's trapezoidal decomposition (§4.1: \"The primal convex partition is found by Seidel's algorithm [23]\"), partition=trapezoids.");
   return set;
 }
 

@@ -39,6 +39,7 @@ struct Ratios {
   std::vector<const JobRecord*> without_reference;  // ok records of instances without one
   bool several_reference_seeds = false;
   std::vector<std::string> reference_labels;  // labels of the chosen references (normally just "CPP")
+  std::vector<std::string> reference_partitions;  // their params "partition" (normally one)
 };
 Ratios compute_ratios(const std::vector<JobRecord>& records);
 
