@@ -245,6 +245,15 @@ TEST(PlannersTrapezoids, HoleTouchingTheOuterRing) {
   expect_partition(pieces, w, 0, "pinch");
 }
 
+// The same hole with its apex inside the outer ring's bottom edge (no vertex there): the sweep
+// splits that edge at the apex, and the pieces are those of the pinch.
+TEST(PlannersTrapezoids, HoleTouchingAnOuterEdge) {
+  const std::vector<PolygonWithHoles> w{{test::rect(0, 0, 10, 10), {{{5, 0}, {4, 3}, {6, 3}}}}};
+  const auto pieces = convex_partition(w, Partition::trapezoids).pieces;
+  EXPECT_EQ(pieces.size(), 5u);
+  expect_partition(pieces, w, 0, "T-touch");
+}
+
 // A convex hexagon with vertices at x = 0, 1, 3, 4: three trapezoids, merged back into one.
 TEST(PlannersTrapezoids, MergedConvexPolygonIsOnePiece) {
   const auto w = domain({{0, 1}, {1, 0}, {3, 0}, {4, 1}, {3, 2}, {1, 2}});
