@@ -105,11 +105,13 @@ const char* partition_name(Partition partition) {
 // vertical edge, has zero area: those pieces are dropped (ConvexPartition::degenerate_dropped).
 //
 // The only constructions are the corners where the vertical line through a vertex v meets an
-// edge e: (v.x, y_e(v.x)), with y rounded to double. Rounding can matter only there: a corner may
-// sit an ulp off its edge (piece areas then sum to |W| within about 1e-16 · |y| · the length of
-// the walls, and a piece may stick out of W by that much); and on a very flat angle rounding
-// could put a corner past v, so y is clamped to v.y and to the edge's y-range to keep each wall's
-// vertices in order. Both pieces beside a wall use the same corner, so pieces never overlap.
+// edge e: (v.x, y_e(v.x)), with x = v.x exact and y rounded to double. Rounding can matter only
+// there: a corner may sit a few ulps of y off its edge, so a piece may stick out of W, or leave a
+// sliver of W uncovered, by about that much times the edge's length (the tests bound the sum of
+// areas at 1e-12 |W|; exact where every corner is representable); and on a nearly vertical edge
+// rounding could put a corner past v, so y is clamped to v.y and to the edge's y-range to keep
+// each wall's vertices in order. Walls are exactly vertical and the two pieces beside one share
+// its corners, so they never overlap across it.
 PieceSet trapezoidal_decomposition(const std::vector<geometry::PolygonWithHoles>& workspace) {
   PieceSet out;
   auto& P = out.points;
