@@ -240,7 +240,7 @@ class CoverageOracle {
  private:
   struct Ring {
     std::vector<P> v;  // counter-clockwise: the ring's bounded interior is on the left of every edge
-    std::vector<std::vector<int>> same;  // for a vertex the ring visits more than once, the other visits
+    std::vector<std::vector<int>> same;  // for a vertex the ring visits more than once, all its visits
     double xmin, ymin, xmax, ymax;
   };
   struct PartRings {
@@ -325,18 +325,19 @@ class CoverageOracle {
     // An endpoint of [a, b] in the edge's open interior, the other end off the edge's line.
     if (o1 * o2 < 0 && o3 == 0 && o4 != 0 && (o4 > 0) == interior) return true;
     if (o1 * o2 < 0 && o4 == 0 && o3 != 0 && (o3 > 0) == interior) return true;
-    // Vertex u on the closed segment: the directions towards a and towards b from u.
+    // Vertex u on the closed segment: the directions towards a and towards b from u. Where the
+    // ring touches itself at u, each visit pairs an edge of one loop with an edge of the other,
+    // so each visit's wedge spans more than the interior and the interior is their intersection.
     if (o1 == 0 && between(a, b, u)) {
+      auto in_interior = [&](P t, bool closed) {
+        if (r.same[e.index].empty()) return into_wedge(r, e.index, t, closed);
+        for (int visit : r.same[e.index])
+          if (!into_wedge(r, visit, t, closed)) return false;
+        return true;
+      };
       for (const P t : {a, b}) {
         if (t == u) continue;
-        if (interior) {
-          if (into_wedge(r, e.index, t, false)) return true;
-        } else {
-          // Exterior: not in any visit's closed interior wedge (a ring may touch itself here).
-          bool inside = into_wedge(r, e.index, t, true);
-          for (int other : r.same[e.index]) inside = inside || into_wedge(r, other, t, true);
-          if (!inside) return true;
-        }
+        if (interior ? in_interior(t, false) : !in_interior(t, true)) return true;
       }
     }
     return false;

@@ -185,6 +185,27 @@ TEST(Oracle, OverlappingHolesTouchingRingsAndSeveralParts) {
   EXPECT_NEAR(o.area(), 100 - 9 - 9 - 4 + 100, 1e-12);  // ring areas: overlap counted twice
 }
 
+TEST(Oracle, RingTouchingItselfAtAVertex) {
+  // Two 2 x 2 squares meeting at (2, 2), as ONE ring (it visits (2, 2) twice); also as a hole.
+  const std::vector<P> pinched{{0, 0}, {2, 0}, {2, 2}, {4, 2}, {4, 4}, {2, 4}, {2, 2}, {0, 2}};
+  const CoverageOracle o({Part{pinched, {}}});
+  EXPECT_DOUBLE_EQ(o.area(), 8.0);
+  EXPECT_TRUE(o.sees({1, 1}, {3, 3}, {}));       // through the touching point, inside both squares
+  EXPECT_TRUE(o.sees({1, 2}, {3, 2}, {}));       // along two walls
+  EXPECT_TRUE(o.sees({2, 1}, {2, 3}, {}));
+  EXPECT_FALSE(o.sees({2, 2}, {3, 1}, {}));      // from the touching point into the empty quadrant
+  EXPECT_FALSE(o.sees({1.5, 2}, {2.5, 1.5}, {}));  // crosses a wall
+  EXPECT_FALSE(o.in_w({1, 3}));
+  Part room = square(-1, -1, 5, 5);
+  room.holes.push_back(pinched);
+  const CoverageOracle h({room});
+  EXPECT_DOUBLE_EQ(h.area(), 28.0);
+  EXPECT_TRUE(h.sees({1, 3}, {3, 1}, {}));       // between the two hole squares, through (2, 2)
+  EXPECT_TRUE(h.sees({0, 3}, {2, 2}, {}));       // to the touching point
+  EXPECT_FALSE(h.sees({-0.5, -0.5}, {4.5, 4.5}, {}));  // through both squares
+  EXPECT_FALSE(h.sees({2, 2}, {3, 3}, {}));      // from the touching point into a square
+}
+
 TEST(Oracle, ReaderParsesTheMapFormat) {
   const auto file = std::filesystem::temp_directory_path() / ("vigil_oracle_map_" + std::to_string(::getpid()) + ".txt");
   {
