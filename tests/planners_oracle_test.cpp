@@ -322,7 +322,7 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
                       path.size() - 1, legs_outside);
         }
 
-        // Negative control, once per map: drop a guard that alone sees some point.
+        // Negative control, once per map and range: drop a guard that alone sees some point.
         if (control_done || guards.size() < 2) continue;
         const auto priv = private_sample(oracle, guards, range);
         ASSERT_TRUE(priv.has_value()) << c.file << ": no guard with a private sample";
@@ -343,26 +343,39 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
   }
 }
 
-TEST(OracleCoverage, Dense) {
+// One test per map and range, so that CTest can spread them over its workers. The Iron Harvest
+// maps are the two smallest by free area (`vigil map info`: pol01 12,839 m^2, rus02 31,114 m^2).
+TEST(OracleCoverage, DenseD4) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"dense.txt", {4.0, 2.0}});
+  check_map(shared, {"dense.txt", {4.0}});
 }
-
-TEST(OracleCoverage, Potholes) {
+TEST(OracleCoverage, DenseD2) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"potholes.txt", {2.0, kInf}});
+  check_map(shared, {"dense.txt", {2.0}});
 }
-
-// The two smallest Iron Harvest maps by free area (`vigil map info`: pol01 12,839 m^2, rus02
-// 31,114 m^2), at d = 10 and d = 5.
-TEST(OracleCoverage, IronHarvestPol01) {
+TEST(OracleCoverage, PotholesD2) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"ironharvest/pol01_smoothed.txt", {10.0, 5.0}});
+  check_map(shared, {"potholes.txt", {2.0}});
 }
-
-TEST(OracleCoverage, IronHarvestRus02) {
+TEST(OracleCoverage, PotholesDInf) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"ironharvest/rus02_smoothed.txt", {10.0, 5.0}});
+  check_map(shared, {"potholes.txt", {kInf}});
+}
+TEST(OracleCoverage, IronHarvestPol01D10) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/pol01_smoothed.txt", {10.0}});
+}
+TEST(OracleCoverage, IronHarvestPol01D5) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/pol01_smoothed.txt", {5.0}});
+}
+TEST(OracleCoverage, IronHarvestRus02D10) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/rus02_smoothed.txt", {10.0}});
+}
+TEST(OracleCoverage, IronHarvestRus02D5) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/rus02_smoothed.txt", {5.0}});
 }
 
 }  // namespace
