@@ -185,6 +185,27 @@ TEST(Oracle, OverlappingHolesTouchingRingsAndSeveralParts) {
   EXPECT_NEAR(o.area(), 100 - 9 - 9 - 4 + 100, 1e-12);  // ring areas: overlap counted twice
 }
 
+TEST(Oracle, RingTouchingItselfAtAVertex) {
+  // Two 2 x 2 squares meeting at (2, 2), as ONE ring (it visits (2, 2) twice); also as a hole.
+  const std::vector<P> pinched{{0, 0}, {2, 0}, {2, 2}, {4, 2}, {4, 4}, {2, 4}, {2, 2}, {0, 2}};
+  const CoverageOracle o({Part{pinched, {}}});
+  EXPECT_DOUBLE_EQ(o.area(), 8.0);
+  EXPECT_TRUE(o.sees({1, 1}, {3, 3}, {}));       // through the touching point, inside both squares
+  EXPECT_TRUE(o.sees({1, 2}, {3, 2}, {}));       // along two walls
+  EXPECT_TRUE(o.sees({2, 1}, {2, 3}, {}));
+  EXPECT_FALSE(o.sees({2, 2}, {3, 1}, {}));      // from the touching point into the empty quadrant
+  EXPECT_FALSE(o.sees({1.5, 2}, {2.5, 1.5}, {}));  // crosses a wall
+  EXPECT_FALSE(o.in_w({1, 3}));
+  Part room = square(-1, -1, 5, 5);
+  room.holes.push_back(pinched);
+  const CoverageOracle h({room});
+  EXPECT_DOUBLE_EQ(h.area(), 28.0);
+  EXPECT_TRUE(h.sees({1, 3}, {3, 1}, {}));       // between the two hole squares, through (2, 2)
+  EXPECT_TRUE(h.sees({0, 3}, {2, 2}, {}));       // to the touching point
+  EXPECT_FALSE(h.sees({-0.5, -0.5}, {4.5, 4.5}, {}));  // through both squares
+  EXPECT_FALSE(h.sees({2, 2}, {3, 3}, {}));      // from the touching point into a square
+}
+
 TEST(Oracle, ReaderParsesTheMapFormat) {
   const auto file = std::filesystem::temp_directory_path() / ("vigil_oracle_map_" + std::to_string(::getpid()) + ".txt");
   {
@@ -301,7 +322,7 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
                       path.size() - 1, legs_outside);
         }
 
-        // Negative control, once per map: drop a guard that alone sees some point.
+        // Negative control, once per map and range: drop a guard that alone sees some point.
         if (control_done || guards.size() < 2) continue;
         const auto priv = private_sample(oracle, guards, range);
         ASSERT_TRUE(priv.has_value()) << c.file << ": no guard with a private sample";
@@ -322,26 +343,39 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
   }
 }
 
-TEST(OracleCoverage, Dense) {
+// One test per map and range, so that CTest can spread them over its workers. The Iron Harvest
+// maps are the two smallest by free area (`vigil map info`: pol01 12,839 m^2, rus02 31,114 m^2).
+TEST(OracleCoverage, DenseD4) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"dense.txt", {4.0, 2.0}});
+  check_map(shared, {"dense.txt", {4.0}});
 }
-
-TEST(OracleCoverage, Potholes) {
+TEST(OracleCoverage, DenseD2) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"potholes.txt", {2.0, kInf}});
+  check_map(shared, {"dense.txt", {2.0}});
 }
-
-// The two smallest Iron Harvest maps by free area (`vigil map info`: pol01 12,839 m^2, rus02
-// 31,114 m^2), at d = 10 and d = 5.
-TEST(OracleCoverage, IronHarvestPol01) {
+TEST(OracleCoverage, PotholesD2) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"ironharvest/pol01_smoothed.txt", {10.0, 5.0}});
+  check_map(shared, {"potholes.txt", {2.0}});
 }
-
-TEST(OracleCoverage, IronHarvestRus02) {
+TEST(OracleCoverage, PotholesDInf) {
   VIGIL_REQUIRE_SHARED(shared);
-  check_map(shared, {"ironharvest/rus02_smoothed.txt", {10.0, 5.0}});
+  check_map(shared, {"potholes.txt", {kInf}});
+}
+TEST(OracleCoverage, IronHarvestPol01D10) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/pol01_smoothed.txt", {10.0}});
+}
+TEST(OracleCoverage, IronHarvestPol01D5) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/pol01_smoothed.txt", {5.0}});
+}
+TEST(OracleCoverage, IronHarvestRus02D10) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/rus02_smoothed.txt", {10.0}});
+}
+TEST(OracleCoverage, IronHarvestRus02D5) {
+  VIGIL_REQUIRE_SHARED(shared);
+  check_map(shared, {"ironharvest/rus02_smoothed.txt", {5.0}});
 }
 
 }  // namespace
