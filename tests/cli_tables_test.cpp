@@ -4,6 +4,8 @@
 // smoke sweep agree with its runs.jsonl.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -251,6 +253,36 @@ TEST(CliTables, RealSweepTablesMatchItsRecords) {
     EXPECT_EQ(table2[row][holes_col], std::to_string(p.at("holes").get<long long>()));
     EXPECT_EQ(table2[row][vertices_col], std::to_string(p.at("vertices").get<long long>()));
   }
+
+  // scripts/readme-numbers (the README's result tables): one row per (map, range, algorithm),
+  // its run count and mean guards and length as recomputed here from the records.
+  const fs::path script = fs::path(VIGIL_TEST_DATA).parent_path().parent_path() / "scripts" / "readme-numbers";
+  FILE* pipe = popen((script.string() + " " + out.string() + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string printed;
+  std::array<char, 4096> buffer{};
+  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) printed.append(buffer.data(), n);
+  ASSERT_EQ(pclose(pipe), 0) << printed;
+  std::size_t rows = 0;
+  std::stringstream lines(printed);
+  while (std::getline(lines, line)) {
+    std::vector<std::string> col;  // "| map, d | method | runs | paper | guards | paper | length | ..."
+    std::stringstream cells_of(line);
+    for (std::string c; std::getline(cells_of, c, '|');) col.push_back(c.substr(c.find_first_not_of(' ') == std::string::npos ? 0 : c.find_first_not_of(' ')));
+    if (col.size() < 8 || col[1].find(", ") == std::string::npos || col[1].rfind("map, d", 0) == 0) continue;  // not the header
+    const std::string map_label = col[1].substr(0, col[1].find(", "));
+    std::string range = col[1].substr(col[1].find(", ") + 2);
+    range = range.substr(0, range.find_last_not_of(' ') + 1);
+    std::string algorithm = col[2].substr(0, col[2].find_last_not_of(' ') + 1);
+    ASSERT_TRUE(cells.count(map_label) && cells[map_label].count(range) && cells[map_label][range].count(algorithm))
+        << "readme-numbers row without records: " << line;
+    const Cell& cell = cells[map_label][range][algorithm];
+    EXPECT_EQ(std::stoul(col[3]), cell.guards.size()) << line;
+    EXPECT_NEAR(std::stod(col[5]), mean(cell.guards), 0.05 + 1e-9) << line;
+    EXPECT_NEAR(std::stod(col[7]), mean(cell.lengths), 0.05 + 1e-9) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2u * 2u * 7u) << printed;
 }
 
 }  // namespace
