@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "common/random.hpp"
 #include "tsp/held_karp.hpp"
@@ -389,9 +391,14 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
   const auto start = Clock::now();
   const int n = cost.size();
   TspResult result;
+  const double largest = max_cost_bound(cost);
+  if (!(largest <= max_cost(n)))
+    throw std::invalid_argument("solve_tsp: a cost of up to " + std::to_string(largest) +
+                                " exceeds the solver's limit 2^53 / n = " + std::to_string(max_cost(n)));
   if (n <= 12) {
     const ExactTour exact = held_karp(cost);
     result.order = exact.order;
+    if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: Held-Karp returned a non-tour");
     result.length = tour_length(cost, exact.order);
     result.lower_bound = result.length;
     result.exact = true;
@@ -409,6 +416,7 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     ++result.kicks;
   }
   result.order = rotate_to_zero(lk.order());
+  if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);
   result.seconds = seconds_since(start);
   if (options.lower_bound) {

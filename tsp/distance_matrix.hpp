@@ -3,8 +3,10 @@
 // (EUC_2D, CEIL_2D, ATT, GEO) on the fly with the integer rounding TSPLIB prescribes.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -128,6 +130,35 @@ class CostFunction {
   std::shared_ptr<const DistanceMatrix> matrix_;
   std::vector<Point> points_;
 };
+
+// The solver's number type: costs are integers (TSPLIB, or millimetres from the pipeline) held in
+// doubles, and every tour length or 1-tree weight is a sum of at most n of them. Such sums are
+// exact while they stay below 2^53, so no single cost may exceed 2^53 / n. Larger (or infinite)
+// costs are refused: the readers report them as input errors, the solver as invalid_argument.
+inline double max_cost(int n) { return 9007199254740992.0 / static_cast<double>(n < 1 ? 1 : n); }
+
+// An upper bound on every cost of `cost` (exact for matrices; from the coordinates' bounding box for
+// the coordinate metrics; the earth's half circumference for GEO). Infinite when a cost overflows.
+inline double max_cost_bound(const CostFunction& cost) {
+  if (cost.metric() == Metric::Geo) return 20039.0 + 1.0;  // floor(6378.388 * pi + 1)
+  double largest = 0;
+  if (cost.metric() == Metric::Matrix) {
+    for (int i = 0; i < cost.size(); ++i)
+      for (int j = 0; j < cost.size(); ++j) {
+        const double c = cost(i, j);
+        if (!(c <= largest)) largest = std::isnan(c) ? std::numeric_limits<double>::infinity() : c;
+      }
+    return largest;
+  }
+  if (cost.points().empty()) return 0;
+  double x0 = cost.points()[0].x, x1 = x0, y0 = cost.points()[0].y, y1 = y0;
+  for (const Point& p : cost.points()) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  }
+  // hypot of the spans (inf when a span overflows); + 1 covers CEIL_2D, EUC_2D and ATT rounding.
+  return std::hypot(x1 - x0, y1 - y0) + 1.0;
+}
 
 // Length of the closed tour `order` (a permutation of 0..n-1) under `cost`.
 inline double tour_length(const CostFunction& cost, const std::vector<int>& order) {

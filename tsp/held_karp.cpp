@@ -45,6 +45,7 @@ ExactTour held_karp(const CostFunction& cost) {
       last = k;
     }
   }
+  if (last < 0) throw std::invalid_argument("held_karp: no finite tour (a cost is infinite or NaN)");
   std::vector<int> reversed;
   std::size_t s = full - 1;
   for (int k = last; k >= 0;) {

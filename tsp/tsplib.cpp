@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -92,7 +93,7 @@ struct Header {
 // Reads whitespace-separated numbers from line `*line_index` on, until `count` are read. The
 // numbers may wrap lines freely (as TSPLIB matrices do). Stops with an error at a keyword line.
 std::vector<double> read_numbers(const Lines& lines, std::size_t* line_index, std::size_t count,
-                                 const std::string& what) {
+                                 const std::string& what, std::vector<int>* value_lines = nullptr) {
   std::vector<double> values;
   values.reserve(count);
   std::size_t& i = *line_index;
@@ -114,6 +115,7 @@ std::vector<double> read_numbers(const Lines& lines, std::size_t* line_index, st
         throw InputError(lines.source, static_cast<int>(i + 1),
                          what + " has more than the expected " + std::to_string(count) + " entries");
       values.push_back(*v);
+      if (value_lines) value_lines->push_back(static_cast<int>(i + 1));
     }
   }
   if (values.size() < count)
@@ -123,9 +125,9 @@ std::vector<double> read_numbers(const Lines& lines, std::size_t* line_index, st
 }
 
 // Reads "id x y" lines of NODE_COORD_SECTION (2D only).
-std::vector<Point> read_coords(const Lines& lines, std::size_t* line_index, int n) {
+std::vector<Point> read_coords(const Lines& lines, std::size_t* line_index, int n, std::vector<int>& seen_at) {
   std::vector<Point> points(static_cast<std::size_t>(n));
-  std::vector<int> seen_at(static_cast<std::size_t>(n), 0);
+  seen_at.assign(static_cast<std::size_t>(n), 0);
   int count = 0;
   std::size_t& i = *line_index;
   for (; i < lines.text.size() && count < n; ++i) {
@@ -194,6 +196,38 @@ DistanceMatrix matrix_from_weights(const Lines& lines, const Header& h, const st
   return m;
 }
 
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+// Coordinates so far apart that a distance could exceed max_cost(n) (or overflow to inf) are an
+// input error naming the lines of the two nodes that span the widest coordinate.
+void check_coordinate_span(const std::string& path, const std::vector<Point>& points, const std::vector<int>& lines) {
+  const int n = static_cast<int>(points.size());
+  if (n == 0) return;
+  const double limit = max_cost(n);
+  std::size_t xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    if (points[k].x < points[xmin].x) xmin = k;
+    if (points[k].x > points[xmax].x) xmax = k;
+    if (points[k].y < points[ymin].y) ymin = k;
+    if (points[k].y > points[ymax].y) ymax = k;
+  }
+  const double dx = points[xmax].x - points[xmin].x, dy = points[ymax].y - points[ymin].y;
+  const double span = std::hypot(dx, dy) + 1.0;  // bounds every EUC_2D, CEIL_2D and ATT distance
+  if (span <= limit) return;
+  const bool wide = !(dy > dx);
+  const std::size_t a = wide ? xmin : ymin, b = wide ? xmax : ymax;
+  throw InputError(path, lines[b],
+                   "node " + std::to_string(b + 1) + " is " + number_text(wide ? dx : dy) + " away from node " +
+                       std::to_string(a + 1) + " (line " + std::to_string(lines[a]) +
+                       "): distances may exceed the solver's limit 2^53 / DIMENSION = " + number_text(limit) +
+                       " (tour lengths must stay exact integers in a double)");
+}
+
 std::size_t weight_count(const std::string& format, std::size_t n) {
   if (format == "FULL_MATRIX") return n * n;
   if (format == "UPPER_ROW" || format == "LOWER_ROW") return n * (n - 1) / 2;
@@ -209,6 +243,7 @@ TsplibInstance read_tsplib(const std::string& path) {
   std::optional<std::vector<double>> weights;
   int weights_line = 0;
   int coords_line = 0;
+  std::vector<int> weight_lines, coord_lines;  // the line of each weight / of each node's coordinates
   std::size_t i = 0;
   while (i < lines.text.size()) {
     const int line_no = static_cast<int>(i + 1);
@@ -263,7 +298,7 @@ TsplibInstance read_tsplib(const std::string& path) {
       if (h.dimension < 0) throw InputError(path, line_no, "NODE_COORD_SECTION before DIMENSION");
       if (points) throw InputError(path, line_no, "second NODE_COORD_SECTION");
       coords_line = line_no;
-      points = read_coords(lines, &i, h.dimension);
+      points = read_coords(lines, &i, h.dimension, coord_lines);
     } else if (key == "DISPLAY_DATA_SECTION") {
       if (h.dimension < 0) throw InputError(path, line_no, "DISPLAY_DATA_SECTION before DIMENSION");
       read_numbers(lines, &i, static_cast<std::size_t>(h.dimension) * 3, "DISPLAY_DATA_SECTION");
@@ -274,7 +309,7 @@ TsplibInstance read_tsplib(const std::string& path) {
       if (h.weight_format.empty()) h.weight_format = "LOWER_DIAG_ROW";  // TSPLIB/Concorde default
       weights_line = line_no;
       weights = read_numbers(lines, &i, weight_count(h.weight_format, static_cast<std::size_t>(h.dimension)),
-                             "EDGE_WEIGHT_SECTION (" + h.weight_format + ")");
+                             "EDGE_WEIGHT_SECTION (" + h.weight_format + ")", &weight_lines);
     } else if (is_section(key)) {
       throw InputError(path, line_no, key + " is not supported");
     } else {
@@ -287,12 +322,20 @@ TsplibInstance read_tsplib(const std::string& path) {
   std::string name = h.name.empty() ? std::filesystem::path(path).stem().string() : h.name;
   if (h.weight_type == "EXPLICIT") {
     if (!weights) throw InputError(path, 0, "missing EDGE_WEIGHT_SECTION (EDGE_WEIGHT_TYPE is EXPLICIT)");
-    for (double v : *weights)
-      if (v < 0) throw InputError(path, weights_line, "negative edge weight " + std::to_string(v));
+    const double limit = max_cost(h.dimension);
+    for (std::size_t k = 0; k < weights->size(); ++k) {
+      const double v = (*weights)[k];
+      if (v < 0) throw InputError(path, weight_lines[k], "negative edge weight " + number_text(v));
+      if (v > limit)
+        throw InputError(path, weight_lines[k],
+                         "edge weight " + number_text(v) + " exceeds the solver's limit 2^53 / DIMENSION = " +
+                             number_text(limit) + " (tour lengths must stay exact integers in a double)");
+    }
     return TsplibInstance{name, h.comment, CostFunction(matrix_from_weights(lines, h, *weights, weights_line))};
   }
   if (!points) throw InputError(path, 0, "missing NODE_COORD_SECTION (EDGE_WEIGHT_TYPE is " + h.weight_type + ")");
   (void)coords_line;
+  if (h.weight_type != "GEO") check_coordinate_span(path, *points, coord_lines);
   const Metric metric = h.weight_type == "EUC_2D"    ? Metric::Euc2D
                         : h.weight_type == "CEIL_2D" ? Metric::Ceil2D
                         : h.weight_type == "ATT"     ? Metric::Att
