@@ -206,9 +206,11 @@ bool wait_for_records(const fs::path& runs, std::size_t n, pid_t pid) {
   return false;
 }
 
+fs::path slow_reference_dir() { return scratch() / "slow-ref"; }
+
 const std::map<std::string, json>& slow_reference() {
   static const auto recs = [] {
-    const auto out = scratch() / "slow-ref";
+    const auto out = slow_reference_dir();
     const auto r = vigil::test::run_vigil("sweep " + q(slow_config()) + " --out " + q(out) + " -q");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return records(out);
@@ -252,6 +254,69 @@ TEST(CliSweep, KilledSweepResumesToTheUninterruptedResult) {
   r = vigil::test::run_vigil("sweep " + q(kSmoke) + " --out " + q(out) + " --resume -q");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("different sweep"), std::string::npos) << r.output;
+}
+
+// Reads the pid a sweep wrote into OUT/sweep.lock once it holds the lock (0 on timeout).
+pid_t wait_for_lock_holder(const fs::path& out, pid_t pid) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    pid_t holder = 0;
+    std::ifstream(out / "sweep.lock") >> holder;
+    if (holder == pid) return holder;
+    int status;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return 0;
+}
+
+TEST(CliSweep, ASecondSweepOnTheSameFolderFailsAtOnceWithTheHoldersPid) {
+  const auto& reference = slow_reference();
+  const auto out = scratch() / "two-sweeps";
+  const pid_t first = spawn_vigil({"sweep", slow_config().string(), "--out", out.string(), "-q"});
+  ASSERT_EQ(wait_for_lock_holder(out, first), first) << "the first sweep never took the lock";
+  // Stop the first sweep while it holds the lock, so the second certainly meets it (the first's
+  // workers finish their job and wait on their pipes).
+  ::kill(first, SIGSTOP);
+  const std::string locked = "locked by another vigil sweep or merge (pid " + std::to_string(first) + ")";
+  for (const std::string extra : {"", " --resume"}) {
+    const auto r = vigil::test::run_vigil("sweep " + q(slow_config()) + " --out " + q(out) + extra + " -q");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find((out / "sweep.lock").string() + ": the output folder is " + locked), std::string::npos)
+        << r.output;
+  }
+  const auto merged = vigil::test::run_vigil("merge " + q(out) + " " + q(slow_reference_dir()));
+  EXPECT_EQ(merged.exit_code, 1) << merged.output;
+  EXPECT_NE(merged.output.find(locked), std::string::npos) << merged.output;
+  ::kill(first, SIGCONT);
+  int status = 0;
+  ::waitpid(first, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(lines_of(out / "runs.jsonl").size(), 6u);  // every job exactly once (records() checks duplicates)
+  EXPECT_EQ(records(out), reference);
+  // The lock went with its holder: a resume now runs nothing and succeeds.
+  const auto again = vigil::test::run_vigil("sweep " + q(slow_config()) + " --out " + q(out) + " --resume -q");
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("0 jobs run"), std::string::npos) << again.output;
+}
+
+TEST(CliSweep, ResumeRefusesDuplicateJobIdsWithTheirLines) {
+  ASSERT_EQ(slow_reference().size(), 6u);  // writes slow_reference_dir()
+  const auto out = scratch() / "duplicates";
+  fs::create_directories(out);
+  fs::copy(slow_reference_dir() / "config.json", out / "config.json");
+  const auto lines = lines_of(slow_reference_dir() / "runs.jsonl");
+  ASSERT_EQ(lines.size(), 6u);
+  std::ofstream runs(out / "runs.jsonl");
+  runs << lines[0] << "\n" << lines[1] << "\n" << lines[0] << "\n";  // line 3 repeats line 1
+  runs.close();
+  const auto r = vigil::test::run_vigil("sweep " + q(slow_config()) + " --out " + q(out) + " --resume -q");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string id = json::parse(lines[0])["job"].get<std::string>();
+  EXPECT_NE(r.output.find((out / "runs.jsonl").string() + ":3: job \"" + id + "\" is recorded twice (first on line 1)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(lines_of(out / "runs.jsonl").size(), 3u);  // nothing ran, nothing appended
 }
 
 TEST(CliSweep, CrashedWorkerIsRecordedAsFailedAndNotRetried) {

@@ -354,6 +354,7 @@ SweepSummary run_sweep(const SweepOptions& options) {
   const auto& out = options.out_dir;
   const auto runs_path = out / "runs.jsonl", config_path = out / "config.json", manifest_path = out / "manifest.json";
   make_directory(out);
+  const OutputLock lock(out);  // held until the sweep returns, records and manifest included
   const bool has_runs = std::filesystem::exists(runs_path) && std::filesystem::file_size(runs_path) > 0;
   if (has_runs && !options.resume)
     throw InputError(runs_path.string(), 0,
@@ -372,10 +373,18 @@ SweepSummary run_sweep(const SweepOptions& options) {
     const auto runs = read_runs(runs_path, true);
     std::set<std::string> known;
     for (const auto& job : all) known.insert(job.id);
-    for (const auto& r : runs.records) {
-      const std::string id = r["job"].get<std::string>();
+    std::map<std::string, int> line_of;  // job id -> line of its record (records are lines 1, 2, ...)
+    for (std::size_t k = 0; k < runs.records.size(); ++k) {
+      const std::string id = runs.records[k]["job"].get<std::string>();
+      const int line = static_cast<int>(k + 1);
       if (!known.count(id))
-        throw InputError(runs_path.string(), 0, "holds job \"" + id + "\", which is not a job of " + options.config.string());
+        throw InputError(runs_path.string(), line, "holds job \"" + id + "\", which is not a job of " + options.config.string());
+      const auto [it, fresh] = line_of.emplace(id, line);
+      if (!fresh)
+        throw InputError(runs_path.string(), line,
+                         "job \"" + id + "\" is recorded twice (first on line " + std::to_string(it->second) +
+                             "); two sweeps wrote into this folder. Deduplicate it into a new folder with "
+                             "vigil merge NEW " + out.string() + " and resume that");
       done_ids.insert(id);
     }
     if (runs.torn_tail && options.progress) std::cerr << "sweep: dropped a torn last line of " << runs_path.string() << "\n";
@@ -413,6 +422,7 @@ SweepSummary run_sweep(const SweepOptions& options) {
     ::signal(SIGPIPE, SIG_IGN);  // a dead worker's pipe: seen as EOF instead
     WorkerPool pool(config, all, options.maps_dir, out);
     pool.inherited_.push_back(fd);
+    pool.inherited_.push_back(lock.fd());
     pool.job_timeout_ = options.job_timeout;
     progress.update(0, 0);
     try {
@@ -469,6 +479,7 @@ MergeSummary merge_outputs(const std::filesystem::path& out, const std::vector<s
                        {"manifest", std::filesystem::exists(manifest_path) ? read_json_file(manifest_path) : json(nullptr)}});
   }
   make_directory(out);
+  const OutputLock lock(out);
   const auto runs_path = out / "runs.jsonl";
   if (std::filesystem::exists(runs_path) && std::filesystem::file_size(runs_path) > 0)
     throw InputError(runs_path.string(), 0, "exists and is not empty; merge into a new directory");

@@ -1,6 +1,7 @@
 #include "experiments/sweep/runs_file.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -72,6 +73,36 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     if (!out) throw InputError(tmp, 0, "cannot write");
   }
   std::filesystem::rename(tmp, path);
+}
+
+OutputLock::OutputLock(const std::filesystem::path& dir) {
+  const auto path = dir / "sweep.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path.string(), 0, std::string("cannot open the lock file: ") + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    char text[32] = {};
+    const ssize_t got = ::pread(fd_, text, sizeof text - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    if (error != EWOULDBLOCK)
+      throw InputError(path.string(), 0, std::string("cannot lock the output folder: ") + std::strerror(error));
+    std::string holder = got > 0 ? std::string(text, static_cast<std::size_t>(got)) : "";
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+    throw InputError(path.string(), 0,
+                     "the output folder is locked by another vigil sweep or merge (pid " +
+                         (holder.empty() ? std::string("unknown") : holder) +
+                         "); wait for it to finish or choose another --out");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    ::close(fd_);
+    throw InputError(path.string(), 0, std::string("cannot write the lock file: ") + std::strerror(errno));
+  }
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 nlohmann::json read_json_file(const std::filesystem::path& path) {

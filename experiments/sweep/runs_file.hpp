@@ -29,6 +29,23 @@ void append_line(int fd, const std::string& line);
 // Writes via a temporary file and rename.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
+// An exclusive flock(2) on DIR/sweep.lock, held while the object lives: `vigil sweep` (with or
+// without --resume) and `vigil merge` take it before they read or write anything in their output
+// folder, so a second process writing into the same folder fails at once (InputError, exit 1)
+// naming the holder's pid, which the holder writes into the lock file. The lock dies with the
+// process (also on SIGKILL); the file stays and is reused.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::filesystem::path& dir);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+  int fd() const { return fd_; }  // for worker processes to close
+
+ private:
+  int fd_ = -1;
+};
+
 nlohmann::json read_json_file(const std::filesystem::path& path);
 
 }  // namespace vigil::sweep
