@@ -1,9 +1,11 @@
 #include "cli/cli_common.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 
 #include "common/input_error.hpp"
+#include "common/parameter_error.hpp"
 #include "geometry/map/map_source.hpp"
 
 namespace vigil::cli {
@@ -20,7 +22,9 @@ bool parse_args(const Args& args, const std::string& usage, const po::options_de
     }
     po::notify(vm);
   } catch (const po::error& e) {
-    throw UsageError(std::string(e.what()) + " (see --help)");
+    const bool bad_seed = dynamic_cast<const po::validation_error*>(&e) != nullptr &&
+                          std::string(e.what()).find("seed") != std::string::npos;
+    throw UsageError(std::string(e.what()) + (bad_seed ? " (a seed is an integer in [0, 2^64 - 1])" : "") + " (see --help)");
   }
   return true;
 }
@@ -86,6 +90,20 @@ geometry::RangeModel range_model(const po::variables_map& vm) {
   return model;
 }
 
+void validate(boost::any& out, const std::vector<std::string>& values, Seed*, int) {
+  po::validators::check_first_occurrence(out);
+  const std::string& text = po::validators::get_single_string(values);
+  std::uint64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
+    throw po::validation_error(po::validation_error::invalid_option_value);
+  out = Seed{v};
+}
+
+po::typed_value<Seed>* seed_value(std::uint64_t default_seed) {
+  return po::value<Seed>()->default_value(Seed{default_seed}, std::to_string(default_seed));
+}
+
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();
@@ -93,6 +111,9 @@ int guarded(const std::string& command, const std::function<int()>& body) {
     std::cerr << "vigil " << command << ": " << e.what() << "\n";
     return 1;
   } catch (const UsageError& e) {
+    std::cerr << "vigil " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const ParameterError& e) {  // a value outside its bounds (README: "Command line")
     std::cerr << "vigil " << command << ": " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

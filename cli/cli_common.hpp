@@ -3,6 +3,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -42,8 +43,17 @@ geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, doubl
 void add_range_options(po::options_description& options);
 geometry::RangeModel range_model(const po::variables_map& vm);
 
+// A random seed: an integer in [0, 2^64 - 1]. Boost would wrap "-1" to 2^64 - 1 for a uint64_t
+// option; this type refuses a sign, a fraction or anything out of range as a bad command line.
+struct Seed {
+  std::uint64_t value = 1;
+};
+void validate(boost::any& out, const std::vector<std::string>& values, Seed*, int);
+// po::value<Seed> with a default.
+po::typed_value<Seed>* seed_value(std::uint64_t default_seed = 1);
+
 // Runs a subcommand body, turning exceptions into messages on stderr and exit codes:
-// InputError -> 1 (bad file), UsageError -> 2 (bad command line), anything else -> 3.
+// InputError -> 1 (bad file), UsageError and ParameterError -> 2 (bad command line), anything else -> 3.
 int guarded(const std::string& command, const std::function<int()>& body);
 
 // Writes JSON with 2-space indent and a newline, or `text` when not in JSON mode.

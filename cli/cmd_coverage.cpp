@@ -28,6 +28,8 @@ int run_coverage(const Args& args) {
     if (!(tolerance >= 0)) throw UsageError("--tolerance must be non-negative");
     const auto guards = load_guards(vm["guards"].as<std::string>());
     const auto workspace = load_workspace(vm);
+    geometry::check_range("--range", range.range, workspace.diagonal, false);
+    geometry::check_area_tolerance("--tolerance", tolerance, workspace.area);
     const geometry::VisibilityIndex index(workspace.polygons);
     for (std::size_t g = 0; g < guards.size(); ++g)
       if (!index.contains(guards[g]))

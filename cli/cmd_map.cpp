@@ -58,6 +58,8 @@ int map_filter(const Args& args) {
   geometry::LoadReport load;
   const auto map = geometry::resolve_map(vm["map"].as<std::string>(), vm["maps-dir"].as<std::string>(), &load);
   print_warnings(load);
+  const double diagonal = geometry::map_diagonal(map);
+  geometry::check_length("--relevance", r, 0.0, diagonal, "[0, D]", diagonal);
   geometry::FilterOptions filter;
   filter.threshold = r;
   geometry::FilterReport report;
@@ -81,13 +83,13 @@ int map_generate(const Args& args) {
   std::string kinds;
   for (const auto& k : geometry::generator_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
   options.add_options()("kind", po::value<std::string>()->required(), ("map kind: " + kinds).c_str())(
-      "seed", po::value<std::uint64_t>()->default_value(1), "random seed")(
+      "seed", seed_value(), "random seed")(
       "output,o", po::value<std::string>()->required(), "map file to write");
   po::positional_options_description positional;
   positional.add("kind", 1);
   po::variables_map vm;
   if (!parse_args(args, "vigil map generate KIND --seed S -o OUT", options, positional, vm)) return 0;
-  const auto map = geometry::generate_map(vm["kind"].as<std::string>(), vm["seed"].as<std::uint64_t>());
+  const auto map = geometry::generate_map(vm["kind"].as<std::string>(), vm["seed"].as<Seed>().value);
   geometry::save_map(map, vm["output"].as<std::string>());
   std::cout << "written: " << vm["output"].as<std::string>() << "\n";
   return 0;

@@ -1,11 +1,58 @@
 // vigil tour MAP --solution SOLUTION.json [--seed S] [--time-limit T] [-o OUT.json]
 // The inspection tour of ALGORITHMS.md §7 over the guards of a solution file: shortest paths in W
 // (distance/), the TSP over them (tsp/chained_lk, Held-Karp for tiny n), the closed path in W.
+// A "coverage" in the input is recomputed, never copied.
 #include "cli/guard_file.hpp"
 #include "cli/job_options.hpp"
 #include "common/input_error.hpp"
+#include "common/parameter_error.hpp"
+#include "geometry/visibility/coverage.hpp"
+
+#include <limits>
 
 namespace vigil::cli {
+
+namespace {
+
+// The input's "coverage" is a claim, not a fact (it may have been edited, or the guards may have
+// been): it is verified again, exactly, with the solution's own range, k and sliver tolerance.
+nlohmann::json recomputed_coverage(const nlohmann::json& solution, const experiments::Environment& env,
+                                   const std::string& file) {
+  geometry::RangeModel model;
+  const auto& range = solution.contains("range") ? solution["range"] : nlohmann::json();
+  if (range.is_string() && range.get<std::string>() == "inf")
+    model.range = std::numeric_limits<double>::infinity();
+  else if (range.is_number() && range.get<double>() > 0)
+    model.range = range.get<double>();
+  else
+    throw InputError(file, 0, "\"coverage\" needs \"range\" (a positive number or \"inf\") to be verified");
+  if (solution.contains("disk_vertices")) {
+    const auto& k = solution["disk_vertices"];
+    if (!k.is_number_integer() || k.get<long long>() < 3 || k.get<long long>() > 100000)
+      throw InputError(file, 0, "\"disk_vertices\" must be an integer between 3 and 100000");
+    model.disk_vertices = k.get<int>();
+  }
+  double tolerance = geometry::kDefaultAreaTolerance;
+  if (solution.contains("params") && solution["params"].is_object() && solution["params"].contains("area_tolerance")) {
+    const auto& t = solution["params"]["area_tolerance"];
+    if (!t.is_number()) throw InputError(file, 0, "\"params.area_tolerance\" must be a number");
+    tolerance = t.get<double>();
+  }
+  try {
+    geometry::check_area_tolerance("params.area_tolerance", tolerance, env.workspace.area);
+    geometry::check_range("range", model.range, env.workspace.diagonal, false);
+  } catch (const ParameterError& e) {
+    throw InputError(file, 0, e.what());
+  }
+  const auto guards = experiments::solution_guards(solution, file);
+  const auto report = geometry::verify_coverage(env.workspace, *env.index, guards, model, tolerance);
+  if (!report.complete())
+    std::cerr << "vigil tour: warning: the guards of " << file << " leave " << report.uncovered_pieces.size()
+              << " pieces uncovered (" << report.uncovered_area << " m^2 of " << report.workspace_area << " m^2)\n";
+  return {{"covered_fraction", report.covered_fraction}, {"uncovered_area", report.uncovered_area}};
+}
+
+}  // namespace
 
 int run_tour(const Args& args) {
   return guarded("tour", [&] {
@@ -45,6 +92,7 @@ int run_tour(const Args& args) {
     } catch (const std::invalid_argument& e) {
       throw InputError(file, 0, e.what());
     }
+    if (solution.contains("coverage")) solution["coverage"] = recomputed_coverage(solution, env, file);
     write_solution(vm, solution);
     return 0;
   });

@@ -13,7 +13,7 @@ int run_tsp(const Args& args) {
   return guarded("tsp", [&]() {
     po::options_description options("options");
     options.add_options()("file", po::value<std::string>()->required(), "TSPLIB instance (TYPE: TSP)")(
-        "seed", po::value<unsigned long long>()->default_value(1), "random seed")(
+        "seed", seed_value(), "random seed")(
         "time-limit", po::value<double>()->default_value(0), "seconds for the search (0: no limit)")(
         "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern)")(
         "mak-morton", "also grow LK moves from the other end (slower, better tours)")(
@@ -33,7 +33,7 @@ int run_tsp(const Args& args) {
     const std::string file = vm["file"].as<std::string>();
     const tsp::TsplibInstance inst = tsp::read_tsplib(file);
     tsp::LkOptions lk;
-    lk.seed = vm["seed"].as<unsigned long long>();
+    lk.seed = vm["seed"].as<Seed>().value;
     lk.time_limit = time_limit;
     lk.kicks = kicks;
     lk.lower_bound = vm.count("no-bound") == 0;

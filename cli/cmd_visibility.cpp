@@ -80,7 +80,7 @@ int run_visibility(const Args& raw) {
     add_range_options(options);
     options.add_options()("random", po::value<int>()->default_value(0),
                           "instead of --at: query N points drawn uniformly in W, report mean area and time")(
-        "seed", po::value<std::uint64_t>()->default_value(1), "seed for --random")(
+        "seed", seed_value(), "seed for --random")(
         "json", po::bool_switch(), "print JSON (area and polygon)");
     po::variables_map vm;
     const std::string usage =
@@ -92,8 +92,9 @@ int run_visibility(const Args& raw) {
     if (at.empty() == (random == 0)) throw UsageError("give exactly one of --at X Y and --random N (see --help)");
     const auto range = range_model(vm);
     const auto workspace = load_workspace(vm);
+    geometry::check_range("--range", range.range, workspace.diagonal, false);
     const geometry::VisibilityIndex index(workspace.polygons);
-    if (random > 0) return report_random_queries(workspace, index, range, random, vm["seed"].as<std::uint64_t>(),
+    if (random > 0) return report_random_queries(workspace, index, range, random, vm["seed"].as<Seed>().value,
                                                  vm["json"].as<bool>());
     const geometry::Point p{parse_coordinate(at[0]), parse_coordinate(at[1])};
     if (!index.contains(p))

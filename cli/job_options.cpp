@@ -28,7 +28,7 @@ std::string planner_list() {
 
 void add_placement_options(po::options_description& options) {
   options.add_options()("algorithm,a", po::value<std::string>()->required(), ("placement algorithm: " + planner_list()).c_str())(
-      "seed", po::value<std::uint64_t>()->default_value(1), "random seed of the placement (RDS, BP)")(
+      "seed", seed_value(), "random seed of the placement (RDS, BP)")(
       "samples", po::value<int>(), "RDS: samples m (default 25)")(
       "boundary", po::value<double>(), "BP: boundary distance b in metres (default min(d, 1 m))")(
       "mu-interior", po::value<double>(), "BP: mu_I of the interior part (default 0.66)")(
@@ -42,7 +42,7 @@ experiments::PlacementSpec placement_spec(const po::variables_map& vm) {
   experiments::PlacementSpec spec;
   spec.algorithm = vm["algorithm"].as<std::string>();
   spec.range = range_model(vm);
-  spec.seed = vm["seed"].as<std::uint64_t>();
+  spec.seed = vm["seed"].as<Seed>().value;
   if (vm["reduce"].as<bool>() && vm["no-reduce"].as<bool>()) throw UsageError("--reduce and --no-reduce conflict");
   auto& overrides = spec.overrides;
   if (vm.count("param"))
@@ -62,7 +62,7 @@ experiments::PlacementSpec placement_spec(const po::variables_map& vm) {
 }
 
 void add_tour_options(po::options_description& options, const std::string& seed_option) {
-  options.add_options()(seed_option.c_str(), po::value<std::uint64_t>()->default_value(1), "random seed of the TSP solver")(
+  options.add_options()(seed_option.c_str(), seed_value(), "random seed of the TSP solver")(
       "time-limit", po::value<double>()->default_value(0),
       "seconds for the TSP search (0: none; a limit makes the tour depend on the machine)")(
       "kicks", po::value<long long>()->default_value(-1), "chained-LK kicks (< 0: one per guard, linkern's default)")(
@@ -71,7 +71,7 @@ void add_tour_options(po::options_description& options, const std::string& seed_
 
 experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& seed_option) {
   experiments::TourSpec spec;
-  spec.lk.seed = vm[seed_option].as<std::uint64_t>();
+  spec.lk.seed = vm[seed_option].as<Seed>().value;
   spec.lk.time_limit = vm["time-limit"].as<double>();
   spec.lk.kicks = vm["kicks"].as<long long>();
   if (!(spec.lk.time_limit >= 0)) throw UsageError("--time-limit: must be >= 0 seconds");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/parameter_error.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "geometry/visibility/range_model.hpp"
 #include "geometry/visibility/visibility.hpp"
@@ -40,8 +41,8 @@ struct Placement {
 };
 
 // A wrong or unknown parameter (name or type); front ends report it as a usage error.
-struct ParamError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+struct ParamError : ParameterError {
+  explicit ParamError(const std::string& problem) : ParameterError("", problem) {}
 };
 
 // A planner that could not finish (e.g. its retry cap was hit) or whose result failed coverage

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -84,6 +85,9 @@ Params resolve_against(const Params& defaults, const std::string& name, const Pa
       for (const auto& item : resolved.items()) known += (known.empty() ? "" : ", ") + item.key();
       throw ParamError("algorithm '" + name + "' has no parameter '" + key + "' (known: " + known + ")");
     }
+    if (value.is_number_float() && !std::isfinite(value.get<double>()))
+      throw ParamError("parameter '" + key + "' of '" + name + "' must be a finite number, got " +
+                       std::to_string(value.get<double>()));
     if (!same_kind(value, resolved[key]))
       throw ParamError("parameter '" + key + "' of '" + name + "' expects a value like " + resolved[key].dump() +
                        ", got " + value.dump());
@@ -103,7 +107,16 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
   result.params = resolve_against(planner.default_params(), name, input.params);
   PlannerInput resolved{input.workspace, input.index, input.range, result.params, input.seed};
   const double tolerance = result.params["area_tolerance"].get<double>();
-  if (!(tolerance >= 0)) throw ParamError("area_tolerance must be non-negative");
+  // Length and area bounds relative to the map (geometry/free_space/workspace.hpp, README).
+  double diagonal = input.workspace.diagonal;
+  if (!(diagonal > 0)) {  // a workspace not built by make_workspace: its own bounding box
+    geometry::BBox box;
+    for (const auto& polygon : input.workspace.polygons)
+      for (const auto& p : polygon.outer) box.add(p);
+    diagonal = box.empty() ? 0.0 : std::hypot(box.width(), box.height());
+  }
+  geometry::check_range("--range", input.range.range, diagonal, true);
+  geometry::check_area_tolerance("--param area_tolerance", tolerance, input.workspace.area);
 
   nlohmann::json timing = nlohmann::json::object();
   auto start = std::chrono::steady_clock::now();

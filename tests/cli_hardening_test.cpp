@@ -94,5 +94,110 @@ TEST(HardeningTsp, LargeButFittingCoordinatesGiveAPermutation) {
   for (int i = 0; i < 13; ++i) EXPECT_EQ(tour.at(static_cast<std::size_t>(i)), i);
 }
 
+// --- 3: no exit 0 with a wrong result; every length parameter bounded by the map ---------------
+
+// A 10 m x 10 m room with a 2 m x 2 m pillar in the middle: D = sqrt(200) = 14.14 m.
+const char* kRoom = "[SCALE]\n1\n[BORDER]\n0 0\n10 0\n10 10\n0 10\n[OBSTACLE]\n4 4\n4 6\n6 6\n6 4\n";
+
+fs::path room(const fs::path& dir) {
+  write(dir / "room.txt", kRoom);
+  write(dir / "guards.json", R"({"guards": [[1, 1]]})");
+  return dir / "room.txt";
+}
+
+void expect_usage_error(const std::string& args, const std::string& option) {
+  const auto r = run_vigil(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(option), std::string::npos) << args << "\n" << r.output;
+}
+
+TEST(HardeningBounds, RangesOutsideTheMapsScaleAreRefused) {
+  const fs::path map = room(temp_dir("ranges"));
+  const std::string m = map.string();
+  for (const std::string d : {"1e-17", "1e-9", "1e180", "2e4"})
+    expect_usage_error("visibility " + m + " --at 1 1 --range " + d, "--range: got");
+  expect_usage_error("coverage " + m + " --guards " + (map.parent_path() / "guards.json").string() + " --range 1e-9",
+                     "--range: got");
+  // A placement needs d >= 1e-3 D = 0.0141 m.
+  expect_usage_error("place " + m + " -a cpp --range 0.01", "--range: got 0.01 m, outside [1e-3 D, 1e3 D]");
+  expect_usage_error("place " + m + " -a rds --range 1e-9", "--range");
+  // In bounds: the 24-gon of radius d = 1e-4 m, area 12 d^2 sin(pi/12) (nothing in the way).
+  const auto r = run_vigil("visibility " + m + " --at 1 1 --range 1e-4 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double area = nlohmann::json::parse(r.output.substr(r.output.find('{')))["area"].get<double>();
+  EXPECT_NEAR(area, 12 * 1e-8 * std::sin(M_PI / 12), 1e-6 * area);
+  // The upper bound, 1e3 D = 14142 m, is still a valid range: the whole room but the pillar's shadow.
+  EXPECT_EQ(run_vigil("visibility " + m + " --at 1 5 --range 14000").exit_code, 0);
+}
+
+TEST(HardeningBounds, BoundaryRobotRadiusRelevanceAndToleranceAreBounded) {
+  const fs::path dir = temp_dir("lengths");
+  const std::string m = room(dir).string();
+  expect_usage_error("place " + m + " -a bp --range 4 --boundary 1e9", "--boundary: got 1e+09 m, outside (0, D/2]");
+  expect_usage_error("place " + m + " -a bp --range 4 --robot-radius 1e10", "--robot-radius: got 1e+10 m, outside [0, D/2]");
+  expect_usage_error("place " + m + " -a cpp --range 4 --relevance 100", "--relevance: got 100 m, outside [0, D]");
+  expect_usage_error("map filter " + m + " --relevance 100 -o " + (dir / "f.txt").string(), "--relevance: got 100 m");
+  EXPECT_FALSE(fs::exists(dir / "f.txt"));
+  expect_usage_error("place " + m + " -a cpp --range 4 --param area_tolerance=1e9", "area_tolerance: got 1e+09 m^2");
+  expect_usage_error("coverage " + m + " --guards " + (dir / "guards.json").string() + " --tolerance 1e9 --require-complete",
+                     "--tolerance: got");
+  // NaN never reaches a planner (it used to be written as null).
+  expect_usage_error("place " + m + " -a bp --range 4 --boundary nan", "'boundary' of 'bp' must be a finite number");
+  expect_usage_error("place " + m + " -a bp --range 4 --mu-interior nan", "'mu_interior' of 'bp' must be a finite number");
+  expect_usage_error("place " + m + " -a bp --range 4 --mu-exterior nan", "'mu_exterior' of 'bp' must be a finite number");
+  // The largest allowed values still run: b = D/2 - 0.01 and rho = 1 m.
+  EXPECT_EQ(run_vigil("place " + m + " -a bp --range 4 --boundary 7 -o " + (dir / "b.json").string()).exit_code, 0);
+  EXPECT_EQ(run_vigil("place " + m + " -a cpp --range 4 --robot-radius 1 -o " + (dir / "rho.json").string()).exit_code, 0);
+}
+
+TEST(HardeningBounds, NegativeSeedsAreRefused) {
+  const fs::path dir = temp_dir("seeds");
+  const std::string m = room(dir).string();
+  const fs::path tsp = dir / "t.tsp";
+  write(tsp, huge_coordinates(1, "EUC_2D"));
+  for (const std::string args : {"place " + m + " -a rds --range 4 --seed -1", "visibility " + m + " --random 3 --seed -1",
+                                 "map generate office --seed -1 -o " + (dir / "g.txt").string(),
+                                 "tsp " + tsp.string() + " --seed -1", "place " + m + " -a rds --range 4 --seed 1.5",
+                                 "place " + m + " -a rds --range 4 --seed 18446744073709551616"})
+    expect_usage_error(args, "a seed is an integer in [0, 2^64 - 1]");
+  EXPECT_EQ(run_vigil("map generate office --seed 18446744073709551615 -o " + (dir / "g.txt").string()).exit_code, 0);
+}
+
+TEST(HardeningBounds, AHugeAreaToleranceInASweepIsAFailedJobNotAnOkOne) {
+  const fs::path dir = temp_dir("sweep_tolerance");
+  write(dir / "c.json", R"({"maps": ["generated:office:1"], "ranges": [5],
+    "algorithms": [{"label": "CPP", "planner": "cpp", "params": {"area_tolerance": 1e9}, "seeds": [1]}], "seeds": 1})");
+  const auto r = run_vigil("sweep " + (dir / "c.json").string() + " --out " + (dir / "out").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "out" / "runs.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const auto record = nlohmann::json::parse(line);
+  EXPECT_EQ(record["status"], "failed") << line;
+  EXPECT_NE(record["error"].get<std::string>().find("area_tolerance"), std::string::npos) << line;
+}
+
+TEST(HardeningBounds, TourRecomputesTheCoverageInsteadOfCopyingIt) {
+  const fs::path dir = temp_dir("tour_coverage");
+  const std::string m = room(dir).string();
+  const fs::path placed = dir / "placed.json", edited = dir / "edited.json", toured = dir / "toured.json";
+  ASSERT_EQ(run_vigil("place " + m + " -a cpp --range inf -o " + placed.string()).exit_code, 0);
+  auto solution = nlohmann::json::parse(std::ifstream(placed));
+  ASSERT_GE(solution["guards"].size(), 2u);
+  // One guard at (1, 1) cannot see behind the pillar; the file still claims full coverage.
+  solution["guards"] = nlohmann::json::array({{1.0, 1.0}, {1.5, 1.0}});
+  solution["coverage"]["covered_fraction"] = 1.0;
+  solution["coverage"]["uncovered_area"] = 0.0;
+  write(edited, solution.dump());
+  const auto r = run_vigil("tour " + m + " --solution " + edited.string() + " -o " + toured.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning"), std::string::npos) << r.output;
+  const auto out = nlohmann::json::parse(std::ifstream(toured));
+  // From (1, 1) the pillar [4,6]^2 hides at least the triangle behind its far corner (6, 6):
+  // everything in [6,10]^2 above the line through (1,1) and (4,6) ... a lower bound of 4 m^2 is safe.
+  EXPECT_GT(out["coverage"]["uncovered_area"].get<double>(), 4.0);
+  EXPECT_LT(out["coverage"]["covered_fraction"].get<double>(), 1.0 - 4.0 / 96);
+}
+
 }  // namespace
 }  // namespace vigil::test

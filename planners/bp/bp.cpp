@@ -183,13 +183,15 @@ class BpRun {
   Placement run() {
     const double d = in_.range.range;
     double b = in_.params["boundary"].get<double>();
+    if (b > 0 && in_.workspace.diagonal > 0)
+      geometry::check_length("--boundary", b, 0.0, in_.workspace.diagonal / 2, "(0, D/2]", in_.workspace.diagonal);
     if (!(b > 0)) b = std::min(d, 1.0);  // §6.0 default for maps without a table; d = inf -> 1 m
     const double mu_i = in_.params["mu_interior"].get<double>();
     const double mu_e = in_.params["mu_exterior"].get<double>();
     const double length_tolerance = in_.params["length_tolerance"].get<double>();
     max_failures_ = in_.params["max_failures"].get<int>();
     trace_ = in_.params["trace"].get<bool>();
-    if (mu_i < 0 || mu_e < 0) throw ParamError("mu_interior and mu_exterior must be non-negative");
+    if (!(mu_i >= 0) || !(mu_e >= 0)) throw ParamError("mu_interior and mu_exterior must be non-negative");
     if (!(length_tolerance > 0)) throw ParamError("length_tolerance must be positive");
     if (max_failures_ < 0) throw ParamError("max_failures must be non-negative");
 
