@@ -7,6 +7,7 @@
 
 #include "cli/cli_common.hpp"
 #include "common/input_error.hpp"
+#include "common/output_file.hpp"
 #include "experiments/draw/draw.hpp"
 #include "experiments/tables/tables.hpp"
 
@@ -17,11 +18,7 @@ namespace {
 namespace tables = experiments::tables;
 namespace fs = std::filesystem;
 
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out.flush()) throw InputError(file.string(), 0, "cannot write");
-}
+void write_text(const fs::path& file, const std::string& text) { write_output_file(file, text); }
 
 // Fig. 8: GR (or LR) bars per range, one per algorithm, with ± sample SD.
 experiments::draw::BarChart ratio_chart(const std::vector<tables::RatioRow>& rows, bool length) {

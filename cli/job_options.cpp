@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "common/input_error.hpp"
+#include "common/output_file.hpp"
 #include "planners/registry.hpp"
 
 namespace vigil::cli {
@@ -102,10 +103,7 @@ void write_solution(const po::variables_map& vm, const nlohmann::json& solution)
     return;
   }
   const std::string path = vm["output"].as<std::string>();
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot open for writing");
-  out << solution.dump(2) << "\n";
-  if (!out) throw InputError(path, 0, "write failed");
+  write_output_file(path, solution.dump(2) + "\n");
   std::cout << solution.value("algorithm", "guards") << ": " << solution["guards"].size() << " guards";
   if (solution.contains("coverage")) std::cout << ", covered fraction " << solution["coverage"]["covered_fraction"].get<double>();
   if (solution.contains("tour"))

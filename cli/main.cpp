@@ -1,9 +1,12 @@
 // Entry point of the `vigil` tool: dispatches to one subcommand per pipeline stage.
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "common/output_file.hpp"
 
 namespace {
 
@@ -52,5 +55,11 @@ int main(int argc, char** argv) {
     print_usage(std::cerr);
     return 2;
   }
-  return it->second.first(vigil::cli::Args(argv + 2, argv + argc));
+  const int status = it->second.first(vigil::cli::Args(argv + 2, argv + argc));
+  // Output that never arrived (a full disk, `> /dev/full`) is not a success.
+  if (!vigil::flush_stdout()) {
+    std::cerr << "vigil " << name << ": error: cannot write standard output: " << std::strerror(errno) << "\n";
+    return status == 0 ? 1 : status;
+  }
+  return status;
 }

@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
+#include <vector>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "test_support.hpp"
 
@@ -197,6 +200,88 @@ TEST(HardeningBounds, TourRecomputesTheCoverageInsteadOfCopyingIt) {
   // everything in [6,10]^2 above the line through (1,1) and (4,6) ... a lower bound of 4 m^2 is safe.
   EXPECT_GT(out["coverage"]["uncovered_area"].get<double>(), 4.0);
   EXPECT_LT(out["coverage"]["covered_fraction"].get<double>(), 1.0 - 4.0 / 96);
+}
+
+// --- 5: outputs are written to a temporary file and renamed, stdout errors are seen ---------------
+
+// Runs vigil with every regular-file write failing (RLIMIT_FSIZE 0, SIGXFSZ ignored: write()
+// returns EFBIG), as on a full disk.
+CommandResult run_vigil_without_disk_space(const std::string& args) {
+  return run_vigil_in_shell("ulimit -f 0; trap '' XFSZ; exec " + std::string(VIGIL_EXE) + " " + args + " 2>&1");
+}
+
+// The names in `dir` that are not in `expected` (leftover temporary files).
+std::vector<std::string> extra_files(const fs::path& dir, const std::set<std::string>& expected) {
+  std::vector<std::string> extra;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (!expected.count(e.path().filename().string())) extra.push_back(e.path().filename().string());
+  return extra;
+}
+
+TEST(HardeningOutputs, AFailedWriteLeavesTheOldFileAndNoTemporary) {
+  const fs::path dir = temp_dir("full_disk");
+  const std::string m = room(dir).string();
+  const fs::path eil = dir / "t.tsp";
+  write(eil, "NAME : t\nTYPE : TSP\nDIMENSION : 5\nEDGE_WEIGHT_TYPE : EUC_2D\nNODE_COORD_SECTION\n"
+             "1 0 0\n2 3 0\n3 3 4\n4 0 4\n5 1 1\nEOF\n");
+  ASSERT_EQ(run_vigil("place " + m + " -a cpp --range 4 -o " + (dir / "good.json").string()).exit_code, 0);
+  const std::string out = (dir / "out").string();
+  const std::vector<std::string> writers = {
+      "place " + m + " -a cpp --range 4 -o " + out,
+      "plan " + m + " -a cpp --range 4 -o " + out,
+      "tour " + m + " --solution " + (dir / "good.json").string() + " -o " + out,
+      "draw " + m + " --solution " + (dir / "good.json").string() + " -o " + out + ".svg",
+      "draw " + m + " -o " + out + ".png",
+      "map filter " + m + " --relevance 0.05 -o " + out,
+      "map generate office --seed 1 -o " + out,
+      "tsp " + eil.string() + " -o " + out,
+  };
+  for (const auto& args : writers) {
+    const std::string target = args.find(".svg") != std::string::npos   ? out + ".svg"
+                               : args.find(".png") != std::string::npos ? out + ".png"
+                                                                         : out;
+    write(target, "old\n");
+    const auto r = run_vigil_without_disk_space(args);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(target + ": cannot write (write): File too large"), std::string::npos) << args << "\n" << r.output;
+    EXPECT_EQ(read_text(target), "old\n") << args;
+    fs::remove(target);
+  }
+  EXPECT_EQ(extra_files(dir, {"room.txt", "guards.json", "good.json", "t.tsp"}), std::vector<std::string>{});
+  // With space, the same writers succeed and leave only their output.
+  for (const auto& args : {writers[0], writers[7]}) {
+    const auto r = run_vigil(args);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    EXPECT_NE(read_text(out), "old\n");
+    fs::remove(out);
+  }
+  EXPECT_EQ(extra_files(dir, {"room.txt", "guards.json", "good.json", "t.tsp"}), std::vector<std::string>{});
+}
+
+TEST(HardeningOutputs, TablesFailCleanlyWithoutDiskSpace) {
+  const fs::path dir = temp_dir("tables_full");
+  write(dir / "c.json", R"({"maps": ["generated:office:1"], "ranges": [5],
+    "algorithms": [{"label": "CPP", "planner": "cpp", "seeds": [1]}], "seeds": 1})");
+  ASSERT_EQ(run_vigil("sweep " + (dir / "c.json").string() + " --out " + (dir / "out").string() + " -q").exit_code, 0);
+  const auto r = run_vigil_without_disk_space("tables " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write (write): File too large"), std::string::npos) << r.output;
+  if (fs::exists(dir / "out" / "tables"))
+    for (const auto& e : fs::directory_iterator(dir / "out" / "tables"))
+      EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+TEST(HardeningOutputs, StandardOutputErrorsAreNotSuccess) {
+  const fs::path dir = temp_dir("stdout_full");
+  const std::string m = room(dir).string();
+  for (const std::string args : {"map info " + m, "map info " + m + " --json", "visibility " + m + " --at 1 1",
+                                 "place " + m + " -a cpp --range 4"}) {
+    const auto r = run_vigil_in_shell("exec " + std::string(VIGIL_EXE) + " " + args + " 2>" + (dir / "err").string() +
+                                      " >/dev/full");
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_NE(read_text(dir / "err").find("cannot write standard output: No space left on device"), std::string::npos)
+        << args << ": " << read_text(dir / "err");
+  }
 }
 
 }  // namespace

@@ -39,10 +39,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr, interleaved
 };
 
-// Runs `vigil ARGS` through the shell; ARGS is passed verbatim.
-inline CommandResult run_vigil(const std::string& args) {
+// Runs a shell command line; its stdout (and whatever it sends to it) is the output.
+inline CommandResult run_vigil_in_shell(const std::string& command) {
   CommandResult result;
-  const std::string command = std::string(VIGIL_EXE) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
@@ -51,6 +50,11 @@ inline CommandResult run_vigil(const std::string& args) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// Runs `vigil ARGS` through the shell; ARGS is passed verbatim.
+inline CommandResult run_vigil(const std::string& args) {
+  return run_vigil_in_shell(std::string(VIGIL_EXE) + " " + args + " 2>&1");
 }
 
 }  // namespace vigil::test

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "common/output_file.hpp"
 
 namespace vigil::tsp {
 
@@ -345,14 +346,13 @@ TsplibInstance read_tsplib(const std::string& path) {
 
 void write_tour(const std::string& path, const std::string& name, const std::vector<int>& order,
                 const std::string& comment) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot write tour file");
+  std::ostringstream out;
   out << "NAME : " << name << "\n";
   if (!comment.empty()) out << "COMMENT : " << comment << "\n";
   out << "TYPE : TOUR\nDIMENSION : " << order.size() << "\nTOUR_SECTION\n";
   for (int v : order) out << v + 1 << "\n";
   out << "-1\nEOF\n";
-  if (!out) throw InputError(path, 0, "error while writing tour file");
+  write_output_file(path, out.str());
 }
 
 std::vector<int> read_tour(const std::string& path, int expected_n) {

@@ -10,6 +10,9 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <string>
+
+#include "common/output_file.hpp"
 
 namespace vigil::experiments::draw {
 
@@ -18,16 +21,23 @@ namespace {
 using geometry::Point;
 using geometry::Ring;
 
-// A Cairo surface of the format the file name asks for, written out by finish().
+// Cairo's stream callback: appends to the std::string `closure`.
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// A Cairo surface of the format the file name asks for. Cairo writes into memory; finish() hands
+// the bytes to write_output_file (temporary file, checked writes, fsync, rename).
 class Canvas {
  public:
   Canvas(const std::filesystem::path& out, int width, int height) : out_(out), format_(format_of(out)) {
     switch (format_) {
       case ImageFormat::svg:
-        surface_ = cairo_svg_surface_create(out.c_str(), width, height);
+        surface_ = cairo_svg_surface_create_for_stream(append_bytes, &bytes_, width, height);
         break;
       case ImageFormat::pdf:
-        surface_ = cairo_pdf_surface_create(out.c_str(), width, height);
+        surface_ = cairo_pdf_surface_create_for_stream(append_bytes, &bytes_, width, height);
         break;
       case ImageFormat::png:
         surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
@@ -49,9 +59,10 @@ class Canvas {
 
   void finish() {
     check(cairo_status(cr_));
-    if (format_ == ImageFormat::png) check(cairo_surface_write_to_png(surface_, out_.c_str()));
-    cairo_surface_finish(surface_);  // vector surfaces write their file here
+    if (format_ == ImageFormat::png) check(cairo_surface_write_to_png_stream(surface_, append_bytes, &bytes_));
+    cairo_surface_finish(surface_);  // vector surfaces emit their bytes here
     check(cairo_surface_status(surface_));
+    write_output_file(out_, bytes_);
   }
 
  private:
@@ -61,6 +72,7 @@ class Canvas {
   }
   std::filesystem::path out_;
   ImageFormat format_;
+  std::string bytes_;
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
 };

@@ -7,6 +7,7 @@
 #include <new>
 
 #include "common/input_error.hpp"
+#include "common/output_file.hpp"
 #include "experiments/disturbance/disturbance.hpp"
 #include "geometry/map/map_source.hpp"
 #include "planners/registry.hpp"
@@ -46,14 +47,7 @@ json map_properties(const geometry::Map& map, const geometry::LoadReport& report
 void write_solution(const std::filesystem::path& out_dir, const std::string& name, const json& solution) {
   const auto dir = out_dir / "solutions";
   std::filesystem::create_directories(dir);
-  const auto final_path = dir / name;
-  const auto tmp = dir / (name + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp);
-    out << solution.dump(1) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, final_path);  // a reader never sees half a file
+  write_output_file(dir / name, solution.dump(1) + "\n");  // a reader never sees half a file
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "common/input_error.hpp"
+#include "common/output_file.hpp"
 
 namespace vigil::sweep {
 
@@ -64,16 +65,7 @@ void append_line(int fd, const std::string& line) {
   ::fdatasync(fd);
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw InputError(tmp, 0, "cannot write");
-  }
-  std::filesystem::rename(tmp, path);
-}
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) { write_output_file(path, text); }
 
 OutputLock::OutputLock(const std::filesystem::path& dir) {
   const auto path = dir / "sweep.lock";

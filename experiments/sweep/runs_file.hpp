@@ -26,7 +26,7 @@ bool write_all(int fd, const std::string& data);
 // a reader or a SIGKILL sees either the whole line or none of it.
 void append_line(int fd, const std::string& line);
 
-// Writes via a temporary file and rename.
+// common/output_file.hpp's write_output_file (temporary file, checked writes, fsync, rename).
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 // An exclusive flock(2) on DIR/sweep.lock, held while the object lives: `vigil sweep` (with or

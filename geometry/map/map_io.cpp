@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "common/input_error.hpp"
+#include "common/output_file.hpp"
 #include "geometry/map/map.hpp"
 #include "geometry/map/segments.hpp"
 
@@ -500,13 +501,7 @@ std::string format_map(const Map& map) {
   return out;
 }
 
-void save_map(const Map& map, const std::filesystem::path& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path.string(), 0, "cannot open file for writing");
-  out << format_map(map);
-  out.close();
-  if (!out) throw InputError(path.string(), 0, "cannot write file");
-}
+void save_map(const Map& map, const std::filesystem::path& path) { write_output_file(path, format_map(map)); }
 
 MapInfo map_info(const Map& map) {
   MapInfo info;
