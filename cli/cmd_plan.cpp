@@ -2,6 +2,7 @@
 // The whole inspection-planning problem in one call (ALGORITHMS.md §1-§7): `vigil place`, then
 // `vigil tour` on the same loaded workspace; the output is the solution with its "tour".
 #include "cli/job_options.hpp"
+#include "common/input_error.hpp"
 
 namespace vigil::cli {
 
@@ -24,7 +25,11 @@ int run_plan(const Args& args) {
     const auto tour = tour_spec(vm, "tsp-seed");
     const auto env = load_environment(vm, free_space_options(vm, experiments::kPaperRelevance));
     auto solution = place_or_explain(env, placement);
-    experiments::add_tour(solution, env, tour);  // guards of a verified placement lie in W
+    try {
+      experiments::add_tour(solution, env, tour);  // guards of a verified placement lie in W
+    } catch (const std::invalid_argument& e) {  // e.g. W in parts (a robot radius closing a corridor)
+      throw InputError(vm["map"].as<std::string>(), 0, e.what());
+    }
     write_solution(vm, solution);
     return 0;
   });

@@ -5,24 +5,14 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
+#include "common/json_input.hpp"
 #include "experiments/pipeline/pipeline.hpp"
 
 namespace vigil::cli {
 
 nlohmann::json read_json_file(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(source, 0, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto upto = std::min<std::size_t>(e.byte, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + upto, '\n'));
-    throw InputError(source, line, "invalid JSON: " + std::string(e.what()));
-  }
+  return parse_json_input(read_input_file(path), path.string());
 }
 
 std::vector<geometry::Point> load_guards(const std::filesystem::path& path) {

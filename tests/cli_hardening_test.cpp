@@ -284,5 +284,65 @@ TEST(HardeningOutputs, StandardOutputErrorsAreNotSuccess) {
   }
 }
 
+// --- 6: the exit-code contract: a user's bad input is exit 1 with the file and the problem --------
+
+void expect_input_error(const std::string& args, const std::string& message) {
+  const auto r = run_vigil(args);
+  EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  EXPECT_EQ(r.output.find("json.exception"), std::string::npos) << args << "\n" << r.output;
+}
+
+TEST(HardeningInputs, NumbersOverflowingADoubleInJsonInputsAreInputErrors) {
+  const fs::path dir = temp_dir("json_overflow");
+  const std::string m = room(dir).string();
+  const fs::path guards = dir / "g.json";
+  write(guards, "{\n  \"guards\": [[1, 1],\n    [1e400, 2]]\n}\n");  // the number is on line 3
+  expect_input_error("coverage " + m + " --guards " + guards.string(), guards.string() + ":3: invalid JSON: number overflow");
+  expect_input_error("tour " + m + " --solution " + guards.string(), guards.string() + ":3: invalid JSON");
+  expect_input_error("draw " + m + " --solution " + guards.string() + " -o " + (dir / "d.svg").string(),
+                     guards.string() + ":3: invalid JSON");
+  const fs::path config = dir / "c.json";
+  write(config, R"({"maps": ["generated:office:1"], "ranges": [1e400], "algorithms": [{"label": "CPP", "planner": "cpp"}]})");
+  expect_input_error("sweep " + config.string() + " --out " + (dir / "out").string(), config.string() + ":1: invalid JSON");
+  // A sweep folder whose runs.jsonl holds such a number on its second line.
+  write(config, R"({"maps": ["generated:office:1"], "ranges": [5],
+    "algorithms": [{"label": "CPP", "planner": "cpp", "seeds": [1]}], "seeds": 1})");
+  ASSERT_EQ(run_vigil("sweep " + config.string() + " --out " + (dir / "out").string() + " -q").exit_code, 0);
+  const std::string first = read_text(dir / "out" / "runs.jsonl");
+  write(dir / "out" / "runs.jsonl", first + "{\"job\": \"x\", \"guards\": 1e400}\n");
+  expect_input_error("tables " + (dir / "out").string(), "runs.jsonl:2: invalid JSON");
+}
+
+TEST(HardeningInputs, EmptyOrDisconnectedFreeSpaceIsAnInputError) {
+  const fs::path dir = temp_dir("free_space");
+  const std::string m = room(dir).string();
+  // The room shrunk by 4.9 m: nothing is left between the walls and the pillar.
+  expect_input_error("place " + m + " -a cpp --range 4 --robot-radius 4.9",
+                     m + ": the free space is empty after the robot-radius shrink by 4.9 m");
+  // Two 4 m rooms joined by a 0.5 m corridor: a 0.3 m robot radius closes it, W has two parts.
+  const fs::path dumbbell = dir / "dumbbell.txt";
+  write(dumbbell, "[SCALE]\n1\n[BORDER]\n0 0\n4 0\n4 1.75\n6 1.75\n6 0\n10 0\n10 4\n6 4\n6 2.25\n4 2.25\n4 4\n0 4\n");
+  expect_input_error("plan " + dumbbell.string() + " -a cpp --range 4 --robot-radius 0.3",
+                     dumbbell.string() + ": guards[");
+  expect_input_error("plan " + dumbbell.string() + " -a cpp --range 4 --robot-radius 0.3", "different connected parts");
+  const fs::path placed = dir / "placed.json";
+  ASSERT_EQ(run_vigil("place " + dumbbell.string() + " -a cpp --range 4 --robot-radius 0.3 -o " + placed.string()).exit_code, 0);
+  expect_input_error("tour " + dumbbell.string() + " --solution " + placed.string(), "different connected parts");
+}
+
+TEST(HardeningInputs, DirectoriesAndEndlessFilesAreClearErrors) {
+  const fs::path dir = temp_dir("not_files");
+  const std::string m = room(dir).string();
+  const std::string d = dir.string();
+  expect_input_error("coverage " + m + " --guards " + d, d + ": is a directory");
+  expect_input_error("tour " + m + " --solution " + d, d + ": is a directory");
+  expect_input_error("sweep " + d + " --dry-run", d + ": is a directory");
+  expect_input_error("tsp " + d, d + ": is a directory");
+  expect_input_error("map info " + d, d + ": is a directory");
+  expect_input_error("map info /dev/zero", "/dev/zero: larger than 256 MiB");
+  expect_input_error("tsp /dev/zero", "/dev/zero: larger than 256 MiB");
+}
+
 }  // namespace
 }  // namespace vigil::test

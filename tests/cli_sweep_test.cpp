@@ -391,7 +391,7 @@ TEST(CliSweep, BadConfigsAndCommandLinesGiveMessageAndExitCode) {
     EXPECT_EQ(r.exit_code, c.code) << c.config << " " << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
     if (c.code == 1) {
-      EXPECT_NE(r.output.find(config.string() + ": "), std::string::npos) << "names the file: " << r.output;
+      EXPECT_NE(r.output.find(config.string() + ":"), std::string::npos) << "names the file: " << r.output;
     }
     EXPECT_FALSE(fs::exists(out / "runs.jsonl")) << "ran something: " << c.config;
   }
@@ -407,9 +407,10 @@ TEST(CliSweep, BadConfigsAndCommandLinesGiveMessageAndExitCode) {
 }
 
 TEST(CliSweep, FailingJobsAreRecordedWithTheirErrorAndKept) {
-  // A robot radius that leaves no free space: every job fails while loading, deterministically.
+  // A robot radius that leaves no free space (within the bound D/2 = 15.8 m of this map): every
+  // job fails while loading, deterministically.
   const auto config = scratch() / "failing.json", out = scratch() / "failing";
-  write(config, R"({"maps": ["generated:office:1"], "ranges": [5], "workspace": {"robot_radius": 50},
+  write(config, R"({"maps": ["generated:office:1"], "ranges": [5], "workspace": {"robot_radius": 15},
                     "algorithms": [{"label": "CPP", "planner": "cpp"}], "seeds": 2})");
   auto r = vigil::test::run_vigil("sweep " + q(config) + " --out " + q(out) + " -q");
   EXPECT_EQ(r.exit_code, 0) << r.output;

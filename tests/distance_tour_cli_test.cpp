@@ -98,7 +98,7 @@ TEST(TourCli, ClearErrors) {
   const std::string prefix = std::string("tour ") + kMap + " --solution ";
   auto missing = run_vigil(prefix + (dir.path / "missing.json").string());
   EXPECT_EQ(missing.exit_code, 1);
-  EXPECT_NE(missing.output.find("cannot open file"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("missing.json: file not found"), std::string::npos) << missing.output;
   write(dir.path / "bad.json", "{\"guards\": [[1, 2],\n");
   auto bad = run_vigil(prefix + (dir.path / "bad.json").string());
   EXPECT_EQ(bad.exit_code, 1);

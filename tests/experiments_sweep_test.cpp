@@ -142,7 +142,8 @@ TEST(SweepConfig, LoadConfigReportsTheFileForUnreadableOrInvalidJson) {
     load_config(dir / "broken.json", {});
     FAIL() << "accepted invalid JSON";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find((dir / "broken.json").string() + ": invalid JSON"), std::string::npos) << e.what();
+    // The line of the syntax error (the end of the one-line file) is part of the message.
+    EXPECT_NE(std::string(e.what()).find((dir / "broken.json").string() + ":1: invalid JSON"), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_config(dir / "absent.json", {}), InputError);
   std::filesystem::remove_all(dir);

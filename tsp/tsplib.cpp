@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 #include "common/output_file.hpp"
 
 namespace vigil::tsp {
@@ -60,11 +61,8 @@ struct Lines {
 };
 
 Lines load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    const bool exists = std::filesystem::exists(path);
-    throw InputError(path, 0, exists ? "cannot open file" : "file not found");
-  }
+  // Not found, a directory, unreadable, or larger than kMaxInputBytes (/dev/zero): InputError.
+  std::istringstream in(read_input_file(path));
   Lines lines{path, {}};
   std::string line;
   while (std::getline(in, line)) {

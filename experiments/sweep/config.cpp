@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
+#include "common/json_input.hpp"
 #include "geometry/map/map_source.hpp"
 #include "planners/registry.hpp"
 
@@ -498,17 +500,8 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
 
 SweepConfig load_config(const std::filesystem::path& path, const std::filesystem::path& maps_dir) {
   const std::string source = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(source, 0, "cannot open the config");
-  std::stringstream text;
-  text << in.rdbuf();
-  json document;
-  try {
-    document = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    // nlohmann reports "at line L, column C"; keep its wording after our prefix.
-    throw InputError(source, 0, std::string("invalid JSON: ") + e.what());
-  }
+  // Syntax errors and numbers that overflow a double (1e400) name the file and line.
+  const json document = parse_json_input(read_input_file(path), source);
   return parse_config(document, source, maps_dir);
 }
 

@@ -11,6 +11,8 @@
 #include <system_error>
 
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
+#include "common/json_input.hpp"
 #include "common/output_file.hpp"
 
 namespace vigil::sweep {
@@ -98,13 +100,7 @@ OutputLock::~OutputLock() {
 }
 
 nlohmann::json read_json_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), 0, "cannot open");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  auto j = nlohmann::json::parse(buffer.str(), nullptr, false);
-  if (j.is_discarded()) throw InputError(path.string(), 0, "not valid JSON");
-  return j;
+  return parse_json_input(read_input_file(path), path.string());
 }
 
 }  // namespace vigil::sweep

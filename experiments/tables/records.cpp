@@ -99,6 +99,14 @@ std::vector<RangeReduction> parse_range_reduction(const json& list, const Fields
 
 }  // namespace
 
+namespace {
+// nlohmann's message without its "[json.exception.out_of_range.406] " tag.
+std::string without_tag(const std::string& what) {
+  const auto end = what.find("] ");
+  return what.rfind("[json.exception", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
+}
+}  // namespace
+
 JobRecord parse_record(const json& j, const std::string& file, int line) {
   if (!j.is_object()) throw InputError(file, line, "expected a JSON object (one job record per line)");
   const Fields f{j, file, line};
@@ -165,8 +173,15 @@ std::vector<JobRecord> load_runs(const std::filesystem::path& file) {
     } catch (const json::parse_error& e) {
       throw InputError(file.string(), line,
                        std::string(unterminated ? "torn last line (a sweep killed mid-write?): " : "invalid JSON: ") + e.what());
+    } catch (const json::exception& e) {  // out_of_range.406: a number such as 1e400
+      throw InputError(file.string(), line, "invalid JSON (numbers must fit a double): " + without_tag(e.what()));
     }
-    auto record = parse_record(j, file.string(), line);
+    JobRecord record;
+    try {
+      record = parse_record(j, file.string(), line);
+    } catch (const json::exception& e) {  // a field of the wrong JSON type that no check above named
+      throw InputError(file.string(), line, "malformed job record: " + without_tag(e.what()));
+    }
     const auto [it, inserted] = first_line.emplace(record.job, line);
     if (!inserted)
       throw InputError(file.string(), line, "duplicate job id \"" + record.job + "\" (first on line " + std::to_string(it->second) + ")");

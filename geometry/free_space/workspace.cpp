@@ -65,12 +65,23 @@ Workspace make_workspace(const Map& map, const FreeSpaceOptions& options) {
     source = &filtered;
   }
   // The Boolean rebuild of Algorithm 1 (border minus union of holes) happens here in any case.
-  w.region = Region::from_polygon({source->border, source->holes});
-  if (options.robot_radius > 0) w.region = w.region.eroded(options.robot_radius);
-  w.polygons = w.region.components();
+  // A map that passed validation can still defeat it on the 1 nm grid (a feature thinner than the
+  // grid, such as a 1e-10 m spike, collapses); that is a problem of the input, reported as such.
+  const std::string where = map.source.empty() ? map.name : map.source;
+  try {
+    w.region = Region::from_polygon({source->border, source->holes});
+    if (options.robot_radius > 0) w.region = w.region.eroded(options.robot_radius);
+    w.polygons = w.region.components();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(where, 0,
+                     std::string("the free space cannot be built on the 1 nm grid (a feature thinner than 1 nm, "
+                                 "such as a spike?): ") + e.what());
+  }
   w.area = w.region.area();
   if (w.polygons.empty())
-    throw InputError(map.name, 0,
+    throw InputError(where, 0,
                      options.robot_radius > 0
                          ? "the free space is empty after the robot-radius shrink by " + shortest(options.robot_radius) + " m"
                          : "the free space is empty");

@@ -14,6 +14,7 @@ namespace vigil::geometry {
 
 struct Map {
   std::string name;         // file stem, or the generator's name
+  std::string source;       // the file it was read from, or the generated:KIND:SEED spec (for messages)
   Ring border;              // counter-clockwise
   std::vector<Ring> holes;  // clockwise
 };

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 #include "common/output_file.hpp"
 #include "geometry/map/map.hpp"
 #include "geometry/map/segments.hpp"
@@ -475,16 +476,10 @@ Map parse_map(std::string_view text, const std::string& source, LoadReport* repo
 
 Map load_map(const std::filesystem::path& path, LoadReport* report) {
   const std::string source = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(source, 0, "file not found");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(source, 0, "is a directory, not a map file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(source, 0, "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(source, 0, "cannot read file");
-  Map map = parse_map(text.str(), source, report);
+  // Not found, a directory, unreadable, or larger than kMaxInputBytes (/dev/zero): InputError.
+  Map map = parse_map(read_input_file(path), source, report);
   map.name = path.stem().string();
+  map.source = source;
   return map;
 }
 

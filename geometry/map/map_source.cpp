@@ -20,6 +20,7 @@ Map resolve_map(const std::string& spec, const std::filesystem::path& maps_dir, 
       throw InputError(spec, 0, "seed '" + seed_text + "' is not a non-negative integer");
     try {
       Map map = generate_map(kind, seed);
+      map.source = spec;
       if (report) report->raw_vertices = map_info(map).vertices;
       return map;
     } catch (const InputError&) {
