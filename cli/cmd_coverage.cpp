@@ -26,13 +26,15 @@ int run_coverage(const Args& args) {
     const auto range = range_model(vm);
     const double tolerance = vm["tolerance"].as<double>();
     if (!(tolerance >= 0)) throw UsageError("--tolerance must be non-negative");
-    const auto guards = load_guards(vm["guards"].as<std::string>());
+    auto guards = load_guards(vm["guards"].as<std::string>());
     const auto workspace = load_workspace(vm);
     geometry::check_range("--range", range.range, workspace.diagonal, false);
     geometry::check_area_tolerance("--tolerance", tolerance, workspace.area);
     const geometry::VisibilityIndex index(workspace.polygons);
     for (std::size_t g = 0; g < guards.size(); ++g)
-      if (!index.contains(guards[g]))
+      if (const auto snapped = index.snap_into(guards[g]))
+        guards[g] = *snapped;  // within 1 nm of W: in W (the grid snapping may move a wall by that much)
+      else
         throw InputError(vm["guards"].as<std::string>(), 0,
                          "guards[" + std::to_string(g) + "] lies outside the workspace of " + vm["map"].as<std::string>());
     const auto report = geometry::verify_coverage(workspace, index, guards, range, tolerance);

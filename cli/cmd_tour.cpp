@@ -44,7 +44,12 @@ nlohmann::json recomputed_coverage(const nlohmann::json& solution, const experim
   } catch (const ParameterError& e) {
     throw InputError(file, 0, e.what());
   }
-  const auto guards = experiments::solution_guards(solution, file);
+  auto guards = experiments::solution_guards(solution, file);
+  for (std::size_t g = 0; g < guards.size(); ++g) {
+    const auto snapped = env.index->snap_into(guards[g]);
+    if (!snapped) throw InputError(file, 0, "guards[" + std::to_string(g) + "] lies outside the workspace");
+    guards[g] = *snapped;
+  }
   const auto report = geometry::verify_coverage(env.workspace, *env.index, guards, model, tolerance);
   if (!report.complete())
     std::cerr << "vigil tour: warning: the guards of " << file << " leave " << report.uncovered_pieces.size()

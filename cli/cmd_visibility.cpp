@@ -96,9 +96,12 @@ int run_visibility(const Args& raw) {
     const geometry::VisibilityIndex index(workspace.polygons);
     if (random > 0) return report_random_queries(workspace, index, range, random, vm["seed"].as<Seed>().value,
                                                  vm["json"].as<bool>());
-    const geometry::Point p{parse_coordinate(at[0]), parse_coordinate(at[1])};
-    if (!index.contains(p))
+    // A map vertex given as the query point may lie up to 1 nm outside W after W's snapping to
+    // the grid; such points belong to W (VisibilityIndex::snap_into).
+    const auto snapped = index.snap_into({parse_coordinate(at[0]), parse_coordinate(at[1])});
+    if (!snapped)
       throw UsageError("point (" + at[0] + ", " + at[1] + ") lies outside the workspace of " + vm["map"].as<std::string>());
+    const geometry::Point p = *snapped;
     const auto ring = index.visible(p, range);
     nlohmann::json polygon = nlohmann::json::array();
     for (const auto& q : ring) polygon.push_back({q.x, q.y});

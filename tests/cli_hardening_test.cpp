@@ -344,5 +344,26 @@ TEST(HardeningInputs, DirectoriesAndEndlessFilesAreClearErrors) {
   expect_input_error("tsp /dev/zero", "/dev/zero: larger than 256 MiB");
 }
 
+// --- 7: points within the 1 nm snapping tolerance of W belong to W ------------------------------
+
+TEST(HardeningSnapping, AMapVertexIsAValidQueryPoint) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const std::string dense = (shared / "maps" / "dense.txt").string();
+  const std::string potholes = (shared / "maps" / "potholes.txt").string();
+  // The reproducers: a vertex of dense.txt and one of potholes.txt, as printed by the map.
+  for (const auto& [map, x, y] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {dense, "13.679100000000002", "0.21128900000000003"}, {potholes, "12.8", "10.2"}}) {
+    const auto r = run_vigil("visibility " + map + " --at " + x + " " + y + " --range 2 --json");
+    ASSERT_EQ(r.exit_code, 0) << map << " " << x << " " << y << "\n" << r.output;
+    const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+    // The point used is within 1 nm of the one given, and it sees something.
+    EXPECT_LE(std::hypot(j["at"][0].get<double>() - std::stod(x), j["at"][1].get<double>() - std::stod(y)), 1e-9);
+    EXPECT_GT(j["area"].get<double>(), 0.0);
+  }
+  // A point 0.5 m outside the border (at -0.5 m) is still outside.
+  const auto far = run_vigil("visibility " + dense + " --at -1 -1");
+  EXPECT_EQ(far.exit_code, 2) << far.output;
+}
+
 }  // namespace
 }  // namespace vigil::test

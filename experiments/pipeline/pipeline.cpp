@@ -83,9 +83,11 @@ std::vector<geometry::Point> solution_guards(const nlohmann::json& solution, con
 }
 
 void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec) {
-  const auto guards = solution_guards(solution, "solution");
+  auto guards = solution_guards(solution, "solution");
   for (std::size_t g = 0; g < guards.size(); ++g)
-    if (!env.index->contains(guards[g]))
+    if (const auto snapped = env.index->snap_into(guards[g]))
+      guards[g] = *snapped;  // within 1 nm of W: in W (VisibilityIndex::snap_into)
+    else
       throw std::invalid_argument("guards[" + std::to_string(g) + "] lies outside the workspace of " + env.map_spec);
   const distance::GuardDistances distances(env.index->mesh(), guards, {spec.tangent_pruning});
   const auto tour = distance::inspection_tour(distances, spec.lk);

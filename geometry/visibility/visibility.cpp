@@ -1,5 +1,6 @@
 #include "geometry/visibility/visibility.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -110,6 +111,31 @@ std::optional<Point> VisibilityIndex::nudge_into(Point p, int max_ulps) const {
         if (contains(q)) return q;
       }
   }
+  return std::nullopt;
+}
+
+std::optional<Point> VisibilityIndex::snap_into(Point p, double tolerance) const {
+  if (contains(p)) return p;
+  if (!(std::isfinite(p.x) && std::isfinite(p.y))) return std::nullopt;
+  double best_vertex = tolerance, best_edge = tolerance;
+  std::optional<Point> vertex, on_edge;
+  for (std::size_t t = 0; t < mesh_.triangle_count(); ++t) {
+    const auto& tri = mesh_.triangle(static_cast<int>(t));
+    for (int i = 0; i < 3; ++i) {
+      if (mesh_.neighbor(static_cast<int>(t), i) != -1) continue;  // only walls bound W
+      const Point a = mesh_.vertex(tri[i]), b = mesh_.vertex(tri[(i + 1) % 3]);
+      const double da = std::hypot(p.x - a.x, p.y - a.y);
+      if (da <= best_vertex) best_vertex = da, vertex = a;
+      const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
+      if (!(len2 > 0)) continue;
+      const double s = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / len2, 0.0, 1.0);
+      const Point q{a.x + s * ex, a.y + s * ey};
+      const double dq = std::hypot(p.x - q.x, p.y - q.y);
+      if (dq <= best_edge) best_edge = dq, on_edge = q;
+    }
+  }
+  if (vertex) return vertex;  // a mesh vertex lies in W exactly
+  if (on_edge) return nudge_into(*on_edge);
   return std::nullopt;
 }
 

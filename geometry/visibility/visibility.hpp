@@ -27,6 +27,12 @@ class VisibilityIndex {
   // nearest point (in a spiral of up to `max_ulps` ulps per axis) that does, or nullopt.
   std::optional<Point> nudge_into(Point p, int max_ulps = 16) const;
 
+  // W is snapped to the 1 nm grid when it is built, which can move a map vertex (or a point on a
+  // wall) just outside it. Points within `tolerance` of W belong to W: this returns p when it
+  // lies in W, else the nearest wall vertex within `tolerance`, else the nearest point of a wall
+  // within `tolerance` (nudged into W), else nullopt. The default is one grid unit, 1 nm.
+  std::optional<Point> snap_into(Point p, double tolerance = 1.0 / kGridUnitsPerMetre) const;
+
   // The range-limited visibility polygon of p, counter-clockwise. When p lies on the boundary of
   // W the polygon has p as a vertex. Throws std::invalid_argument when p is outside W.
   // Exact combinatorics: every decision is an exact orientation test on input points; only the
