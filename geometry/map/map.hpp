@@ -14,9 +14,9 @@ namespace vigil::geometry {
 
 struct Map {
   std::string name;         // file stem, or the generator's name
-  std::string source;       // the file it was read from, or the generated:KIND:SEED spec (for messages)
   Ring border;              // counter-clockwise
   std::vector<Ring> holes;  // clockwise
+  std::string source;       // the file it was read from, or the generated:KIND:SEED spec (for messages)
 };
 
 // Warnings raised while cleaning (repeated consecutive vertices, exactly collinear vertices).
