@@ -44,15 +44,9 @@ struct CommandResult {
 #define VIGIL_REQUIRE_EXE() \
   ASSERT_TRUE(std::filesystem::exists(VIGIL_EXE)) << "vigil executable missing: " << VIGIL_EXE
 
-// Runs `vigil ARGS` through the shell; ARGS is passed verbatim. A missing executable is a test
-// failure (exit_code -1), not a skip.
-inline CommandResult run_vigil(const std::string& args) {
+// Runs a shell command line; its stdout (and whatever it sends to it) is the output.
+inline CommandResult run_vigil_in_shell(const std::string& command) {
   CommandResult result;
-  if (!std::filesystem::exists(VIGIL_EXE)) {
-    ADD_FAILURE() << "vigil executable missing: " << VIGIL_EXE;
-    return result;
-  }
-  const std::string command = std::string(VIGIL_EXE) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
@@ -61,6 +55,16 @@ inline CommandResult run_vigil(const std::string& args) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// Runs `vigil ARGS` through the shell; ARGS is passed verbatim. A missing executable is a test
+// failure (exit_code -1), not a skip.
+inline CommandResult run_vigil(const std::string& args) {
+  if (!std::filesystem::exists(VIGIL_EXE)) {
+    ADD_FAILURE() << "vigil executable missing: " << VIGIL_EXE;
+    return {};
+  }
+  return run_vigil_in_shell(std::string(VIGIL_EXE) + " " + args + " 2>&1");
 }
 
 }  // namespace vigil::test
