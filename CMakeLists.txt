@@ -12,10 +12,18 @@ endif()
 
 option(VIGIL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (scripts/sanitize).
+option(VIGIL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 include(cmake/Dependencies.cmake)
 
 add_compile_options(-Wall -Wextra)
+if(VIGIL_SANITIZE)
+  # Any UB report aborts (no recovery), so that a test fails on it.
+  set(VIGIL_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${VIGIL_SANITIZER_FLAGS})
+  add_link_options(${VIGIL_SANITIZER_FLAGS})
+endif()
 
 add_subdirectory(tsp)
 add_subdirectory(geometry)
