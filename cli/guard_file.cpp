@@ -9,13 +9,7 @@
 
 namespace vigil::cli {
 
-nlohmann::json read_json_file(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(source, 0, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+nlohmann::json parse_json_text(std::string_view text, const std::string& source) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -23,6 +17,19 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + upto, '\n'));
     throw InputError(source, line, "invalid JSON: " + std::string(e.what()));
   }
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  std::ifstream in(path);
+  if (!in) throw InputError(source, 0, "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_json_text(buffer.str(), source);
+}
+
+std::vector<geometry::Point> parse_guards(std::string_view text, const std::string& source) {
+  return experiments::solution_guards(parse_json_text(text, source), source);
 }
 
 std::vector<geometry::Point> load_guards(const std::filesystem::path& path) {

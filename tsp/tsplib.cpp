@@ -7,6 +7,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "common/input_error.hpp"
 
@@ -64,6 +65,18 @@ Lines load(const std::string& path) {
     throw InputError(path, 0, exists ? "cannot open file" : "file not found");
   }
   Lines lines{path, {}};
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.text.push_back(line);
+  }
+  return lines;
+}
+
+// The same split as load(), of text already in memory.
+Lines split_lines(std::string_view text, const std::string& source) {
+  Lines lines{source, {}};
+  std::istringstream in{std::string(text)};
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -200,10 +213,9 @@ std::size_t weight_count(const std::string& format, std::size_t n) {
   return n * (n + 1) / 2;  // the DIAG_ROW formats
 }
 
-}  // namespace
-
-TsplibInstance read_tsplib(const std::string& path) {
-  const Lines lines = load(path);
+// Parses the lines of a TSPLIB instance; `lines.source` names it in messages.
+TsplibInstance parse_lines(const Lines& lines) {
+  const std::string& path = lines.source;
   Header h;
   std::optional<std::vector<Point>> points;
   std::optional<std::vector<double>> weights;
@@ -298,6 +310,14 @@ TsplibInstance read_tsplib(const std::string& path) {
                         : h.weight_type == "ATT"     ? Metric::Att
                                                      : Metric::Geo;
   return TsplibInstance{name, h.comment, CostFunction(metric, std::move(*points))};
+}
+
+}  // namespace
+
+TsplibInstance read_tsplib(const std::string& path) { return parse_lines(load(path)); }
+
+TsplibInstance parse_tsplib(std::string_view text, const std::string& source) {
+  return parse_lines(split_lines(text, source));
 }
 
 void write_tour(const std::string& path, const std::string& name, const std::vector<int>& order,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tsp/distance_matrix.hpp"
@@ -19,6 +20,9 @@ struct TsplibInstance {
 // Reads a symmetric TSP instance (TYPE: TSP). Node ids in the file are 1-based; in the
 // returned instance node k-1 is file node k.
 TsplibInstance read_tsplib(const std::string& path);
+// The same from text in memory (tests, the fuzzer); `source` names it in messages and gives the
+// name when the text has no NAME.
+TsplibInstance parse_tsplib(std::string_view text, const std::string& source);
 
 // Writes `order` (0-based nodes) as a TSPLIB tour file with 1-based ids, "-1" and "EOF".
 void write_tour(const std::string& path, const std::string& name, const std::vector<int>& order,

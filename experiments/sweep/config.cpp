@@ -496,20 +496,25 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
   return c;
 }
 
+SweepConfig parse_config_text(std::string_view text, const std::string& source,
+                              const std::filesystem::path& maps_dir) {
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann reports "at line L, column C"; keep its wording after our prefix.
+    throw InputError(source, 0, std::string("invalid JSON: ") + e.what());
+  }
+  return parse_config(document, source, maps_dir);
+}
+
 SweepConfig load_config(const std::filesystem::path& path, const std::filesystem::path& maps_dir) {
   const std::string source = path.string();
   std::ifstream in(path);
   if (!in) throw InputError(source, 0, "cannot open the config");
   std::stringstream text;
   text << in.rdbuf();
-  json document;
-  try {
-    document = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    // nlohmann reports "at line L, column C"; keep its wording after our prefix.
-    throw InputError(source, 0, std::string("invalid JSON: ") + e.what());
-  }
-  return parse_config(document, source, maps_dir);
+  return parse_config_text(text.str(), source, maps_dir);
 }
 
 }  // namespace vigil::sweep

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "experiments/disturbance/disturbance.hpp"
@@ -82,6 +83,8 @@ struct SweepConfig {
 SweepConfig parse_config(const nlohmann::json& config, const std::string& source, const std::filesystem::path& maps_dir);
 // Reads the file, then parse_config. `source` defaults to the path as given.
 SweepConfig load_config(const std::filesystem::path& path, const std::filesystem::path& maps_dir);
+// JSON text in memory, then parse_config (tests, the fuzzer).
+SweepConfig parse_config_text(std::string_view text, const std::string& source, const std::filesystem::path& maps_dir);
 
 // The BP boundary tables the paper states, by map label: Table 4 (jh, ta, pb) and Appendix B
 // (dense: b = 0.5 at d = 4; potholes: b = 1 at d = 2). Empty for any other label.
