@@ -14,15 +14,23 @@ option(VIGIL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (scripts/sanitize).
 option(VIGIL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets under tests/fuzz (clang only; scripts/fuzz). Implies the sanitizers.
+option(VIGIL_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 
 include(cmake/Dependencies.cmake)
 
 add_compile_options(-Wall -Wextra)
-if(VIGIL_SANITIZE)
-  # Any UB report aborts (no recovery), so that a test fails on it.
+if(VIGIL_SANITIZE OR VIGIL_BUILD_FUZZERS)
+  # Any UB report aborts (no recovery), so that a test or a fuzz run fails on it.
   set(VIGIL_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_compile_options(${VIGIL_SANITIZER_FLAGS})
   add_link_options(${VIGIL_SANITIZER_FLAGS})
+endif()
+if(VIGIL_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback for libFuzzer in every library
+endif()
+if(VIGIL_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "VIGIL_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
 add_subdirectory(tsp)
@@ -42,4 +50,7 @@ if(VIGIL_BUILD_TESTS)
 endif()
 if(VIGIL_BUILD_BENCHMARKS)
   add_subdirectory(experiments/bench)
+endif()
+if(VIGIL_BUILD_TESTS OR VIGIL_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)  # the fuzz entry points; the libFuzzer executables only with VIGIL_BUILD_FUZZERS
 endif()

@@ -15,6 +15,9 @@ foreach(source ${VIGIL_TEST_SOURCES})
   if(name MATCHES "^experiments_tables")  # experiments/tables (runs.jsonl -> tables)
     target_link_libraries(${name} PRIVATE vigil_tables)
   endif()
+  if(name MATCHES "^fuzz_")  # tests/fuzz: the fuzz targets' entry points, replayed on stored inputs
+    target_link_libraries(${name} PRIVATE vigil_fuzz_entries)
+  endif()
   if(name MATCHES "^cli_")  # only the end-to-end tests run the vigil executable
     add_dependencies(${name} vigil)
   endif()

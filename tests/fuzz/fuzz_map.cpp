@@ -1,0 +1,11 @@
+// libFuzzer target for the map input (see entry_points.hpp); built by scripts/fuzz.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "tests/fuzz/entry_points.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  vigil::fuzz::map_input(std::string_view(reinterpret_cast<const char*>(data), size));
+  return 0;
+}
