@@ -100,6 +100,21 @@ TEST_F(TsplibFiles, FileNotFound) {
   }
 }
 
+TEST_F(TsplibFiles, HugeExplicitDimensionIsAShortSectionNotAnAllocation) {
+  // Found with the fuzzer's ASan build (tests/data/fuzz/tsplib/): DIMENSION 1e6 with FULL_MATRIX
+  // asked for 10^12 doubles up front (std::bad_alloc, exit 3) instead of reporting the 3 entries.
+  const std::string text = vigil::test::read_text(fs::path(VIGIL_TEST_DATA) / "fuzz" / "tsplib" /
+                                                  "allocation-size-too-big-full-matrix.tsp");
+  ASSERT_FALSE(text.empty());
+  expect_error(text, 6, "EDGE_WEIGHT_SECTION (FULL_MATRIX) has 3 entries, expected 1000000000000");
+  try {
+    parse_tsplib(text, "mem.tsp");
+    ADD_FAILURE() << "no error";
+  } catch (const vigil::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "mem.tsp:6: EDGE_WEIGHT_SECTION (FULL_MATRIX) has 3 entries, expected 1000000000000");
+  }
+}
+
 TEST_F(TsplibFiles, MissingDimension) {
   expect_error("TYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nEOF\n", 0, "missing DIMENSION");
 }

@@ -107,7 +107,11 @@ struct Header {
 std::vector<double> read_numbers(const Lines& lines, std::size_t* line_index, std::size_t count,
                                  const std::string& what) {
   std::vector<double> values;
-  values.reserve(count);
+  // `count` comes from DIMENSION (FULL_MATRIX at DIMENSION 1e6: 10^12 entries, 8 TB); reserve only
+  // what the text can hold, one entry per two characters at most, so a short file fails as short.
+  std::size_t chars = 0;
+  for (std::size_t k = *line_index; k < lines.text.size(); ++k) chars += lines.text[k].size() + 1;
+  values.reserve(std::min(count, chars / 2 + 1));
   std::size_t& i = *line_index;
   for (; i < lines.text.size() && values.size() < count; ++i) {
     const auto tokens = split_ws(lines.text[i]);
