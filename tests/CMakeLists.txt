@@ -16,6 +16,9 @@ foreach(source ${VIGIL_TEST_SOURCES})
   if(name MATCHES "^experiments_tables")  # experiments/tables (runs.jsonl -> tables)
     target_link_libraries(${name} PRIVATE vigil_tables)
   endif()
+  if(name MATCHES "^fuzz_")  # tests/fuzz: the fuzz targets' entry points, replayed on stored inputs
+    target_link_libraries(${name} PRIVATE vigil_fuzz_entries)
+  endif()
   # Every test file that runs the vigil executable (run_vigil / VIGIL_EXE) depends on it, so that
   # building the test builds the binary; such tests fail, never skip, when it is missing.
   file(READ ${source} test_text)

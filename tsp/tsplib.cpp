@@ -8,6 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
@@ -72,6 +73,18 @@ Lines load(const std::string& path) {
   return lines;
 }
 
+// The same split as load(), of text already in memory.
+Lines split_lines(std::string_view text, const std::string& source) {
+  Lines lines{source, {}};
+  std::istringstream in{std::string(text)};
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.text.push_back(line);
+  }
+  return lines;
+}
+
 // Splits "KEY : VALUE" / "KEY: VALUE" / "KEY" into upper-case key and trimmed value.
 std::pair<std::string, std::string> key_value(const std::string& line) {
   const std::size_t colon = line.find(':');
@@ -94,7 +107,11 @@ struct Header {
 std::vector<double> read_numbers(const Lines& lines, std::size_t* line_index, std::size_t count,
                                  const std::string& what, std::vector<int>* value_lines = nullptr) {
   std::vector<double> values;
-  values.reserve(count);
+  // `count` comes from DIMENSION (FULL_MATRIX at DIMENSION 1e6: 10^12 entries, 8 TB); reserve only
+  // what the text can hold, one entry per two characters at most, so a short file fails as short.
+  std::size_t chars = 0;
+  for (std::size_t k = *line_index; k < lines.text.size(); ++k) chars += lines.text[k].size() + 1;
+  values.reserve(std::min(count, chars / 2 + 1));
   std::size_t& i = *line_index;
   for (; i < lines.text.size() && values.size() < count; ++i) {
     const auto tokens = split_ws(lines.text[i]);
@@ -233,10 +250,9 @@ std::size_t weight_count(const std::string& format, std::size_t n) {
   return n * (n + 1) / 2;  // the DIAG_ROW formats
 }
 
-}  // namespace
-
-TsplibInstance read_tsplib(const std::string& path) {
-  const Lines lines = load(path);
+// Parses the lines of a TSPLIB instance; `lines.source` names it in messages.
+TsplibInstance parse_lines(const Lines& lines) {
+  const std::string& path = lines.source;
   Header h;
   std::optional<std::vector<Point>> points;
   std::optional<std::vector<double>> weights;
@@ -340,6 +356,14 @@ TsplibInstance read_tsplib(const std::string& path) {
                         : h.weight_type == "ATT"     ? Metric::Att
                                                      : Metric::Geo;
   return TsplibInstance{name, h.comment, CostFunction(metric, std::move(*points))};
+}
+
+}  // namespace
+
+TsplibInstance read_tsplib(const std::string& path) { return parse_lines(load(path)); }
+
+TsplibInstance parse_tsplib(std::string_view text, const std::string& source) {
+  return parse_lines(split_lines(text, source));
 }
 
 void write_tour(const std::string& path, const std::string& name, const std::vector<int>& order,

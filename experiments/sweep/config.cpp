@@ -498,11 +498,15 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
   return c;
 }
 
-SweepConfig load_config(const std::filesystem::path& path, const std::filesystem::path& maps_dir) {
-  const std::string source = path.string();
+SweepConfig parse_config_text(std::string_view text, const std::string& source,
+                              const std::filesystem::path& maps_dir) {
   // Syntax errors and numbers that overflow a double (1e400) name the file and line.
-  const json document = parse_json_input(read_input_file(path), source);
+  const json document = parse_json_input(std::string(text), source);
   return parse_config(document, source, maps_dir);
+}
+
+SweepConfig load_config(const std::filesystem::path& path, const std::filesystem::path& maps_dir) {
+  return parse_config_text(read_input_file(path), path.string(), maps_dir);
 }
 
 }  // namespace vigil::sweep
