@@ -158,7 +158,7 @@ TEST(HardeningBounds, NegativeSeedsAreRefused) {
   const std::string m = room(dir).string();
   const fs::path tsp = dir / "t.tsp";
   write(tsp, huge_coordinates(1, "EUC_2D"));
-  for (const std::string args : {"place " + m + " -a rds --range 4 --seed -1", "visibility " + m + " --random 3 --seed -1",
+  for (const std::string& args : {"place " + m + " -a rds --range 4 --seed -1", "visibility " + m + " --random 3 --seed -1",
                                  "map generate office --seed -1 -o " + (dir / "g.txt").string(),
                                  "tsp " + tsp.string() + " --seed -1", "place " + m + " -a rds --range 4 --seed 1.5",
                                  "place " + m + " -a rds --range 4 --seed 18446744073709551616"})
@@ -266,15 +266,17 @@ TEST(HardeningOutputs, TablesFailCleanlyWithoutDiskSpace) {
   const auto r = run_vigil_without_disk_space("tables " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("cannot write (write): File too large"), std::string::npos) << r.output;
-  if (fs::exists(dir / "out" / "tables"))
-    for (const auto& e : fs::directory_iterator(dir / "out" / "tables"))
+  if (fs::exists(dir / "out" / "tables")) {
+    for (const auto& e : fs::directory_iterator(dir / "out" / "tables")) {
       EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+    }
+  }
 }
 
 TEST(HardeningOutputs, StandardOutputErrorsAreNotSuccess) {
   const fs::path dir = temp_dir("stdout_full");
   const std::string m = room(dir).string();
-  for (const std::string args : {"map info " + m, "map info " + m + " --json", "visibility " + m + " --at 1 1",
+  for (const std::string& args : {"map info " + m, "map info " + m + " --json", "visibility " + m + " --at 1 1",
                                  "place " + m + " -a cpp --range 4"}) {
     const auto r = run_vigil_in_shell("exec " + std::string(VIGIL_EXE) + " " + args + " 2>" + (dir / "err").string() +
                                       " >/dev/full");

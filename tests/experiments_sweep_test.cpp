@@ -70,7 +70,7 @@ TEST(SweepConfig, EveryBadConfigNamesItsJsonPath) {
       {R"({"disk_vertices": 24.5})", "$.disk_vertices: expected integer >= 3"},
       {R"({"workspace": {"relevance": -1}})", "$.workspace.relevance: expected a relevance r in metres >= 0"},
       {R"({"algorithms": []})", "$.algorithms: expected a non-empty list"},
-      {R"({"algorithms": [{"label": "X", "planner": "greedy"}]})", "$.algorithms[0].planner: unknown planner \"greedy\""},
+      {R"({"algorithms": [{"label": "X", "planner": "genetic"}]})", "$.algorithms[0].planner: unknown planner \"genetic\""},
       {R"({"algorithms": [{"planner": "cpp"}]})", "$.algorithms[0]: missing required key \"label\""},
       {R"({"algorithms": [{"label": "A", "planner": "cpp"}, {"label": "A", "planner": "rds"}]})",
        "$.algorithms[1].label: duplicate algorithm label \"A\""},

@@ -16,7 +16,7 @@ struct Map {
   std::string name;         // file stem, or the generator's name
   Ring border;              // counter-clockwise
   std::vector<Ring> holes;  // clockwise
-  std::string source;       // the file it was read from, or the generated:KIND:SEED spec (for messages)
+  std::string source = {};  // the file it was read from, or the generated:KIND:SEED spec (for messages)
 };
 
 // Warnings raised while cleaning (repeated consecutive vertices, exactly collinear vertices).
