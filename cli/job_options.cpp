@@ -29,8 +29,9 @@ std::string planner_list() {
 
 void add_placement_options(po::options_description& options) {
   options.add_options()("algorithm,a", po::value<std::string>()->required(), ("placement algorithm: " + planner_list()).c_str())(
-      "seed", seed_value(), "random seed of the placement (RDS, BP)")(
-      "samples", po::value<int>(), "RDS: samples m (default 25)")(
+      "seed", seed_value(), "random seed of the placement (RDS, BP, greedy)")(
+      "samples", po::value<int>(), "RDS: samples m (default 25); BP: samples of Parts II-III (default 1); greedy: "
+      "points drawn in U per round (default 20)")(
       "boundary", po::value<double>(), "BP: boundary distance b in metres (default min(d, 1 m))")(
       "mu-interior", po::value<double>(), "BP: mu_I of the interior part (default 0.66)")(
       "mu-exterior", po::value<double>(), "BP: mu_E of the exterior part (default 0.66)")(
@@ -39,7 +40,8 @@ void add_placement_options(po::options_description& options) {
       "param", po::value<std::vector<std::string>>()->composing(),
       "planner parameter KEY=VALUE (repeatable; configs/SCHEMA.md lists them), e.g. CPP's partition=trapezoids "
       "(the paper's Seidel trapezoidal decomposition), trapezoids_merged, hertel_mehlhorn (the planner's default) "
-      "or triangles");
+      "or triangles; Part IV's reduce_uncovered=unpaired (default, the literal step 4) or others; BP's "
+      "large_region_circle=vertices (default) or arc and small_region_target=component (default) or part");
 }
 
 experiments::PlacementSpec placement_spec(const po::variables_map& vm) {
