@@ -397,12 +397,7 @@ class BpRun {
     }
     const double angle = 2 * M_PI * angle_index / k;
     const Point c{p.x + 2 * in_.range.range * std::cos(angle), p.y + 2 * in_.range.range * std::sin(angle)};
-    const Point g = 0.5 * (p + c);
-    if (!in_.index.contains(g)) return std::nullopt;
-    ++boolean_ops_;
-    if ((component & visible(g)).area() <= tolerance_) return std::nullopt;
-    log("large", g, p, c);
-    return g;
+    return large_region_guard(p, c, component);
   }
 
   // §6.6 with the exact circle (`large_region_circle = arc`), see longest_arc_inside.
