@@ -126,6 +126,7 @@ Region judge_with_others(const std::vector<Point>& guards, const std::vector<Pai
     bool alive = true;
   };
   std::vector<Current> current;
+  // At most one midpoint per pair is added, so references into `current` stay valid in the loop.
   current.reserve(guards.size() + matching.size());
   auto add = [&](Point g, geometry::Ring view) {
     const geometry::BBox box = geometry::bbox(view);
