@@ -236,12 +236,13 @@ class BpRun {
     // where δB vanishes) and the rest (shadows far from the walls).
     const double left_after_part1 = uncovered_.area();
     const double left_away_from_walls = (uncovered_ & shrunk).area();
-    const auto pieces_after_part1 = uncovered_.components().size();
 
     // Part II (§6.3): the interior components, those with no stretch of wall on their border.
     start = Clock::now();
     std::vector<Component> interior_parts;
-    for (Component& c : split_components(uncovered_, walls_))
+    std::vector<Component> after_part1 = split_components(uncovered_, walls_);
+    const std::size_t pieces_after_part1 = after_part1.size();
+    for (Component& c : after_part1)
       if (c.border_length > 0 && c.frontier_length >= c.border_length * (1 - 1e-12)) interior_parts.push_back(std::move(c));
     ComponentSet interior(std::move(interior_parts), walls_, tolerance_);
     while (!interior.empty()) {
