@@ -4,8 +4,13 @@
 // the candidate that sees most of U is chosen, with lazy re-evaluation, until U is empty.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "common/random.hpp"
+#include "geometry/region/region.hpp"
 #include "planners/guard_planner.hpp"
 
 namespace vigil::planners {
@@ -15,5 +20,23 @@ namespace vigil::planners {
 // view the others see, last-chosen first; true), max_rounds (a cap that turns a stuck run into an
 // error, 100000).
 std::unique_ptr<GuardPlanner> make_greedy_planner();
+
+struct GreedyOptions {
+  int samples = 20;       // dual samples drawn in U per round
+  int candidates = 10;    // guard candidates per sample (plus the sample itself)
+  int max_rounds = 100000;
+  double area_tolerance = geometry::kDefaultAreaTolerance;  // ε_A: U is empty when its area is below it
+  std::string name = "greedy";  // names the caller in the PlannerError of a stuck run
+};
+struct GreedyCover {
+  std::vector<Point> guards;           // in the order chosen
+  std::vector<geometry::Region> views;  // visible(W, d, guard), one per guard
+  std::uint64_t rounds = 0, candidates = 0, evaluations = 0;
+};
+// The greedy core: guards (points of W, by `index`) until `uncovered` (a subset of W, slivers
+// already dropped) is seen. Shared by the planner (U = W) and by planners/repair (U = what a
+// plan made in the filtered W leaves unseen of the raw W). Throws PlannerError past max_rounds.
+GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometry::RangeModel& range,
+                           geometry::Region uncovered, const GreedyOptions& options, Rng& rng, WorkCounters& work);
 
 }  // namespace vigil::planners
