@@ -523,6 +523,19 @@ PolylineSet PolylineSet::from_rings(const std::vector<Ring>& rings) {
   return set;
 }
 
+PolylineSet PolylineSet::from_polylines(const std::vector<std::vector<Point>>& polylines) {
+  PolylineSet set;
+  for (const auto& polyline : polylines) {
+    cl::Path path;  // not ring_to_path: an open line may end where it began
+    for (Point p : polyline) {
+      const auto g = Region::to_grid(p);
+      if (path.empty() || path.back().X != g.x || path.back().Y != g.y) path.emplace_back(g.x, g.y);
+    }
+    if (path.size() >= 2) set.lines_.push_back(from_path(path));
+  }
+  return set;
+}
+
 PolylineSet& PolylineSet::subtract(const Region& region) {
   if (lines_.empty() || region.empty()) return *this;
   // Only the lines whose box meets the region's go through Clipper: one guard's region touches a

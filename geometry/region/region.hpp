@@ -110,6 +110,8 @@ class PolylineSet {
   PolylineSet() = default;
   // Every ring becomes one closed polyline (first vertex repeated at the end).
   static PolylineSet from_rings(const std::vector<Ring>& rings);
+  // Open polylines as given (a tour's path, to measure what of it leaves W).
+  static PolylineSet from_polylines(const std::vector<std::vector<Point>>& polylines);
 
   // Removes the parts inside or on the boundary of `region`.
   PolylineSet& subtract(const Region& region);

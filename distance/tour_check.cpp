@@ -1,0 +1,53 @@
+#include "distance/tour_check.hpp"
+
+#include <algorithm>
+
+#include "distance/segment_walk.hpp"
+#include "geometry/region/region.hpp"
+
+namespace vigil::distance {
+
+nlohmann::json TourCheck::to_json() const {
+  return {{"legs", legs},
+          {"legs_outside", legs_outside},
+          {"length_outside", length_outside},
+          {"longest_outside", longest_outside},
+          {"valid", valid()}};
+}
+
+TourCheck check_tour_in(const geometry::Workspace& w, const geometry::TriangleMesh& mesh,
+                        const std::vector<geometry::Point>& path, const std::vector<geometry::Point>& guards,
+                        const std::vector<int>& order) {
+  TourCheck check;
+  if (order.size() < 2 || path.size() < 2) return check;
+  const SegmentWalker walker(mesh);
+  // Cut the path into legs at the guards in tour order: leg k runs from guards[order[k]] to
+  // guards[order[k + 1]] (the last one back to guards[order[0]]). Paths repeat guard positions
+  // exactly, so the cut is an exact comparison.
+  std::vector<std::vector<geometry::Point>> legs;
+  std::vector<geometry::Point> leg{path.front()};
+  std::size_t next = 1;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    leg.push_back(path[i]);
+    const geometry::Point target = guards[order[next % order.size()]];
+    if (path[i] == target && leg.size() >= 2) {
+      legs.push_back(std::move(leg));
+      leg = {path[i]};
+      ++next;
+    }
+  }
+  if (leg.size() >= 2) legs.push_back(std::move(leg));
+  check.legs = legs.size();
+  for (const auto& l : legs) {
+    bool inside = true;
+    for (std::size_t i = 0; i + 1 < l.size() && inside; ++i) inside = walker.contains(l[i], l[i + 1]);
+    if (inside) continue;
+    ++check.legs_outside;
+    const double outside = geometry::PolylineSet::from_polylines({l}).subtract(w.region).length();
+    check.length_outside += outside;
+    check.longest_outside = std::max(check.longest_outside, outside);
+  }
+  return check;
+}
+
+}  // namespace vigil::distance
