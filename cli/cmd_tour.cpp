@@ -44,17 +44,23 @@ nlohmann::json recomputed_coverage(const nlohmann::json& solution, const experim
   } catch (const ParameterError& e) {
     throw InputError(file, 0, e.what());
   }
+  // A repaired solution's guards cover, and tour, the raw W (experiments::repaired).
+  const bool raw = experiments::repaired(solution) && env.filtered();
+  const auto& workspace = raw ? env.raw() : env.workspace;
+  const auto& index = raw ? env.raw_visibility() : *env.index;
   auto guards = experiments::solution_guards(solution, file);
   for (std::size_t g = 0; g < guards.size(); ++g) {
-    const auto snapped = env.index->snap_into(guards[g]);
+    const auto snapped = index.snap_into(guards[g]);
     if (!snapped) throw InputError(file, 0, "guards[" + std::to_string(g) + "] lies outside the workspace");
     guards[g] = *snapped;
   }
-  const auto report = geometry::verify_coverage(env.workspace, *env.index, guards, model, tolerance);
+  const auto report = geometry::verify_coverage(workspace, index, guards, model, tolerance);
   if (!report.complete())
     std::cerr << "vigil tour: warning: the guards of " << file << " leave " << report.uncovered_pieces.size()
               << " pieces uncovered (" << report.uncovered_area << " m^2 of " << report.workspace_area << " m^2)\n";
-  return {{"covered_fraction", report.covered_fraction}, {"uncovered_area", report.uncovered_area}};
+  return {{"covered_fraction", report.covered_fraction},
+          {"uncovered_area", report.uncovered_area},
+          {"workspace", raw ? "raw" : "planned"}};
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ void add_placement_options(po::options_description& options) {
       "mu-exterior", po::value<double>(), "BP: mu_E of the exterior part (default 0.66)")(
       "reduce", po::bool_switch(), "run Part IV guard reduction (CPP-opt, RDS-opt; BP's default)")(
       "no-reduce", po::bool_switch(), "no guard reduction (CPP's and RDS's default; BP-notopt)")(
+      "no-repair", po::bool_switch(),
+      "plan, check and tour in the filtered map only, as the paper does. By default the guards are also "
+      "checked in the unfiltered map (shrunk by the robot radius only); what they leave unseen there is "
+      "covered by extra guards (raw_map.guards_repair) and the tour is computed there")(
       "param", po::value<std::vector<std::string>>()->composing(),
       "planner parameter KEY=VALUE (repeatable; configs/SCHEMA.md lists them), e.g. CPP's partition=trapezoids "
       "(the paper's Seidel trapezoidal decomposition), trapezoids_merged, hertel_mehlhorn (the planner's default) "
@@ -49,6 +53,7 @@ experiments::PlacementSpec placement_spec(const po::variables_map& vm) {
   spec.algorithm = vm["algorithm"].as<std::string>();
   spec.range = range_model(vm);
   spec.seed = vm["seed"].as<Seed>().value;
+  spec.repair = !vm["no-repair"].as<bool>();
   if (vm["reduce"].as<bool>() && vm["no-reduce"].as<bool>()) throw UsageError("--reduce and --no-reduce conflict");
   auto& overrides = spec.overrides;
   if (vm.count("param"))
@@ -114,6 +119,16 @@ void write_solution(const po::variables_map& vm, const nlohmann::json& solution)
   if (solution.contains("tour"))
     std::cout << ", tour " << solution["tour"]["length"].get<double>() << " m (lower bound "
               << solution["tour"]["lower_bound"].get<double>() << ")";
+  if (solution.contains("raw_map") && solution["raw_map"].is_object()) {
+    const auto& raw = solution["raw_map"];
+    std::cout << "; in the unfiltered map: ";
+    if (raw.contains("guards_repair"))
+      std::cout << raw["guards_repair"].get<std::size_t>() << " guards added, " << raw["guards_moved"].get<std::size_t>()
+                << " moved, ";
+    std::cout << "covered fraction " << raw["coverage"]["covered_fraction"].get<double>();
+    if (raw.contains("tour"))
+      std::cout << ", " << raw["tour"]["legs_outside"].get<std::size_t>() << " tour legs outside";
+  }
   std::cout << " -> " << path << "\n";
 }
 

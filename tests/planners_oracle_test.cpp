@@ -378,5 +378,84 @@ TEST(OracleCoverage, IronHarvestRus02D5) {
   check_map(shared, {"ironharvest/rus02_smoothed.txt", {5.0}});
 }
 
+// ---------------------------------------------------------------------------------------------
+// Plans checked in the map as given (issue 10 §1). `vigil place` / `vigil plan` plan in the W of
+// the paper's filter (r = 5 cm) and, by default, repair the plan in the raw W. The oracle checks
+// the raw W: its area against the oracle's own reader of the unfiltered map file, then coverage
+// by 8,000 samples and every tour segment, in the raw W as vigil built it (snapped to the 1 nm
+// grid, so that a path along a wall is not called outside by the snapping alone).
+
+struct RawOutcome {
+  std::size_t guards = 0, repair = 0, unseen = 0, outside = 0, segments = 0, segments_outside = 0;
+};
+
+RawOutcome check_raw(const std::filesystem::path& shared, const char* file, const std::string& algorithm, double d,
+                     bool repair) {
+  const auto path = (shared / "maps" / file).string();
+  const auto env = experiments::load_environment(path, {}, {experiments::kPaperRelevance, 0});
+  EXPECT_TRUE(env.filtered());
+  const CoverageOracle raw_file({read_trivis_map(path)});
+  EXPECT_NEAR(raw_file.area(), env.raw().area, 1e-6 * raw_file.area()) << file << ": raw W differs from the map file";
+  const CoverageOracle oracle(parts_of(env.raw()));
+  experiments::PlacementSpec spec{algorithm, {d, 24}, {}, 1};
+  spec.repair = repair;
+  nlohmann::json solution;
+  EXPECT_NO_THROW(solution = experiments::place_guards(env, spec)) << file << " " << algorithm << " d=" << d;
+  if (!solution.is_object()) return {};
+  experiments::add_tour(solution, env, {});
+  RawOutcome out;
+  std::vector<P> guards;
+  for (const auto& g : experiments::solution_guards(solution, "solution")) guards.push_back({g.x, g.y});
+  out.guards = guards.size();
+  out.repair = repair ? solution.at("raw_map").at("guards_repair").get<std::size_t>() : 0;
+  const auto report = oracle.check(guards, {d, 24}, kSamples, 42);
+  out.unseen = report.unseen.size();
+  out.outside = report.guards_outside.size();
+  const auto& tour = solution.at("tour").at("path");
+  for (std::size_t i = 0; i + 1 < tour.size(); ++i) {
+    const P a{tour[i][0].get<double>(), tour[i][1].get<double>()}, b{tour[i + 1][0].get<double>(), tour[i + 1][1].get<double>()};
+    ++out.segments;
+    out.segments_outside += !oracle.segment_in_w(a, b);
+  }
+  std::printf("raw-map %-26s d=%-4g %-3s repair=%d: %4zu guards (%zu repair), %zu/%zu unseen, %zu guards outside, "
+              "%zu/%zu tour segments outside\n",
+              file, d, algorithm.c_str(), repair, out.guards, out.repair, out.unseen, kSamples, out.outside,
+              out.segments_outside, out.segments);
+  // The pipeline's own account agrees with the oracle's verdict.
+  const auto& raw_map = solution.at("raw_map");
+  EXPECT_EQ(raw_map.at("coverage").at("complete").get<bool>(), repair || out.unseen == 0) << file;
+  if (repair) EXPECT_TRUE(raw_map.at("tour").at("valid").get<bool>()) << file;
+  return out;
+}
+
+void expect_valid_in_raw(const std::filesystem::path& shared, const char* file, const std::string& algorithm, double d) {
+  const auto out = check_raw(shared, file, algorithm, d, true);
+  EXPECT_EQ(out.unseen, 0u) << file << " " << algorithm << " d=" << d;
+  EXPECT_EQ(out.outside, 0u) << file << " " << algorithm << " d=" << d;
+  EXPECT_EQ(out.segments_outside, 0u) << file << " " << algorithm << " d=" << d;
+}
+
+// The acceptance cases of issue 10 §1 (`vigil plan` with defaults).
+TEST(OracleRawMap, DenseBpD4Repaired) {
+  VIGIL_REQUIRE_SHARED(shared);
+  expect_valid_in_raw(shared, "dense.txt", "bp", 4.0);
+}
+TEST(OracleRawMap, PotholesRdsD2Repaired) {
+  VIGIL_REQUIRE_SHARED(shared);
+  expect_valid_in_raw(shared, "potholes.txt", "rds", 2.0);
+}
+TEST(OracleRawMap, IronHarvestCppAndBpD10Repaired) {
+  VIGIL_REQUIRE_SHARED(shared);
+  for (const char* file : {"ironharvest/pol01_smoothed.txt", "ironharvest/rus02_smoothed.txt"})
+    for (const std::string algorithm : {"cpp", "bp"}) expect_valid_in_raw(shared, file, algorithm, 10.0);
+}
+// The control: without the repair, the paper's procedure leaves points of the real free space
+// unseen or runs the tour through real obstacles on dense (measured: 0.34 m^2 unseen, 3 legs).
+TEST(OracleRawMap, DenseBpD4WithoutRepairFailsInTheRawMap) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const auto out = check_raw(shared, "dense.txt", "bp", 4.0, false);
+  EXPECT_GT(out.unseen + out.outside + out.segments_outside, 0u);
+}
+
 }  // namespace
 }  // namespace vigil::oracle

@@ -7,8 +7,10 @@
 #include "common/input_error.hpp"
 #include "distance/guard_distances.hpp"
 #include "distance/tour.hpp"
+#include "distance/tour_check.hpp"
 #include "geometry/map/map_source.hpp"
 #include "planners/registry.hpp"
+#include "planners/repair/repair.hpp"
 
 namespace vigil::experiments {
 
@@ -37,6 +39,11 @@ Environment load_environment(const std::string& map_spec, const std::filesystem:
   env.load_s = seconds_since(start);
   start = std::chrono::steady_clock::now();
   env.index = std::make_unique<geometry::VisibilityIndex>(env.workspace.polygons);
+  if (free_space.relevance > 0) {
+    env.raw_workspace = std::make_unique<geometry::Workspace>(
+        geometry::make_workspace(map, {.relevance = 0.0, .robot_radius = free_space.robot_radius}));
+    env.raw_index = std::make_unique<geometry::VisibilityIndex>(env.raw_workspace->polygons);
+  }
   env.index_s = seconds_since(start);
   return env;
 }
@@ -45,22 +52,62 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   const auto start = std::chrono::steady_clock::now();
   const auto result = planners::plan_guards(spec.algorithm, {env.workspace, *env.index, spec.range, spec.overrides, spec.seed});
   const double plan_s = seconds_since(start);
+  std::vector<geometry::Point> final_guards = result.placement.guards;
+  // "coverage" describes "guards" in the W the tour runs in: the planner's own verification in
+  // the filtered W, or, after a repair, the repaired set's in the raw W.
+  nlohmann::json coverage = {{"covered_fraction", result.coverage.covered_fraction},
+                             {"uncovered_area", result.coverage.uncovered_area},
+                             {"workspace", "planned"}};
+  nlohmann::json raw_map = nullptr;
+  double raw_s = 0;
+  if (env.filtered()) {
+    const auto raw_start = std::chrono::steady_clock::now();
+    const double tol = result.params.value("area_tolerance", geometry::kDefaultAreaTolerance);
+    const auto planned = planners::raw_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, tol);
+    raw_map = {{"area", env.raw().area},
+               {"repaired", spec.repair},
+               {"planned", planned.to_json()}};
+    if (spec.repair) {
+      const auto repair =
+          planners::repair_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, spec.seed, tol);
+      final_guards = repair.guards;
+      raw_map["guards_planned"] = result.placement.guards.size();
+      raw_map["guards_moved"] = repair.moved;
+      raw_map["max_move"] = repair.max_move;
+      raw_map["guards_repair"] = repair.added;
+      raw_map["repair_stats"] = repair.stats;
+    }
+    const auto final_coverage = planners::raw_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, tol);
+    raw_map["coverage"] = final_coverage.to_json();
+    if (spec.repair)
+      coverage = {{"covered_fraction", final_coverage.covered_fraction},
+                  {"uncovered_area", final_coverage.uncovered_area},
+                  {"workspace", "raw"}};
+    raw_s = seconds_since(raw_start);
+  }
   nlohmann::json guards = nlohmann::json::array();
-  for (const auto& g : result.placement.guards) guards.push_back({g.x, g.y});
-  return {{"map", env.map_spec},
+  for (const auto& g : final_guards) guards.push_back({g.x, g.y});
+  nlohmann::json solution = {{"map", env.map_spec},
           {"workspace",
-           {{"relevance", env.free_space.relevance}, {"robot_radius", env.free_space.robot_radius}, {"area", env.workspace.area}}},
+           {{"relevance", env.free_space.relevance},
+            {"robot_radius", env.free_space.robot_radius},
+            {"area", env.workspace.area},
+            {"repair", spec.repair && env.filtered()}}},
           {"range", range_json(spec.range.range)},
           {"disk_vertices", spec.range.disk_vertices},
           {"algorithm", spec.algorithm},
           {"params", result.params},
           {"seed", spec.seed},
           {"guards", guards},
-          {"coverage",
-           {{"covered_fraction", result.coverage.covered_fraction}, {"uncovered_area", result.coverage.uncovered_area}}},
+          {"coverage", coverage},
           {"stats", result.placement.stats},
           {"timing_s", {{"load", env.load_s}, {"visibility_index", env.index_s}, {"plan", plan_s}}},
           {"version", version()}};
+  if (env.filtered()) {
+    solution["raw_map"] = raw_map;
+    solution["timing_s"]["raw_map"] = raw_s;
+  }
+  return solution;
 }
 
 std::vector<geometry::Point> solution_guards(const nlohmann::json& solution, const std::string& source) {
@@ -82,14 +129,24 @@ std::vector<geometry::Point> solution_guards(const nlohmann::json& solution, con
   return points;
 }
 
+bool repaired(const nlohmann::json& solution) {
+  const auto w = solution.find("workspace");
+  if (w == solution.end() || !w->is_object()) return false;
+  const auto r = w->find("repair");
+  return r != w->end() && r->is_boolean() && r->get<bool>();
+}
+
 void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec) {
   auto guards = solution_guards(solution, "solution");
+  const bool raw = repaired(solution) && env.filtered();
+  const geometry::VisibilityIndex& index = raw ? env.raw_visibility() : *env.index;
   for (std::size_t g = 0; g < guards.size(); ++g)
-    if (const auto snapped = env.index->snap_into(guards[g]))
+    if (const auto snapped = index.snap_into(guards[g]))
       guards[g] = *snapped;  // within 1 nm of W: in W (VisibilityIndex::snap_into)
     else
-      throw std::invalid_argument("guards[" + std::to_string(g) + "] lies outside the workspace of " + env.map_spec);
-  const distance::GuardDistances distances(env.index->mesh(), guards, {spec.tangent_pruning});
+      throw std::invalid_argument("guards[" + std::to_string(g) + "] lies outside the " +
+                                  (raw ? "raw workspace" : "workspace") + " of " + env.map_spec);
+  const distance::GuardDistances distances(index.mesh(), guards, {spec.tangent_pruning});
   const auto tour = distance::inspection_tour(distances, spec.lk);
   nlohmann::json path = nlohmann::json::array();
   for (const auto& p : tour.path) path.push_back({p.x, p.y});
@@ -100,7 +157,13 @@ void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& 
                       {"tsp_seed", spec.lk.seed},
                       {"roadmap_nodes", distances.nodes().size()},
                       {"roadmap_edges", distances.roadmap_edges()},
-                      {"path", path}};
+                      {"path", path},
+                      {"workspace", raw ? "raw" : "planned"}};
+  if (env.filtered()) {
+    const auto check = distance::check_tour_in(env.raw(), env.raw_visibility().mesh(), tour.path, guards, tour.order);
+    if (!solution.contains("raw_map") || !solution["raw_map"].is_object()) solution["raw_map"] = nlohmann::json::object();
+    solution["raw_map"]["tour"] = check.to_json();
+  }
   if (!solution.contains("timing_s") || !solution["timing_s"].is_object()) solution["timing_s"] = nlohmann::json::object();
   const auto& t = distances.timings();
   solution["timing_s"]["tour"] = {{"roadmap", t.roadmap_s},

@@ -28,6 +28,13 @@ struct Environment {
   std::unique_ptr<geometry::VisibilityIndex> index;
   std::vector<std::string> warnings;  // from the map loader (cleaned vertices)
   double load_s = 0, index_s = 0;
+  // The raw W (issue 10 §1): the map as given, shrunk by the robot radius only, without the
+  // polygon filter; built when the filter is on (relevance > 0), else W itself is the raw W.
+  std::unique_ptr<geometry::Workspace> raw_workspace;
+  std::unique_ptr<geometry::VisibilityIndex> raw_index;
+  bool filtered() const { return raw_workspace != nullptr; }
+  const geometry::Workspace& raw() const { return raw_workspace ? *raw_workspace : workspace; }
+  const geometry::VisibilityIndex& raw_visibility() const { return raw_index ? *raw_index : *index; }
 };
 // Throws InputError for a bad map file.
 Environment load_environment(const std::string& map_spec, const std::filesystem::path& maps_dir,
@@ -38,18 +45,28 @@ struct PlacementSpec {
   geometry::RangeModel range;
   nlohmann::json overrides = nlohmann::json::object();  // planner parameters the caller set
   std::uint64_t seed = 1;
+  // Cover what the plan leaves unseen of the raw W with extra guards (planners/repair), and tour
+  // in the raw W. Off is the paper's procedure: plan, check and tour in the filtered W only.
+  bool repair = false;
 };
 // Places and verifies guards (planners::plan_guards) and returns the solution document: map,
 // workspace, range, disk_vertices, algorithm, params (resolved), seed, guards, coverage, stats,
-// timing_s, version. Throws planners::ParamError / planners::PlannerError.
+// timing_s, version, and, when the filter is on, raw_map: the guards checked in the raw W and,
+// with spec.repair, repaired there (then "guards" is the repaired set and "coverage" its
+// coverage of the raw W, "workspace": "raw"). Throws planners::ParamError / planners::PlannerError.
 nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec);
+// True when the solution was repaired in the raw W ("workspace": {"repair": true}): its tour and
+// coverage belong there.
+bool repaired(const nlohmann::json& solution);
 
 struct TourSpec {
   tsp::LkOptions lk;            // seed, time limit, kicks of the TSP solver
   bool tangent_pruning = true;  // roadmap pruning (same distances, fewer edges)
 };
 // Adds "tour" {order, length, lower_bound, exact, roadmap_nodes, roadmap_edges, path} and
-// timing_s.tour to `solution`, whose "guards" must lie in env's workspace. Throws
+// timing_s.tour to `solution`, whose "guards" must lie in env's workspace (the raw W when the
+// solution says "workspace": {"repair": true}), and, when the filter is on, raw_map.tour: which
+// legs leave the raw W and by how much (distance/tour_check). Throws
 // std::invalid_argument naming a guard outside W or guards in different parts of W.
 void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec);
 

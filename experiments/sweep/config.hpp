@@ -67,6 +67,9 @@ struct SweepConfig {
   std::vector<double> ranges;  // metres, inf for unlimited
   int disk_vertices = 24;
   geometry::FreeSpaceOptions workspace;
+  // workspace.repair: cover and tour in the raw (unfiltered) W too (issue 10 §1); off, the
+  // default, is the paper's procedure, and every record still carries the raw-map check.
+  bool repair = false;
   std::vector<AlgorithmEntry> algorithms;
   std::vector<std::uint64_t> seeds;
   TspConfig tsp;

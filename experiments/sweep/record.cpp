@@ -124,6 +124,7 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     spec.range = {job.range, config.disk_vertices};
     spec.overrides = job.overrides;
     spec.seed = job.seed;
+    spec.repair = config.repair;
     auto t = Clock::now();
     json solution = experiments::place_guards(env, spec);
     timing["plan"] = seconds_since(t);
@@ -139,11 +140,15 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     stage = "disturbance";
     t = Clock::now();
     const auto guards = experiments::solution_guards(solution, job.id);
+    // Position noise and range cuts act on the W the plan holds in: the raw one after a repair.
+    const bool raw = experiments::repaired(solution);
+    const auto& workspace = raw ? env.raw() : env.workspace;
+    const auto& index = raw ? env.raw_visibility() : *env.index;
     json position = json::array(), range = json::array();
     if (config.disturbance.position_applies(job.range))
       for (std::size_t s = 0; s < config.disturbance.position.size(); ++s) {
         const auto& settings = config.disturbance.position[s];
-        const auto r = disturbance::position_disturbance(env.workspace, *env.index, guards, spec.range, settings,
+        const auto r = disturbance::position_disturbance(workspace, index, guards, spec.range, settings,
                                                          job.seed, s);
         position.push_back({{"sigma_a", settings.sigma_a},
                             {"sigma_r", settings.sigma_r},
@@ -160,7 +165,7 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
       }
     if (const auto* fractions = config.disturbance.fractions_for(job.range))
       for (const double f : *fractions) {
-        const auto r = disturbance::range_reduction(env.workspace, *env.index, guards, spec.range, f);
+        const auto r = disturbance::range_reduction(workspace, index, guards, spec.range, f);
         range.push_back({{"fraction", r.fraction}, {"range", r.range}, {"coverage_pct", r.coverage_pct}});
       }
     timing["disturbance"] = seconds_since(t);
@@ -169,6 +174,11 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     record["params"] = solution["params"];
     record["guards"] = guards.size();
     record["coverage"] = solution["coverage"];
+    if (solution.contains("raw_map")) {  // the plan checked in the map as given (issue 10 §1)
+      json raw_map = solution["raw_map"];
+      raw_map.erase("repair_stats");
+      record["raw_map"] = raw_map;
+    }
     const auto& tour = solution["tour"];
     record["tour"] = {{"length", tour["length"]},
                       {"lower_bound", tour["lower_bound"]},

@@ -1,0 +1,126 @@
+#include "planners/repair/repair.hpp"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "common/random.hpp"
+#include "geometry/visibility/coverage.hpp"
+#include "planners/greedy/greedy.hpp"
+#include "planners/region_tools.hpp"
+
+namespace vigil::planners {
+
+namespace {
+
+using geometry::Region;
+
+// The nearest point of W's boundary to p, in floating point (the foot of the perpendicular on the
+// nearest wall), then moved into the closed W by VisibilityIndex::snap_into, which accepts points
+// within 1 nm of W: the foot is exact up to rounding, so it lies within that distance.
+std::optional<Point> nearest_point_of(const geometry::Workspace& w, const geometry::VisibilityIndex& index, Point p) {
+  double best = std::numeric_limits<double>::infinity();
+  Point foot = p;
+  auto visit = [&](const geometry::Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point a = ring[i], b = ring[(i + 1) % ring.size()];
+      const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+      double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
+      t = std::clamp(t, 0.0, 1.0);
+      const Point q{a.x + t * dx, a.y + t * dy};
+      const double d = std::hypot(q.x - p.x, q.y - p.y);
+      if (d < best) best = d, foot = q;
+    }
+  };
+  for (const auto& polygon : w.polygons) {
+    visit(polygon.outer);
+    for (const auto& hole : polygon.holes) visit(hole);
+  }
+  if (auto snapped = index.snap_into(foot)) return snapped;
+  return index.nudge_into(foot);
+}
+
+}  // namespace
+
+nlohmann::json RawCoverage::to_json() const {
+  return {{"guards_outside", guards_outside},
+          {"workspace_area", workspace_area},
+          {"uncovered_area", uncovered_area},
+          {"covered_fraction", covered_fraction},
+          {"uncovered_pieces", uncovered_pieces},
+          {"complete", complete()}};
+}
+
+RawCoverage raw_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
+                         std::span<const Point> guards, const geometry::RangeModel& range, double area_tolerance) {
+  RawCoverage result;
+  std::vector<Point> inside;
+  for (const Point& g : guards)
+    if (raw_index.contains(g))
+      inside.push_back(g);
+    else
+      ++result.guards_outside;
+  const auto report = geometry::verify_coverage(raw, raw_index, inside, range, area_tolerance);
+  result.workspace_area = report.workspace_area;
+  result.uncovered_area = report.uncovered_area;
+  result.covered_fraction = report.covered_fraction;
+  result.uncovered_pieces = report.uncovered_pieces.size();
+  return result;
+}
+
+Repair repair_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
+                       std::span<const Point> guards, const geometry::RangeModel& range, std::uint64_t seed,
+                       double area_tolerance) {
+  Repair repair;
+  std::size_t dropped = 0;
+  for (const Point& g : guards) {
+    if (raw_index.contains(g)) {
+      repair.guards.push_back(g);
+      continue;
+    }
+    if (const auto moved = nearest_point_of(raw, raw_index, g)) {
+      repair.guards.push_back(*moved);
+      ++repair.moved;
+      repair.max_move = std::max(repair.max_move, std::hypot(moved->x - g.x, moved->y - g.y));
+    } else {
+      ++dropped;  // no point of W found next to it; what it would have seen is covered below
+    }
+  }
+
+  WorkCounters work;
+  std::vector<geometry::Ring> views;
+  for (const Point& g : repair.guards) {
+    ++work.visibility_queries;
+    views.push_back(raw_index.visible(g, range));
+  }
+  Region uncovered = raw.region;
+  ++work.boolean_ops;
+  uncovered.subtract(Region::union_of(views));
+  repair.uncovered_before = uncovered.area();
+  drop_slivers_by_subtraction(uncovered, area_tolerance);
+
+  GreedyCover cover;
+  if (uncovered.area() > area_tolerance) {
+    // Its own stream, derived from the job's seed, so that a repaired plan is as reproducible as
+    // the plan; the constant only separates it from the planner's stream of the same seed.
+    Rng rng(seed ^ 0x5265706169725f31ULL);
+    GreedyOptions options;
+    options.area_tolerance = area_tolerance;
+    options.name = "repair";
+    cover = cover_greedily(raw_index, range, std::move(uncovered), options, rng, work);
+  }
+  repair.added = cover.guards.size();
+  repair.guards.insert(repair.guards.end(), cover.guards.begin(), cover.guards.end());
+
+  const auto check = geometry::verify_coverage(raw, raw_index, repair.guards, range, area_tolerance);
+  repair.stats = work.to_json();
+  repair.stats["rounds"] = cover.rounds;
+  repair.stats["candidates"] = cover.candidates;
+  repair.stats["dropped"] = dropped;
+  if (!check.complete())
+    throw PlannerError("repair: " + std::to_string(check.uncovered_area) + " m^2 of the raw workspace still unseen",
+                       repair.stats);
+  return repair;
+}
+
+}  // namespace vigil::planners
