@@ -53,14 +53,24 @@ void add_workspace_options(po::options_description& options, po::positional_opti
   options.add_options()("map", po::value<std::string>()->required(), "map file or generated:KIND:SEED")(
       "maps-dir", po::value<std::string>()->default_value(""), "directory that relative map paths are in")(
       "relevance", po::value<double>()->default_value(0.0), "polygon filter threshold r in metres (0: off)")(
-      "robot-radius", po::value<double>()->default_value(0.0), "shrink the free space by this radius (m)");
+      "robot-radius", po::value<double>()->default_value(0.0), "shrink the free space by this radius (m)")(
+      "filter", po::value<std::string>()->default_value("paper"),
+      "polygon filter variant: paper (Algorithm 1) or inside (only removals that cut free space off, each "
+      "within r of the original: the filtered free space lies inside the map's, not in its obstacles)");
   positional.add("map", 1);
+}
+
+bool inside_filter(const po::variables_map& vm) {
+  const std::string mode = vm["filter"].as<std::string>();
+  if (mode != "paper" && mode != "inside") throw UsageError("--filter: expected paper or inside, got '" + mode + "'");
+  return mode == "inside";
 }
 
 geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, double default_relevance) {
   geometry::FreeSpaceOptions options;
   options.relevance = vm["relevance"].defaulted() ? default_relevance : vm["relevance"].as<double>();
   options.robot_radius = vm["robot-radius"].as<double>();
+  options.inside_filter = inside_filter(vm);
   if (!(options.relevance >= 0) || !std::isfinite(options.relevance))
     throw UsageError("--relevance must be a non-negative number of metres");
   if (!(options.robot_radius >= 0) || !std::isfinite(options.robot_radius))

@@ -37,6 +37,8 @@ nlohmann::json range_to_json(double range);
 void add_workspace_options(po::options_description& options, po::positional_options_description& positional);
 geometry::Workspace load_workspace(const po::variables_map& vm);
 // The free-space options of those flags; `default_relevance` applies when --relevance is not given.
+// --filter paper|inside (UsageError otherwise).
+bool inside_filter(const po::variables_map& vm);
 geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, double default_relevance);
 
 // --range D|inf and --disk-vertices K.

@@ -47,12 +47,15 @@ int map_filter(const Args& args) {
   options.add_options()("map", po::value<std::string>()->required(), "map file or generated:KIND:SEED")(
       "maps-dir", po::value<std::string>()->default_value(""), "directory that relative map paths are in")(
       "relevance,r", po::value<double>()->default_value(0.05), "relevance threshold r in metres (Algorithm 1)")(
+      "filter", po::value<std::string>()->default_value("paper"),
+      "paper (Algorithm 1) or inside (only removals that cut free space off, each within r of the original)")(
       "output,o", po::value<std::string>()->required(), "filtered map file to write")(
       "json", po::bool_switch(), "print the report as JSON");
   po::positional_options_description positional;
   positional.add("map", 1);
   po::variables_map vm;
-  if (!parse_args(args, "vigil map filter MAP --relevance R -o OUT", options, positional, vm)) return 0;
+  if (!parse_args(args, "vigil map filter MAP --relevance R [--filter paper|inside] -o OUT", options, positional, vm))
+    return 0;
   const double r = vm["relevance"].as<double>();
   if (!(r >= 0) || !std::isfinite(r)) throw UsageError("--relevance must be a non-negative number of metres");
   geometry::LoadReport load;
@@ -62,12 +65,14 @@ int map_filter(const Args& args) {
   geometry::check_length("--relevance", r, 0.0, diagonal, "[0, D]", diagonal);
   geometry::FilterOptions filter;
   filter.threshold = r;
+  if (inside_filter(vm)) filter.inside = true, filter.max_displacement = r;
   geometry::FilterReport report;
   const auto filtered = geometry::filter_map(map, filter, &report);
   geometry::save_map(filtered, vm["output"].as<std::string>());
   const nlohmann::json j = {{"vertices_before", report.vertices_before}, {"vertices_after", report.vertices_after},
                             {"area_before", report.area_before},         {"area_after", report.area_after},
                             {"max_displacement", report.max_displacement}, {"skipped", report.skipped},
+                            {"filter", filter.inside ? "inside" : "paper"},
                             {"output", vm["output"].as<std::string>()}};
   if (vm["json"].as<bool>())
     print_json(j);

@@ -94,6 +94,11 @@ int run_tour(const Args& args) {
         free_space.relevance = w["relevance"].get<double>();
       if (vm["robot-radius"].defaulted() && w.contains("robot_radius") && w["robot_radius"].is_number())
         free_space.robot_radius = w["robot_radius"].get<double>();
+      if (vm["filter"].defaulted() && w.contains("filter")) {
+        if (!w["filter"].is_string() || (w["filter"] != "paper" && w["filter"] != "inside"))
+          throw InputError(file, 0, "\"workspace.filter\" must be \"paper\" or \"inside\"");
+        free_space.inside_filter = w["filter"] == "inside";
+      }
     }
     if (!(free_space.relevance >= 0) || !(free_space.robot_radius >= 0))
       throw InputError(file, 0, "\"workspace\": relevance and robot_radius must be >= 0");

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 
+#include <set>
+
 #include "geometry/map/filter.hpp"
 #include "geometry/map/generate.hpp"
 #include "test_support.hpp"
+#include "tests/coverage_oracle.hpp"
 
 namespace vigil::geometry {
 namespace {
@@ -133,6 +136,139 @@ TEST(MapFilterShared, LargeMapsStayValidAndClose) {
     EXPECT_LT(report.vertices_after, report.vertices_before);
     EXPECT_LT(std::abs(report.area_after - report.area_before), 0.01 * report.area_before);
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The inside variant (issue 10 §1): the filtered free space lies in the map's free space and
+// within r of it. Checked with the coverage oracle's own point location and segment test
+// (tests/coverage_oracle.hpp, no vigil geometry), and distances computed here.
+
+oracle::Part part_of(const Map& m) {
+  oracle::Part part;
+  for (const Point& v : m.border) part.outer.push_back({v.x, v.y});
+  for (const Ring& h : m.holes) {
+    part.holes.emplace_back();
+    for (const Point& v : h) part.holes.back().push_back({v.x, v.y});
+  }
+  return part;
+}
+
+double point_segment_distance(Point p, Point a, Point b) {
+  const long double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  long double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
+  t = std::clamp<long double>(t, 0, 1);
+  return static_cast<double>(std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y));
+}
+
+struct InsideCheck {
+  std::size_t edges_outside = 0, samples_outside = 0, foreign_vertices = 0;
+  double hausdorff = 0;  // farthest original vertex from its filtered ring
+};
+
+InsideCheck check_inside(const Map& raw, const Map& filtered) {
+  InsideCheck c;
+  const oracle::CoverageOracle raw_w({part_of(raw)});
+  const oracle::CoverageOracle filtered_w({part_of(filtered)});
+  std::set<std::pair<double, double>> raw_vertices;
+  auto rings = [](const Map& m) {
+    std::vector<const Ring*> r{&m.border};
+    for (const Ring& h : m.holes) r.push_back(&h);
+    return r;
+  };
+  for (const Ring* ring : rings(raw))
+    for (const Point& v : *ring) raw_vertices.insert({v.x, v.y});
+  const auto raw_rings = rings(raw), filtered_rings = rings(filtered);
+  for (std::size_t r = 0; r < filtered_rings.size(); ++r) {
+    const Ring& f = *filtered_rings[r];
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const Point a = f[i], b = f[(i + 1) % f.size()];
+      c.foreign_vertices += !raw_vertices.count({a.x, a.y});
+      c.edges_outside += !raw_w.segment_in_w({a.x, a.y}, {b.x, b.y});
+    }
+    for (const Point& v : *raw_rings[r]) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < f.size(); ++i) best = std::min(best, point_segment_distance(v, f[i], f[(i + 1) % f.size()]));
+      c.hausdorff = std::max(c.hausdorff, best);
+    }
+  }
+  for (const oracle::P& p : filtered_w.sample(2000, 5)) c.samples_outside += !raw_w.in_w(p);
+  return c;
+}
+
+FilterOptions inside_options(double r) {
+  FilterOptions o{r};
+  o.inside = true;
+  o.max_displacement = r;
+  return o;
+}
+
+TEST(MapFilterInside, GeneratedMapsStayInsideAndClose) {
+  for (const std::string& kind : generator_kinds())
+    for (std::uint64_t seed = 0; seed < 5; ++seed) {
+      const Map m = generate_map(kind, seed);
+      for (double r : {0.05, 0.5}) {
+        SCOPED_TRACE(kind + " seed " + std::to_string(seed) + " r " + std::to_string(r));
+        FilterReport report;
+        const Map f = filter_map(m, inside_options(r), &report);
+        EXPECT_NO_THROW(validate_map(f, "f"));
+        EXPECT_LE(report.area_after, report.area_before);
+        const auto c = check_inside(m, f);
+        EXPECT_EQ(c.foreign_vertices, 0u);
+        EXPECT_EQ(c.edges_outside, 0u);
+        EXPECT_EQ(c.samples_outside, 0u);
+        EXPECT_LE(c.hausdorff, r * (1 + 1e-9));
+      }
+    }
+}
+
+TEST(MapFilterInside, RightTurnsAreKeptLeftTurnsGo) {
+  // A square room (border counter-clockwise, free space on its left) with a bump of the bottom
+  // wall up into the room at (5, 0.01): a right turn, whose removal would add the bump (obstacle)
+  // to the free space; and with a dent down to (5, -0.01): a left turn, whose removal cuts free
+  // space off. K = 2 sqrt(25 + 1e-4) - 10 = 2e-5 m is far below r in both cases.
+  const Map bump{"m", {{0, 0}, {5, 0.01}, {10, 0}, {10, 10}, {0, 10}}, {}};
+  const Map dent{"m", {{0, 0}, {5, -0.01}, {10, 0}, {10, 10}, {0, 10}}, {}};
+  ASSERT_NO_THROW(validate_map(bump, "bump"));
+  ASSERT_NO_THROW(validate_map(dent, "dent"));
+  EXPECT_EQ(filter_map(bump, inside_options(0.05)).border.size(), 5u);  // kept
+  EXPECT_EQ(filter_map(dent, inside_options(0.05)).border.size(), 4u);  // removed
+  EXPECT_EQ(filter_map(bump, {0.05}).border.size(), 4u);                // the paper's filter removes both
+  EXPECT_EQ(filter_map(dent, {0.05}).border.size(), 4u);
+  // The same for a hole (clockwise, free space on its left, i.e. outside the hole).
+  const Map hole{"m", kSquare, {{{4, 4}, {4, 6}, {5, 6.01}, {6, 6}, {6, 4}}}};
+  ASSERT_NO_THROW(validate_map(hole, "hole"));
+  EXPECT_EQ(filter_map(hole, inside_options(0.05)).holes[0].size(), 5u);  // the hole's bump out: kept
+  EXPECT_EQ(filter_map(hole, {0.05}).holes[0].size(), 4u);
+}
+
+TEST(MapFilterInsideShared, EveryRealMapStaysInsideAndClose) {
+  VIGIL_REQUIRE_SHARED(shared);
+  std::vector<std::filesystem::path> files{shared / "maps" / "dense.txt", shared / "maps" / "potholes.txt"};
+  for (const char* name : {"pol01_smoothed.txt", "rus02_smoothed.txt", "rus06_smoothed.txt"})
+    files.push_back(shared / "maps" / "ironharvest" / name);
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    const Map m = load_map(file);
+    FilterReport report;
+    const Map f = filter_map(m, inside_options(0.05), &report);
+    EXPECT_NO_THROW(validate_map(f, "f"));
+    // On the smoothed Iron Harvest maps every vertex the paper's filter removes is farther than
+    // r from its chord (long walls: a detour K < r over an edge of length L moves the wall by up
+    // to sqrt(K L / 2)), so the inside variant keeps them all; dense and potholes lose a few.
+    EXPECT_LE(report.vertices_after, report.vertices_before);
+    if (file.filename() == "dense.txt" || file.filename() == "potholes.txt")
+      EXPECT_LT(report.vertices_after, report.vertices_before);
+    const auto c = check_inside(m, f);
+    EXPECT_EQ(c.foreign_vertices, 0u);
+    EXPECT_EQ(c.edges_outside, 0u);
+    EXPECT_EQ(c.samples_outside, 0u);
+    EXPECT_LE(c.hausdorff, 0.05 * (1 + 1e-9));
+  }
+  // The control: the paper's filter moves walls into obstacles on dense, and the check sees it.
+  const Map dense = load_map(shared / "maps" / "dense.txt");
+  const auto paper = check_inside(dense, filter_map(dense, {0.05}));
+  EXPECT_GT(paper.edges_outside + paper.samples_outside, 0u);
+  EXPECT_GT(paper.hausdorff, 0.05);
 }
 
 }  // namespace

@@ -390,9 +390,9 @@ struct RawOutcome {
 };
 
 RawOutcome check_raw(const std::filesystem::path& shared, const char* file, const std::string& algorithm, double d,
-                     bool repair) {
+                     bool repair, bool inside_filter = false) {
   const auto path = (shared / "maps" / file).string();
-  const auto env = experiments::load_environment(path, {}, {experiments::kPaperRelevance, 0});
+  const auto env = experiments::load_environment(path, {}, {experiments::kPaperRelevance, 0, inside_filter});
   EXPECT_TRUE(env.filtered());
   const CoverageOracle raw_file({read_trivis_map(path)});
   EXPECT_NEAR(raw_file.area(), env.raw().area, 1e-6 * raw_file.area()) << file << ": raw W differs from the map file";
@@ -417,9 +417,9 @@ RawOutcome check_raw(const std::filesystem::path& shared, const char* file, cons
     ++out.segments;
     out.segments_outside += !oracle.segment_in_w(a, b);
   }
-  std::printf("raw-map %-26s d=%-4g %-3s repair=%d: %4zu guards (%zu repair), %zu/%zu unseen, %zu guards outside, "
+  std::printf("raw-map %-26s d=%-4g %-3s filter=%s repair=%d: %4zu guards (%zu repair), %zu/%zu unseen, %zu guards outside, "
               "%zu/%zu tour segments outside\n",
-              file, d, algorithm.c_str(), repair, out.guards, out.repair, out.unseen, kSamples, out.outside,
+              file, d, algorithm.c_str(), inside_filter ? "inside" : "paper", repair, out.guards, out.repair, out.unseen, kSamples, out.outside,
               out.segments_outside, out.segments);
   // The pipeline's own account agrees with the oracle's verdict.
   const auto& raw_map = solution.at("raw_map");
@@ -448,6 +448,16 @@ TEST(OracleRawMap, IronHarvestCppAndBpD10Repaired) {
   VIGIL_REQUIRE_SHARED(shared);
   for (const char* file : {"ironharvest/pol01_smoothed.txt", "ironharvest/rus02_smoothed.txt"})
     for (const std::string algorithm : {"cpp", "bp"}) expect_valid_in_raw(shared, file, algorithm, 10.0);
+}
+// The inside filter keeps W inside the raw W, so even without a repair no guard stands in an
+// obstacle and no tour leg crosses one (what it cuts off may still go unseen).
+TEST(OracleRawMap, InsideFilterToursStayInTheRawMap) {
+  VIGIL_REQUIRE_SHARED(shared);
+  for (const char* file : {"dense.txt", "potholes.txt"}) {
+    const auto out = check_raw(shared, file, "bp", file[0] == 'd' ? 4.0 : 2.0, false, true);
+    EXPECT_EQ(out.outside, 0u) << file;
+    EXPECT_EQ(out.segments_outside, 0u) << file;
+  }
 }
 // The control: without the repair, the paper's procedure leaves points of the real free space
 // unseen or runs the tour through real obstacles on dense (measured: 0.34 m^2 unseen, 3 legs).

@@ -41,7 +41,7 @@ Environment load_environment(const std::string& map_spec, const std::filesystem:
   env.index = std::make_unique<geometry::VisibilityIndex>(env.workspace.polygons);
   if (free_space.relevance > 0) {
     env.raw_workspace = std::make_unique<geometry::Workspace>(
-        geometry::make_workspace(map, {.relevance = 0.0, .robot_radius = free_space.robot_radius}));
+        geometry::make_workspace(map, {.relevance = 0.0, .robot_radius = free_space.robot_radius, .inside_filter = false}));
     env.raw_index = std::make_unique<geometry::VisibilityIndex>(env.raw_workspace->polygons);
   }
   env.index_s = seconds_since(start);
@@ -90,6 +90,7 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   nlohmann::json solution = {{"map", env.map_spec},
           {"workspace",
            {{"relevance", env.free_space.relevance},
+            {"filter", env.free_space.inside_filter ? "inside" : "paper"},
             {"robot_radius", env.free_space.robot_radius},
             {"area", env.workspace.area},
             {"repair", spec.repair && env.filtered()}}},

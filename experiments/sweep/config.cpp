@@ -302,14 +302,20 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
   c.workspace.relevance = 0.05;  // the paper filters every map with r = 5 cm (Sect. 5)
   if (root.has("workspace")) {
     const Node w = root.at("workspace");
-    w.object({"relevance", "robot_radius", "repair"});
+    w.object({"relevance", "robot_radius", "repair", "filter"});
     if (w.has("relevance")) c.workspace.relevance = w.at("relevance").number(0, false, "a relevance r in metres");
     if (w.has("robot_radius")) c.workspace.robot_radius = w.at("robot_radius").number(0, false, "a radius in metres");
     if (w.has("repair")) c.repair = w.at("repair").boolean();
+    if (w.has("filter")) {
+      const std::string mode = w.at("filter").string();
+      if (mode != "paper" && mode != "inside") w.at("filter").fail("expected \"paper\" or \"inside\", got \"" + mode + "\"");
+      c.workspace.inside_filter = mode == "inside";
+    }
   }
   resolved["workspace"] = {{"relevance", c.workspace.relevance}, {"robot_radius", c.workspace.robot_radius}};
   // Written only when on, so that folders of sweeps from before the option still --resume.
   if (c.repair) resolved["workspace"]["repair"] = true;
+  if (c.workspace.inside_filter) resolved["workspace"]["filter"] = "inside";
 
   const Node maps = root.at("maps");
   std::set<std::string> map_labels;

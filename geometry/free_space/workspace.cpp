@@ -61,6 +61,7 @@ Workspace make_workspace(const Map& map, const FreeSpaceOptions& options) {
   if (options.relevance > 0) {
     FilterOptions filter;
     filter.threshold = options.relevance;
+    if (options.inside_filter) filter.inside = true, filter.max_displacement = options.relevance;
     filtered = filter_map(map, filter);
     source = &filtered;
   }

@@ -15,6 +15,9 @@ namespace vigil::geometry {
 struct FreeSpaceOptions {
   double relevance = 0.0;     // r of Algorithm 1 in metres; 0 disables the filter
   double robot_radius = 0.0;  // rho; 0 treats the map as W itself
+  // The filter's inside variant (geometry/map/filter.hpp FilterOptions::inside, not in the
+  // paper): W after the filter is a subset of the map's free space and within r of it.
+  bool inside_filter = false;
 };
 
 struct Workspace {

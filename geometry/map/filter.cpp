@@ -174,6 +174,9 @@ class Filter {
   bool removable(int v) {
     const int p = g_.prev[v], n = g_.next[v], pp = g_.prev[p], nn = g_.next[n];
     const Point a = g_.pts[p], b = g_.pts[v], c = g_.pts[n];
+    // Free space lies left of every ring (border counter-clockwise, holes clockwise): a right turn
+    // at b means the chord a-c would add the triangle abc, which is obstacle, to the free space.
+    if (options_.inside && orientation(a, b, c) < 0) return false;
     if (std::isfinite(options_.max_displacement)) {
       const int r = g_.ring_of[v], first = g_.begin[r], size = g_.size(r);
       for (int u = v; u != n; u = first + (u - first + 1) % size)

@@ -14,6 +14,11 @@ struct FilterOptions {
   // Optional cap (ALGORITHMS.md §2, last note): refuse a removal that would move the boundary
   // farther than this from any original vertex it replaces.
   double max_displacement = std::numeric_limits<double>::infinity();
+  // The inside variant (issue 10 §1, not in the paper): a removal is allowed only when it cuts
+  // free space off (the removed vertex turns left along its ring, which has the free space on
+  // its left), so the filtered free space is a subset of the original one; with
+  // max_displacement = threshold the boundary also stays within r of the original (Hausdorff).
+  bool inside = false;
 };
 
 struct FilterReport {
