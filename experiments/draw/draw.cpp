@@ -27,11 +27,12 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
   return CAIRO_STATUS_SUCCESS;
 }
 
-// A Cairo surface of the format the file name asks for. Cairo writes into memory; finish() hands
-// the bytes to write_output_file (temporary file, checked writes, fsync, rename).
+// A Cairo surface of the given format. Cairo writes into memory; finish() returns the bytes (the
+// file functions hand them to write_output_file: temporary file, checked writes, fsync, rename).
 class Canvas {
  public:
-  Canvas(const std::filesystem::path& out, int width, int height) : out_(out), format_(format_of(out)) {
+  // `what` names the picture in error messages (the output file, or the report figure).
+  Canvas(ImageFormat format, int width, int height, std::string what) : what_(std::move(what)), format_(format) {
     switch (format_) {
       case ImageFormat::svg:
         surface_ = cairo_svg_surface_create_for_stream(append_bytes, &bytes_, width, height);
@@ -57,20 +58,20 @@ class Canvas {
   }
   cairo_t* cr() const { return cr_; }
 
-  void finish() {
+  std::string finish() {
     check(cairo_status(cr_));
     if (format_ == ImageFormat::png) check(cairo_surface_write_to_png_stream(surface_, append_bytes, &bytes_));
     cairo_surface_finish(surface_);  // vector surfaces emit their bytes here
     check(cairo_surface_status(surface_));
-    write_output_file(out_, bytes_);
+    return std::move(bytes_);
   }
 
  private:
   void check(cairo_status_t status) const {
     if (status != CAIRO_STATUS_SUCCESS)
-      throw std::runtime_error("cannot write " + out_.string() + ": " + cairo_status_to_string(status));
+      throw std::runtime_error("cannot draw " + what_ + ": " + cairo_status_to_string(status));
   }
-  std::filesystem::path out_;
+  std::string what_;
   ImageFormat format_;
   std::string bytes_;
   cairo_surface_t* surface_ = nullptr;
@@ -161,7 +162,7 @@ ImageFormat format_of(const std::filesystem::path& file) {
   throw std::invalid_argument("cannot tell the image format of " + file.string() + ": use .svg, .png or .pdf");
 }
 
-void draw_map(const MapScene& scene, const std::filesystem::path& out, int width_px) {
+std::string render_map(const MapScene& scene, ImageFormat format, int width_px) {
   if (width_px < 64 || width_px > 20000) throw std::invalid_argument("image width must lie in [64, 20000]");
   geometry::BBox box;
   for (const auto& p : scene.workspace)
@@ -173,7 +174,7 @@ void draw_map(const MapScene& scene, const std::filesystem::path& out, int width
   const double caption_h = scene.caption.empty() ? 0.0 : std::max(14.0, width_px * 0.025);
   const int height_px = static_cast<int>(std::ceil(box.height() * scale + 2 * pad + caption_h));
   const View v{box.xmin, box.ymax, scale, pad};
-  Canvas canvas(out, width_px, height_px);
+  Canvas canvas(format, width_px, height_px, "map " + scene.caption);
   cairo_t* cr = canvas.cr();
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -226,11 +227,11 @@ void draw_map(const MapScene& scene, const std::filesystem::path& out, int width
     set(cr, kText);
     text(cr, pad, height_px - pad * 0.5, scene.caption, caption_h * 0.8);
   }
-  canvas.finish();
+  return canvas.finish();
 }
 
-void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int width_px, int height_px) {
-  if (chart.categories.empty() || chart.series.empty()) throw std::invalid_argument("bar chart without data: " + out.string());
+std::string render_bar_chart(const BarChart& chart, ImageFormat format, int width_px, int height_px) {
+  if (chart.categories.empty() || chart.series.empty()) throw std::invalid_argument("bar chart without data: " + chart.title);
   double top = 0;
   for (const auto& s : chart.series)
     for (std::size_t i = 0; i < s.values.size(); ++i)
@@ -240,7 +241,7 @@ void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int
   // 5 % headroom, so that CPP's bars at exactly 1.0 do not touch the frame.
   const double y_max = std::max(step, std::ceil(top * 1.05 / step - 1e-9) * step);
 
-  Canvas canvas(out, width_px, height_px);
+  Canvas canvas(format, width_px, height_px, chart.title);
   cairo_t* cr = canvas.cr();
   const double left = 70, right = 20 + 120, top_margin = 40, bottom = 60;
   const double plot_w = width_px - left - right, plot_h = height_px - top_margin - bottom;
@@ -291,10 +292,10 @@ void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int
          [&](double x, double y) {
            cairo_rectangle(cr, x + 15, y - 10, 14, 14);
          });
-  canvas.finish();
+  return canvas.finish();
 }
 
-void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& out, int width_px, int height_px) {
+std::string render_log_scatter(const ScatterChart& chart, ImageFormat format, int width_px, int height_px) {
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   for (const auto& s : chart.series)
     for (const auto& p : s.points)
@@ -302,12 +303,12 @@ void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& ou
         x_lo = std::min(x_lo, std::log10(p.x)), x_hi = std::max(x_hi, std::log10(p.x));
         y_lo = std::min(y_lo, std::log10(p.y)), y_hi = std::max(y_hi, std::log10(p.y));
       }
-  if (!(x_lo <= x_hi)) throw std::invalid_argument("scatter chart without positive points: " + out.string());
+  if (!(x_lo <= x_hi)) throw std::invalid_argument("scatter chart without positive points: " + chart.title);
   // Whole decades around the data.
   x_lo = std::floor(x_lo), x_hi = std::max(x_lo + 1, std::ceil(x_hi));
   y_lo = std::floor(y_lo), y_hi = std::max(y_lo + 1, std::ceil(y_hi));
 
-  Canvas canvas(out, width_px, height_px);
+  Canvas canvas(format, width_px, height_px, chart.title);
   cairo_t* cr = canvas.cr();
   const double left = 80, right = 20 + 120, top_margin = 40, bottom = 60;
   const double plot_w = width_px - left - right, plot_h = height_px - top_margin - bottom;
@@ -353,7 +354,19 @@ void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& ou
          [&](double x, double y) {
            cairo_arc(cr, x + 22, y - 3, 5, 0, 2 * M_PI);
          });
-  canvas.finish();
+  return canvas.finish();
+}
+
+void draw_map(const MapScene& scene, const std::filesystem::path& out, int width_px) {
+  write_output_file(out, render_map(scene, format_of(out), width_px));
+}
+
+void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int width_px, int height_px) {
+  write_output_file(out, render_bar_chart(chart, format_of(out), width_px, height_px));
+}
+
+void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& out, int width_px, int height_px) {
+  write_output_file(out, render_log_scatter(chart, format_of(out), width_px, height_px));
 }
 
 }  // namespace vigil::experiments::draw

@@ -32,8 +32,11 @@ struct MapScene {
 };
 
 // `width_px`: image width (PNG pixels, SVG/PDF points); the height follows the map's aspect.
-// Throws std::runtime_error when the file cannot be written.
+// Throws std::runtime_error when Cairo fails, InputError (common/output_file.hpp) when the file
+// cannot be written.
 void draw_map(const MapScene& scene, const std::filesystem::path& out, int width_px = 1000);
+// The same picture as bytes in memory (an SVG document, a PNG or PDF file), e.g. to embed in a page.
+std::string render_map(const MapScene& scene, ImageFormat format, int width_px = 1000);
 
 // Fig. 8: one group of bars per category (visibility range), one bar per series (algorithm),
 // whiskers of ± one sample SD where given.
@@ -48,6 +51,7 @@ struct BarChart {
   std::vector<BarSeries> series;
 };
 void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int width_px = 900, int height_px = 500);
+std::string render_bar_chart(const BarChart& chart, ImageFormat format, int width_px = 900, int height_px = 500);
 
 // Fig. 10: computing time against the number of guards, one marker colour per series, on
 // log-log axes (points with a non-positive coordinate cannot be shown and are skipped).
@@ -60,5 +64,6 @@ struct ScatterChart {
   std::vector<ScatterSeries> series;
 };
 void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& out, int width_px = 900, int height_px = 500);
+std::string render_log_scatter(const ScatterChart& chart, ImageFormat format, int width_px = 900, int height_px = 500);
 
 }  // namespace vigil::experiments::draw
