@@ -389,6 +389,70 @@ TEST(Tables, ComparisonPutsPaperBesideOurs) {
   EXPECT_NE(bare.comparison_notes[0].find("VIGIL_SHARED_DIR is unset"), std::string::npos);
 }
 
+// The typed paper-vs-ours pairs behind the report's highlighting, checked against the fixture's
+// hand-computed means (see fixture()) and the paper rows written here.
+TEST(Tables, PaperDeltasMarkDifferencesBeyondTheRowsSpread) {
+  const auto dir = temp_dir("paper_deltas");
+  std::ofstream(dir / "table5_rds_bp_by_range.csv")
+      << "d,rds_gr,rds_lr,rds_sigma_gr,rds_sigma_lr,bp_gr,bp_lr,bp_sigma_gr,bp_sigma_lr\n"
+         "inf,0.38,0.76,0.05,0.05,0.38,0.77,0.05,0.05\n5.0,0.61,0.89,0.13,0.11,0.54,0.75,0.12,0.14\n";
+  std::ofstream(dir / "table6_overall.csv") << "method,gr,lr,sigma_lr,sigma_gr\nCPP,1.00,1.00,0.00,0.00\nRDS,0.62,0.87,0.08,0.15\n";
+  const auto paper = load_paper_tables(dir);
+  const auto set = build_tables(load_runs(write_runs(temp_dir("paper_deltas_runs"), fixture())), &paper);
+  auto find = [&](const std::string& id) -> const Table& {
+    for (const auto& t : set.comparison)
+      if (t.id == id) return t;
+    throw std::runtime_error("no comparison table " + id);
+  };
+  auto delta = [](const Table& t, const std::vector<std::string>& key, const std::string& ours_column) -> PaperDelta {
+    const auto col = static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), ours_column) - t.columns.begin());
+    for (const auto& d : t.paper_deltas)
+      if (d.ours_column == col && std::equal(key.begin(), key.end(), t.rows[d.row].begin())) {
+        EXPECT_EQ(t.columns[d.paper_column], ours_column.substr(0, ours_column.find(" (")) + " (paper)");
+        return d;
+      }
+    ADD_FAILURE() << "no delta for " << key[0] << " " << ours_column << " in " << t.id;
+    return {};
+  };
+  const Table& t5 = find("comparison_table5");
+  EXPECT_EQ(t5.paper_deltas.size(), 4u);  // RDS at inf and 5 m, GR and LR each (no BP in the fixture)
+  // d = inf: GR (.5 .5 .75 .5 .75 1) -> 2/3 against 0.38 ± 0.05; LR 4.975 / 6 against 0.76 ± 0.05.
+  auto d = delta(t5, {"inf", "RDS"}, "GR (ours)");
+  EXPECT_NEAR(d.ours, 2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(d.paper, 0.38);
+  EXPECT_DOUBLE_EQ(d.tolerance, 0.05);
+  EXPECT_NE(d.tolerance_basis.find("paper's σ_GR"), std::string::npos) << d.tolerance_basis;
+  EXPECT_TRUE(d.differs());
+  d = delta(t5, {"inf", "RDS"}, "LR (ours)");
+  EXPECT_NEAR(d.ours, 4.975 / 6, 1e-12);
+  EXPECT_TRUE(d.differs());
+  // d = 5: GR 0.6 against 0.61 ± 0.13, LR 4.98 / 6 = 0.83 against 0.89 ± 0.11: both within.
+  d = delta(t5, {"5", "RDS"}, "GR (ours)");
+  EXPECT_NEAR(d.ours, 0.6, 1e-12);
+  EXPECT_DOUBLE_EQ(d.tolerance, 0.13);
+  EXPECT_FALSE(d.differs());
+  d = delta(t5, {"5", "RDS"}, "LR (ours)");
+  EXPECT_NEAR(d.ours, 0.83, 1e-12);
+  EXPECT_FALSE(d.differs());
+  // Table 6 pools all 12: GR 7.6 / 12 against 0.62 ± 0.15 (σ_GR is the paper's last column), LR
+  // 9.955 / 12 against 0.87 ± 0.08; CPP is exactly 1 against 1.00 ± 0.00, not a difference.
+  const Table& t6 = find("comparison_table6");
+  EXPECT_EQ(t6.paper_deltas.size(), 4u);
+  d = delta(t6, {"RDS"}, "GR (ours)");
+  EXPECT_NEAR(d.ours, 7.6 / 12, 1e-12);
+  EXPECT_DOUBLE_EQ(d.tolerance, 0.15);
+  EXPECT_FALSE(d.differs());
+  d = delta(t6, {"RDS"}, "LR (ours)");
+  EXPECT_NEAR(d.ours, 9.955 / 12, 1e-12);
+  EXPECT_DOUBLE_EQ(d.tolerance, 0.08);
+  EXPECT_FALSE(d.differs());
+  d = delta(t6, {"CPP"}, "GR (ours)");
+  EXPECT_EQ(d.ours, 1.0);
+  EXPECT_FALSE(d.differs());
+  // The delta pairs are not part of the files vigil tables writes.
+  EXPECT_EQ(to_csv(t5).find("differs"), std::string::npos);
+}
+
 TEST(Tables, SharedPaperTablesLoad) {
   VIGIL_REQUIRE_SHARED(shared);
   const auto dir = paper_tables_dir(shared / "paper");
@@ -406,7 +470,7 @@ TEST(Tables, SharedPaperTablesLoad) {
 }
 
 TEST(Tables, MarkdownAndCsvForms) {
-  Table t{"x", "Title", {"a", "b"}, {{"1", "p|q"}, {"2", "say \"hi\", then"}}, {"a note"}};
+  Table t{"x", "Title", {"a", "b"}, {{"1", "p|q"}, {"2", "say \"hi\", then"}}, {"a note"}, {}};
   EXPECT_EQ(to_markdown(t), "# Title\n\n| a | b |\n|---|---|\n| 1 | p\\|q |\n| 2 | say \"hi\", then |\n\n- a note\n");
   EXPECT_EQ(to_csv(t), "a,b\n1,p|q\n2,\"say \"\"hi\"\", then\"\n");
   EXPECT_EQ(fixed(-0.001, 2), "0.00");

@@ -137,6 +137,14 @@ JobRecord parse_record(const json& j, const std::string& file, int line) {
       if (length < 0) f.fail("tour.length", "must not be negative");
       r.tour_length = length;
     }
+    if (j.contains("solution_file") && !j["solution_file"].is_null()) {
+      if (!j["solution_file"].is_string()) f.fail("solution_file", "expected a string or null");
+      const std::filesystem::path file = j["solution_file"].get<std::string>();
+      // Relative to the sweep folder and inside it (experiments/README.md: "solutions/JOB.json").
+      if (file.empty() || file.is_absolute() || std::find(file.begin(), file.end(), "..") != file.end())
+        f.fail("solution_file", "expected a path inside the sweep folder, got \"" + file.string() + "\"");
+      r.solution_file = file.string();
+    }
     if (j.contains("disturbance") && !j["disturbance"].is_null()) {
       const auto& d = j["disturbance"];
       if (!d.is_object()) f.fail("disturbance", "expected an object or null");

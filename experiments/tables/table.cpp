@@ -32,6 +32,8 @@ std::string pipe_row(const std::vector<std::string>& cells) {
 
 }  // namespace
 
+bool PaperDelta::differs() const { return std::fabs(ours - paper) > tolerance; }
+
 std::string to_markdown(const Table& table, int heading_level) {
   std::string out = std::string(heading_level, '#') + " " + table.title + "\n\n";
   if (table.rows.empty()) {

@@ -10,12 +10,25 @@
 
 namespace vigil::experiments::tables {
 
+// One of our numbers set beside the paper's printed one in a comparison table, as numbers, so
+// that a renderer (vigil report) can mark the differences without parsing cells back. `ours` is
+// the value before formatting where the table code has it (Tables 5, 6, 9-11, Appendix B), else
+// the printed cell (Tables 3, 7, 8: two decimals).
+struct PaperDelta {
+  std::size_t row = 0, paper_column = 0, ours_column = 0;
+  double paper = 0, ours = 0;
+  double tolerance = 0;         // |ours - paper| > tolerance counts as a difference
+  std::string tolerance_basis;  // where the tolerance comes from, e.g. "the paper's σ_GR of this row"
+  bool differs() const;
+};
+
 struct Table {
   std::string id;     // file stem, e.g. "table5_ratios_by_range"
   std::string title;  // e.g. "Table 5: GR and LR per visibility range"
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> notes;
+  std::vector<PaperDelta> paper_deltas;  // comparison tables only; not part of the Markdown/CSV
 };
 
 // "# title", a pipe table (or "(no rows)") and the notes as a list.

@@ -118,7 +118,49 @@ std::string delta(const std::string& ours, const std::string& paper, int decimal
   return (text[0] == '-' || text.find_first_not_of("0.") == std::string::npos) ? text : "+" + text;
 }
 
+// How far ours may lie from the paper's before the report marks the cell (PaperDelta, vigil
+// report). Ratios and coverages: the spread of the row, which the paper prints for Tables 5 and 6
+// ("mean" and "σ" per row); guards and lengths: our sample SD over the runs. Where a row has no
+// spread (one CPP run, an unprinted σ) these stated thresholds stand in.
+constexpr double kRatioThreshold = 0.05;          // GR, LR without any σ
+constexpr double kValueRelativeThreshold = 0.05;  // guards, lengths of a single run: 5 % of the paper's value
+constexpr double kCoverageThreshold = 0.1;        // %coverage: at least 0.1 percentage points
+
+// Records one PaperDelta when both cells are numbers (not "inf", not garbled).
+void add_delta(Table& t, std::size_t ours_column, std::size_t paper_column, std::optional<double> ours, const std::string& paper_text,
+               double tolerance, const std::string& basis) {
+  const auto paper = paper_number(paper_text);
+  if (!ours || !paper || !std::isfinite(*ours) || !std::isfinite(*paper)) return;
+  t.paper_deltas.push_back({t.rows.size(), paper_column, ours_column, *paper, *ours, tolerance, basis});
+}
+
+// The tolerance of a guards or length cell: our SD over runs, else 5 % of the paper's value.
+std::pair<double, std::string> value_tolerance(const Summary& ours, const std::string& paper_text) {
+  if (ours.n >= 2 && ours.sd && *ours.sd > 0) return {*ours.sd, "our sample SD over " + std::to_string(ours.n) + " runs"};
+  return {kValueRelativeThreshold * std::fabs(paper_number(paper_text).value_or(0)), "5 % of the paper's value (a single run has no SD)"};
+}
+
+// GR/LR: the paper's σ of the row, else ours, else the stated threshold. `name` is "σ_GR" or "σ_LR".
+std::pair<double, std::string> tolerance_of(const std::optional<double>& paper_sd, const std::optional<double>& our_sd, const std::string& name) {
+  if (paper_sd) return {*paper_sd, "the paper's " + name + " of this row"};
+  if (our_sd) return {*our_sd, "our " + name + " (the paper's is not printed)"};
+  return {kRatioThreshold, "stated threshold (no σ on either side)"};
+}
+
+// %coverage: our σ between solutions (printed, two decimals), at least kCoverageThreshold.
+std::pair<double, std::string> coverage_tolerance(const std::optional<double>& our_sd) {
+  if (our_sd && *our_sd > kCoverageThreshold) return {*our_sd, "our σ between solutions"};
+  return {kCoverageThreshold, "0.1 percentage points (our σ between solutions is smaller)"};
+}
+
 }  // namespace
+
+std::string paper_delta_rule() {
+  return "A value of ours is marked when |ours - paper| exceeds the row's spread: for GR and LR the paper's σ of that row "
+         "(our σ where the paper prints none, else " + fixed(kRatioThreshold, 2) + "); for guards and tour lengths our sample SD "
+         "over the runs (5 % of the paper's value for a single run, e.g. CPP); for %coverage our σ between solutions, at least " +
+         fixed(kCoverageThreshold, 1) + " percentage points. Each marked cell names its threshold on hover.";
+}
 
 InstanceKey instance_of(const JobRecord& r) { return {r.map_label, r.range, r.disk_vertices}; }
 
@@ -184,7 +226,7 @@ namespace {
 
 // Table 2 -------------------------------------------------------------------------------------
 Table map_properties_table(const std::vector<JobRecord>& records) {
-  Table t{"table2_map_properties", "Table 2: map properties", {}, {}, {}};
+  Table t{"table2_map_properties", "Table 2: map properties", {}, {}, {}, {}};
   std::map<std::string, const JobRecord*> first;
   std::set<std::string> keys;
   for (const auto& r : records) {
@@ -235,7 +277,7 @@ std::optional<Table> rds_samples_table(const std::vector<JobRecord>& records, st
     skipped.push_back("table3_rds_samples: no RDS run with samples m = 1 (the reference)");
     return std::nullopt;
   }
-  Table t{"table3_rds_samples", "Table 3: RDS guards and length ratio against m = 1", {"algorithm", "m", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}};
+  Table t{"table3_rds_samples", "Table 3: RDS guards and length ratio against m = 1", {"algorithm", "m", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}, {}};
   std::map<std::pair<int, std::string>, std::pair<std::vector<double>, std::vector<double>>> groups;
   int unreferenced = 0;
   for (const auto& r : records) {
@@ -264,7 +306,7 @@ std::optional<Table> rds_samples_table(const std::vector<JobRecord>& records, st
 
 // Tables 5 and 6 ------------------------------------------------------------------------------
 Table ratios_by_range_table(const std::vector<RatioRow>& rows, const Ratios& ratios) {
-  Table t{"table5_ratios_by_range", "Table 5: GR and LR per visibility range", {"d [m]", "algorithm", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}};
+  Table t{"table5_ratios_by_range", "Table 5: GR and LR per visibility range", {"d [m]", "algorithm", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}, {}};
   bool partial_lr = false;
   for (const auto& row : rows) {
     partial_lr |= row.lr.n != row.gr.n;
@@ -280,7 +322,7 @@ Table ratios_by_range_table(const std::vector<RatioRow>& rows, const Ratios& rat
 }
 
 Table overall_ratios_table(const std::vector<JobRecord>& records, const Ratios& ratios) {
-  Table t{"table6_overall", "Table 6: overall GR and LR", {"algorithm", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}};
+  Table t{"table6_overall", "Table 6: overall GR and LR", {"algorithm", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}, {}};
   const auto order = algorithm_order(records);
   std::map<std::size_t, std::pair<std::vector<double>, std::vector<double>>> groups;
   for (const auto& s : ratios.samples) {
@@ -310,7 +352,7 @@ std::vector<Table> per_map_tables(const std::vector<JobRecord>& records) {
     for (const auto* r : list) copy.push_back(*r);
     const auto algorithms = algorithm_order(copy);
     const auto ranges = ranges_of(copy);
-    Table t{"table9_11_" + sanitize(label), "Tables 9-11: guards and tour length on " + label + " (means over runs)", {"d [m]"}, {}, {}};
+    Table t{"table9_11_" + sanitize(label), "Tables 9-11: guards and tour length on " + label + " (means over runs)", {"d [m]"}, {}, {}, {}};
     for (const auto& a : algorithms) t.columns.push_back(a + " guards");
     for (const auto& a : algorithms) t.columns.push_back(a + " length [m]");
     std::map<std::pair<double, std::string>, std::pair<std::vector<double>, std::vector<double>>> cells;
@@ -375,7 +417,7 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
     return std::nullopt;
   }
   Table t{"table7_position_disturbance", "Table 7: coverage under position disturbance",
-          {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "dropped", "GR", "LR"}, {}, {}};
+          {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "dropped", "GR", "LR"}, {}, {}, {}};
   for (const auto& [key, c] : cells) {
     const auto cov = summarize(c.coverage);
     t.rows.push_back({fixed(std::get<0>(key) * 100, 1), fixed(std::get<1>(key) * 100, 1), std::get<2>(key), std::get<3>(key),
@@ -408,7 +450,7 @@ std::optional<Table> range_reduction_table(const std::vector<JobRecord>& records
     return std::nullopt;
   }
   Table t{"table8_range_disturbance", "Table 8: coverage with the visibility range reduced to f·d",
-          {"algorithm", "d [m]", "reduced", "d' [m]", "solutions", "coverage [%]", "σ"}, {}, {}};
+          {"algorithm", "d [m]", "reduced", "d' [m]", "solutions", "coverage [%]", "σ"}, {}, {}, {}};
   for (const auto& [key, c] : cells) {
     const auto cov = summarize(c.first);
     t.rows.push_back({order[std::get<0>(key)], range_text(-std::get<1>(key)), percent_label(-std::get<2>(key)),
@@ -429,7 +471,7 @@ std::optional<double> seconds(const nlohmann::json& timing, const char* key) {
 
 Table timing_table(const std::vector<JobRecord>& records) {
   Table t{"fig10_time_vs_guards", "Fig. 10 data: computing time against the number of guards",
-          {"job", "algorithm", "map", "d [m]", "seed", "guards", "plan [s]", "tour [s]", "total [s]"}, {}, {}};
+          {"job", "algorithm", "map", "d [m]", "seed", "guards", "plan [s]", "tour [s]", "total [s]"}, {}, {}, {}};
   for (const auto& r : records) {
     if (!r.ok) continue;
     auto cell = [&](const char* key) {
@@ -449,7 +491,7 @@ Table timing_table(const std::vector<JobRecord>& records) {
 // Failures and missing references -------------------------------------------------------------
 Table failures_table(const std::vector<JobRecord>& records) {
   // No line numbers here: they depend on which worker finished first.
-  Table t{"failures", "Failed jobs", {"job", "map", "d [m]", "algorithm", "seed", "error", "stage", "kind"}, {}, {}};
+  Table t{"failures", "Failed jobs", {"job", "map", "d [m]", "algorithm", "seed", "error", "stage", "kind"}, {}, {}, {}};
   for (const auto& r : records)
     if (!r.ok)
       t.rows.push_back({r.job, r.map_label, range_text(r.range), r.algorithm, std::to_string(r.seed), r.error, r.error_stage, r.error_kind});
@@ -459,7 +501,7 @@ Table failures_table(const std::vector<JobRecord>& records) {
 }
 
 Table missing_references_table(const Ratios& ratios) {
-  Table t{"missing_references", "Instances without a CPP reference (no GR/LR)", {"map", "d [m]", "disk vertices", "records", "algorithms"}, {}, {}};
+  Table t{"missing_references", "Instances without a CPP reference (no GR/LR)", {"map", "d [m]", "disk vertices", "records", "algorithms"}, {}, {}, {}};
   std::map<InstanceKey, std::pair<int, std::set<std::string>>> groups;
   for (const auto* r : ratios.without_reference) {
     auto& g = groups[instance_of(*r)];
@@ -502,7 +544,7 @@ Table compare_values(const std::string& id, const std::string& title, const CsvT
                      const std::map<std::tuple<std::string, double, std::string>, Means>& means, const std::string& guards_column,
                      const std::string& length_column) {
   const bool with_paper = paper_table != nullptr;
-  Table t{id, title, {"map", "d [m]", "algorithm", "runs"}, {}, {}};
+  Table t{id, title, {"map", "d [m]", "algorithm", "runs"}, {}, {}, {}};
   if (with_paper) t.columns.insert(t.columns.end(), {"guards (paper)", "guards (ours)", "Δ guards", "length [m] (paper)", "length [m] (ours)", "Δ length"});
   else t.columns.insert(t.columns.end(), {"guards (ours)", "length [m] (ours)"});
   for (const auto& [map, d, algorithm, row] : keys) {
@@ -514,6 +556,12 @@ Table compare_values(const std::string& id, const std::string& title, const CsvT
     if (with_paper) {
       const std::string pg = row ? (*row)[paper_table->column(guards_column)] : "-";
       const std::string pl = row ? (*row)[paper_table->column(length_column)] : "-";
+      const auto [gt, gb] = value_tolerance(it->second.guards, pg);
+      add_delta(t, 5, 4, it->second.guards.mean, pg, gt, gb);
+      if (it->second.length.n) {
+        const auto [lt, lb] = value_tolerance(it->second.length, pl);
+        add_delta(t, 8, 7, it->second.length.mean, pl, lt, lb);
+      }
       cells.insert(cells.end(), {pg, guards, delta(guards, pg, kValueDecimals), pl, length, delta(length, pl, kValueDecimals)});
     } else {
       cells.insert(cells.end(), {guards, length});
@@ -560,13 +608,20 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
   // Table 3.
   if (table3) {
     const CsvTable* csv = find("table3_rds_samples");
-    Table t{"comparison_table3", "Table 3: RDS samples, ratios against m = 1", {"algorithm", "m"}, {}, {}};
+    Table t{"comparison_table3", "Table 3: RDS samples, ratios against m = 1", {"algorithm", "m"}, {}, {}, {}};
     if (csv) t.columns.insert(t.columns.end(), {"GR (paper)", "GR (ours)", "LR (paper)", "LR (ours)"});
     else t.columns.insert(t.columns.end(), {"GR (ours)", "LR (ours)"});
     for (const auto& row : table3->rows) {
       const double m = std::stod(row[1]);
       const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("m")], m); });
-      if (csv) t.rows.push_back({row[0], row[1], paper_cell(csv, p, "guards_ratio"), row[3], paper_cell(csv, p, "length_ratio"), row[5]});
+      if (csv) {
+        // Table 3 of the paper prints no σ: ours (σ_GR, σ_LR of the m-runs) is the row's spread.
+        const auto pg = paper_cell(csv, p, "guards_ratio"), pl = paper_cell(csv, p, "length_ratio");
+        const auto sg = paper_number(row[4]), sl = paper_number(row[6]);
+        add_delta(t, 3, 2, paper_number(row[3]), pg, sg.value_or(kRatioThreshold), sg ? "our σ_GR (the paper prints none)" : "stated threshold");
+        add_delta(t, 5, 4, paper_number(row[5]), pl, sl.value_or(kRatioThreshold), sl ? "our σ_LR (the paper prints none)" : "stated threshold");
+        t.rows.push_back({row[0], row[1], pg, row[3], pl, row[5]});
+      }
       else t.rows.push_back({row[0], row[1], row[3], row[5]});
     }
     t.notes.push_back("The paper's m = 5, m = 10 and the GR at m = 100 are garbled in print (NOTES.md, Table 3).");
@@ -576,7 +631,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
   // Table 5: RDS and BP per range.
   {
     const CsvTable* csv = find("table5_rds_bp_by_range");
-    Table t{"comparison_table5", "Table 5: GR and LR per range (RDS, BP)", {"d [m]", "algorithm", "n"}, {}, {}};
+    Table t{"comparison_table5", "Table 5: GR and LR per range (RDS, BP)", {"d [m]", "algorithm", "n"}, {}, {}, {}};
     const std::vector<std::string> stats = {"GR", "σ_GR", "LR", "σ_LR"};
     const std::vector<std::string> suffix = {"gr", "sigma_gr", "lr", "sigma_lr"};
     for (const auto& s : stats) {
@@ -594,6 +649,15 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
         if (csv) cells.push_back(paper_cell(csv, p, prefix + suffix[i]));
         cells.push_back(ours[i]);
       }
+      if (csv) {  // the means (GR, LR) against the paper's σ of the same row
+        const std::vector<const Summary*> summary = {&row.gr, &row.lr};
+        for (std::size_t k = 0; k < 2; ++k) {
+          const std::size_t mean = 2 * k, sd = 2 * k + 1;  // index into stats
+          const auto psd = paper_number(paper_cell(csv, p, prefix + suffix[sd]));
+          const auto [tol, basis] = tolerance_of(psd, summary[k]->sd, stats[sd]);
+          if (summary[k]->n) add_delta(t, 3 + 2 * mean + 1, 3 + 2 * mean, summary[k]->mean, cells[3 + 2 * mean], tol, basis);
+        }
+      }
       t.rows.push_back(std::move(cells));
     }
     t.notes.push_back(reference_note(ratios));
@@ -603,7 +667,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
   // Table 6.
   {
     const CsvTable* csv = find("table6_overall");
-    Table t{"comparison_table6", "Table 6: overall GR and LR", {"algorithm", "n"}, {}, {}};
+    Table t{"comparison_table6", "Table 6: overall GR and LR", {"algorithm", "n"}, {}, {}, {}};
     const std::vector<std::pair<std::string, std::string>> stats = {{"GR", "gr"}, {"σ_GR", "sigma_gr"}, {"LR", "lr"}, {"σ_LR", "sigma_lr"}};
     for (const auto& s : stats) {
       if (csv) t.columns.push_back(s.first + " (paper)");
@@ -627,6 +691,15 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
         if (csv) cells.push_back(paper_cell(csv, p, stats[i].second));
         cells.push_back(ours[i]);
       }
+      if (csv) {
+        const std::vector<const Summary*> summary = {&gr, &lr};
+        for (std::size_t k = 0; k < 2; ++k) {
+          const std::size_t mean = 2 * k, sd = 2 * k + 1;
+          const auto psd = paper_number(paper_cell(csv, p, stats[sd].second));
+          const auto [tol, basis] = tolerance_of(psd, summary[k]->sd, stats[sd].first);
+          if (summary[k]->n) add_delta(t, 2 + 2 * mean + 1, 2 + 2 * mean, summary[k]->mean, cells[2 + 2 * mean], tol, basis);
+        }
+      }
       t.rows.push_back(std::move(cells));
     }
     t.notes.push_back("The paper pools 3 maps x 8 ranges x 20 runs; ours pools whatever the sweep ran.");
@@ -639,7 +712,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     std::vector<std::string> ignored;
     const auto ours = position_table(records, ratios, ignored);
     if (ours) {
-      Table t{"comparison_table7", "Table 7: %coverage under position disturbance", {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions"}, {}, {}};
+      Table t{"comparison_table7", "Table 7: %coverage under position disturbance", {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions"}, {}, {}, {}};
       if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
       else t.columns.push_back("coverage [%] (ours)");
       for (const auto& row : ours->rows) {
@@ -653,6 +726,8 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
         std::vector<std::string> cells = {row[0], row[1], row[2], row[3], row[4], row[5], row[6]};
         if (csv) {
           const auto pc = paper_cell(csv, p, "coverage_pct");
+          const auto [tol, basis] = coverage_tolerance(paper_number(row[9]));
+          add_delta(t, 8, 7, paper_number(row[8]), pc, tol, basis);
           cells.insert(cells.end(), {pc, row[8], delta(row[8], pc, kCoverageDecimals)});
         } else {
           cells.push_back(row[8]);
@@ -670,7 +745,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     std::vector<std::string> ignored;
     const auto ours = range_reduction_table(records, ignored);
     if (ours) {
-      Table t{"comparison_table8", "Table 8: %coverage with a reduced range", {"algorithm", "d [m]", "reduced", "solutions"}, {}, {}};
+      Table t{"comparison_table8", "Table 8: %coverage with a reduced range", {"algorithm", "d [m]", "reduced", "solutions"}, {}, {}, {}};
       if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
       else t.columns.push_back("coverage [%] (ours)");
       for (const auto& row : ours->rows) {
@@ -682,6 +757,8 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
         std::vector<std::string> cells = {row[0], row[1], row[2], row[4]};
         if (csv) {
           const auto pc = paper_cell(csv, p, "coverage_pct");
+          const auto [tol, basis] = coverage_tolerance(paper_number(row[6]));
+          add_delta(t, 5, 4, paper_number(row[5]), pc, tol, basis);
           cells.insert(cells.end(), {pc, row[5], delta(row[5], pc, kCoverageDecimals)});
         } else {
           cells.push_back(row[5]);
@@ -705,7 +782,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
       keys.emplace_back(label, std::get<1>(key), std::get<2>(key), p);
     }
     // Paper columns are per method: cpp_guards, rds_guards, ... ; split the rows by method.
-    Table merged{"comparison_" + stem, "Table " + stem.substr(5, stem.find('_') - 5) + ": guards and length on " + label, {}, {}, {}};
+    Table merged{"comparison_" + stem, "Table " + stem.substr(5, stem.find('_') - 5) + ": guards and length on " + label, {}, {}, {}, {}};
     for (const std::string method : {"CPP", "RDS", "BP"}) {
       std::vector<std::tuple<std::string, double, std::string, const std::vector<std::string>*>> subset;
       for (const auto& k : keys)
@@ -714,6 +791,10 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
       std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
       auto t = compare_values("", "", csv, subset, means, lower + "_guards", lower + "_length_m");
       merged.columns = t.columns;
+      for (auto d : t.paper_deltas) {
+        d.row += merged.rows.size();
+        merged.paper_deltas.push_back(std::move(d));
+      }
       merged.rows.insert(merged.rows.end(), t.rows.begin(), t.rows.end());
     }
     if (!merged.rows.empty()) out.push_back(std::move(merged));

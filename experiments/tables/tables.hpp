@@ -63,6 +63,10 @@ struct TableSet {
   std::vector<std::string> comparison_notes;
   std::vector<std::string> skipped;  // "table id: reason" for tables without data
 };
+// The rule by which the comparison tables' PaperDelta tolerances are chosen, in one sentence for
+// a reader (the report prints it above the comparison).
+std::string paper_delta_rule();
+
 // `paper` may be null: the comparison then shows our numbers only and says why.
 TableSet build_tables(const std::vector<JobRecord>& records, const PaperTables* paper, const std::string& paper_note = "");
 
