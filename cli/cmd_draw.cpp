@@ -14,34 +14,6 @@ namespace vigil::cli {
 
 namespace {
 
-geometry::RangeModel solution_range(const nlohmann::json& s, const std::string& path) {
-  geometry::RangeModel range;
-  if (!s.contains("range")) throw InputError(path, 0, "no \"range\" (needed for --visibility and --coverage)");
-  const auto& d = s["range"];
-  if (d.is_string() && d.get<std::string>() == "inf") range.range = std::numeric_limits<double>::infinity();
-  else if (d.is_number() && d.get<double>() > 0) range.range = d.get<double>();
-  else throw InputError(path, 0, "\"range\" must be a positive number or \"inf\", got " + d.dump());
-  if (s.contains("disk_vertices")) {
-    if (!s["disk_vertices"].is_number_integer() || s["disk_vertices"].get<int>() < 3)
-      throw InputError(path, 0, "\"disk_vertices\" must be an integer >= 3");
-    range.disk_vertices = s["disk_vertices"].get<int>();
-  }
-  return range;
-}
-
-std::vector<geometry::Point> tour_path(const nlohmann::json& s, const std::string& path) {
-  std::vector<geometry::Point> points;
-  if (!s.contains("tour") || !s["tour"].is_object() || !s["tour"].contains("path")) return points;
-  const auto& p = s["tour"]["path"];
-  if (!p.is_array()) throw InputError(path, 0, "\"tour.path\" must be an array of [x, y] pairs");
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p[i].is_array() || p[i].size() != 2 || !p[i][0].is_number() || !p[i][1].is_number())
-      throw InputError(path, 0, "tour.path[" + std::to_string(i) + "] must be a pair of numbers");
-    points.push_back({p[i][0].get<double>(), p[i][1].get<double>()});
-  }
-  return points;
-}
-
 std::string metres(double x) {
   std::ostringstream out;
   out.precision(4);
@@ -106,14 +78,14 @@ int run_draw(const Args& args) {
       for (std::size_t g = 0; g < scene.guards.size(); ++g)
         if (!env.index->contains(scene.guards[g]))
           throw InputError(solution_path, 0, "guards[" + std::to_string(g) + "] lies outside the workspace of " + vm["map"].as<std::string>());
-      scene.tour = tour_path(solution, solution_path);
+      scene.tour = solution_tour_path(solution, solution_path);
       if (solution.contains("algorithm") && solution["algorithm"].is_string()) caption += ", " + solution["algorithm"].get<std::string>();
       caption += ": " + std::to_string(scene.guards.size()) + " guards";
       if (solution.contains("range")) caption += ", d = " + (solution["range"].is_string() ? solution["range"].get<std::string>() : metres(solution["range"].get<double>())) + " m";
       if (solution.contains("tour") && solution["tour"].is_object() && solution["tour"].contains("length") && solution["tour"]["length"].is_number())
         caption += ", tour " + metres(solution["tour"]["length"].get<double>()) + " m";
       if (visibility || coverage) {
-        const auto range = solution_range(solution, solution_path);
+        const auto range = solution_range_model(solution, solution_path);
         if (visibility)
           for (const auto& g : scene.guards) scene.visibility.push_back(env.index->visible(g, range));
         if (coverage) {
