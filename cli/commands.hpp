@@ -18,6 +18,7 @@ int run_tsp(const Args& args);         // cmd_tsp.cpp
 int run_tour(const Args& args);        // cmd_tour.cpp
 int run_tables(const Args& args);      // cmd_tables.cpp
 int run_draw(const Args& args);        // cmd_draw.cpp
+int run_report(const Args& args);      // cmd_report.cpp
 int run_sweep(const Args& args);       // cmd_sweep.cpp
 int run_merge(const Args& args);       // cmd_sweep.cpp
 

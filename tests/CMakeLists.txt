@@ -16,6 +16,12 @@ foreach(source ${VIGIL_TEST_SOURCES})
   if(name MATCHES "^experiments_tables")  # experiments/tables (runs.jsonl -> tables)
     target_link_libraries(${name} PRIVATE vigil_tables)
   endif()
+  set(labels "")
+  if(name MATCHES "^report_browser")  # headless Chromium (Debian chromium) and zlib for its PNG reader
+    find_package(ZLIB REQUIRED)
+    target_link_libraries(${name} PRIVATE ZLIB::ZLIB)
+    set(labels LABELS browser)
+  endif()
   if(name MATCHES "^fuzz_")  # tests/fuzz: the fuzz targets' entry points, replayed on stored inputs
     target_link_libraries(${name} PRIVATE vigil_fuzz_entries)
   endif()
@@ -27,7 +33,7 @@ foreach(source ${VIGIL_TEST_SOURCES})
   if(runs_vigil GREATER -1 OR names_exe GREATER -1)
     add_dependencies(${name} vigil)
   endif()
-  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}" TIMEOUT 300
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "VIGIL_SHARED_DIR=${VIGIL_SHARED_DIR}" TIMEOUT 300 ${labels}
                        DISCOVERY_TIMEOUT 60)
 endforeach()
 
