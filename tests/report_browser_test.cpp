@@ -262,4 +262,41 @@ TEST(ReportBrowser, SmokeSweepReportRenders) {
   EXPECT_EQ(d.find("<form id=\"filter\" hidden"), std::string::npos);
 }
 
+// The reports of real result folders (VIGIL_REPORT_RESULTS: sweep folders separated by ':', e.g.
+// the results of configs/default.json and configs/appendix-b.json, which .ci/run sweeps first).
+// Each page is written beside the test (--out), never into the folder, so read-only results work.
+TEST(ReportBrowser, ResultFoldersRender) {
+  VIGIL_REQUIRE_EXE();
+  REQUIRE_CHROMIUM(exe);
+  const char* env = std::getenv("VIGIL_REPORT_RESULTS");
+  if (env == nullptr || *env == '\0') GTEST_SKIP() << "VIGIL_REPORT_RESULTS is unset: no result folders to check";
+  std::istringstream list(env);
+  int checked = 0;
+  for (std::string folder; std::getline(list, folder, ':');) {
+    if (folder.empty()) continue;
+    const std::string name = fs::path(folder).filename().string();
+    SCOPED_TRACE(folder);
+    const fs::path page = work_dir() / (name + ".html"), png = work_dir() / (name + ".png");
+    const auto r = run_vigil("report '" + folder + "' --out '" + page.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto shot = browse(exe, page, "--screenshot=" + png.string(), name + "-shot");
+    ASSERT_EQ(shot.exit_code, 0) << shot.stderr_text;
+    const auto image = read_png(read_text(png));
+    ASSERT_TRUE(image.error.empty()) << image.error;
+    const auto b = measure(image);
+    EXPECT_FALSE(b.blank()) << b.colours << " colours, " << b.ink << " ink";
+    EXPECT_TRUE(console_lines(shot.stderr_text).empty()) << shot.stderr_text;
+    const auto dom = browse(exe, page, "--dump-dom", name + "-dom");
+    ASSERT_EQ(dom.exit_code, 0) << dom.stderr_text;
+    EXPECT_TRUE(console_lines(dom.stderr_text).empty()) << dom.stderr_text;
+    for (const char* caption : {"Failed jobs", "Table 2: map properties", "Table 5: GR and LR per visibility range",
+                                "Table 6: overall GR and LR", "Table 6: overall GR and LR"})
+      EXPECT_NE(dom.stdout_text.find(std::string("<caption>") + caption + "</caption>"), std::string::npos) << caption;
+    EXPECT_GE(count_of(dom.stdout_text, "src=\"data:image/svg+xml;base64,"), 3u);
+    EXPECT_NE(dom.stdout_text.find("<form id=\"filter\">"), std::string::npos);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
 }  // namespace
