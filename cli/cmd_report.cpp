@@ -30,7 +30,7 @@ namespace tables = experiments::tables;
 namespace draw = experiments::draw;
 namespace report = experiments::report;
 
-constexpr int kMapWidth = 600;  // SVG points; the page shows them 440 px wide
+constexpr int kMapWidth = 600;  // SVG points; the page shows them 400 px wide, three in a row
 
 std::string metres(double x) {
   std::ostringstream out;

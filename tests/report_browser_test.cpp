@@ -262,6 +262,64 @@ TEST(ReportBrowser, SmokeSweepReportRenders) {
   EXPECT_EQ(d.find("<form id=\"filter\" hidden"), std::string::npos);
 }
 
+// The filter and the sorting, driven in the browser by a script appended to a copy of the smoke
+// report: choosing map hall-1 hides every row and per-map table of office-1, and a click on the
+// guards heading of the Fig. 10 data sorts its rows up, a second click down. Without JavaScript
+// nothing is hidden: the page itself hides only the filter form.
+TEST(ReportBrowser, FilterAndSortWorkAndNothingIsHiddenWithoutScript) {
+  VIGIL_REQUIRE_EXE();
+  REQUIRE_CHROMIUM(exe);
+  const fs::path sweep = work_dir() / "smoke";
+  auto r = run_vigil("sweep '" + (kRepo / "configs" / "smoke.json").string() + "' --out '" + sweep.string() + "' -j 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_vigil("report '" + sweep.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string html = read_text(sweep / "report" / "index.html");
+  EXPECT_EQ(count_of(html, " hidden"), 1u);
+  EXPECT_NE(html.find("<form id=\"filter\" hidden>"), std::string::npos);
+  const std::string probe = R"(<script>
+var f = document.getElementById('filter');
+f.elements['map'].value = 'hall-1';
+f.dispatchEvent(new Event('change'));
+var shown = 0, wrong = 0;
+document.querySelectorAll('tr[data-map]').forEach(function (tr) {
+  if (tr.hidden || tr.closest('[hidden]')) return;
+  shown++;
+  if (tr.getAttribute('data-map') !== 'hall-1') wrong++;
+});
+var hiddenTables = document.querySelectorAll('section[data-map="office-1"][hidden]').length;
+var table = document.querySelector('#fig10_time_vs_guards table');
+var heading = table.tHead.rows[0].cells[5];
+function guards() { return Array.from(table.tBodies[0].rows).map(function (row) { return parseFloat(row.cells[5].textContent); }); }
+heading.click();
+var up = guards().every(function (x, i, a) { return i === 0 || a[i - 1] <= x; });
+heading.click();
+var down = guards().every(function (x, i, a) { return i === 0 || a[i - 1] >= x; });
+document.body.setAttribute('data-probe', [shown, wrong, hiddenTables, up, down, guards().length].join(' '));
+</script>
+)";
+  const auto at = html.rfind("</body>");
+  ASSERT_NE(at, std::string::npos);
+  html.insert(at, probe);
+  const fs::path page = work_dir() / "probe.html";
+  std::ofstream(page) << html;
+  const auto dom = browse(exe, page, "--dump-dom", "probe");
+  ASSERT_EQ(dom.exit_code, 0) << dom.stderr_text;
+  EXPECT_TRUE(console_lines(dom.stderr_text).empty()) << dom.stderr_text;
+  const auto p = dom.stdout_text.find("data-probe=\"");
+  ASSERT_NE(p, std::string::npos);
+  std::istringstream result(dom.stdout_text.substr(p + 12, dom.stdout_text.find('"', p + 12) - p - 12));
+  int shown = -1, wrong = -1, hidden_tables = -1, rows = -1;
+  std::string up, down;
+  result >> shown >> wrong >> hidden_tables >> up >> down >> rows;
+  EXPECT_GT(shown, 0);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(hidden_tables, 1);  // Tables 9-11 on office-1
+  EXPECT_EQ(up, "true");
+  EXPECT_EQ(down, "true");
+  EXPECT_EQ(rows, 48);  // every ok record has a row in the Fig. 10 data
+}
+
 // The reports of real result folders (VIGIL_REPORT_RESULTS: sweep folders separated by ':', e.g.
 // the results of configs/default.json and configs/appendix-b.json, which .ci/run sweeps first).
 // Each page is written beside the test (--out), never into the folder, so read-only results work.

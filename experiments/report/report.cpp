@@ -36,7 +36,7 @@ dl.provenance dt { font-weight: bold; } dl.provenance dd { margin: 0; word-break
 ul.notes { font-size: 0.9em; color: #333; margin-top: 0; }
 .maps { display: flex; flex-wrap: wrap; gap: 1em; }
 figure { margin: 0.5em 0; } figure img { max-width: 100%; border: 1px solid #ccc; }
-.maps figure img { width: 440px; }
+.maps figure { width: 400px; } .maps figure img { width: 400px; }
 .charts figure img { width: 900px; }
 #filter { background: #eef3f8; border: 1px solid #bcd; padding: 0.5em; position: sticky; top: 0; }
 #filter label { margin-right: 1em; }
