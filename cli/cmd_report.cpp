@@ -188,7 +188,11 @@ int run_report(const Args& args) {
     input.maps = map_figures(dir, records, maps_dir, input.map_notes);
 
     const fs::path out = vm.count("out") ? fs::path(vm["out"].as<std::string>()) : dir / "report" / "index.html";
-    if (!vm.count("out")) fs::create_directories(out.parent_path());
+    if (!vm.count("out")) {
+      std::error_code ec;
+      fs::create_directories(out.parent_path(), ec);
+      if (ec) throw InputError(out.parent_path().string(), 0, "cannot create the report folder: " + ec.message());
+    }
     const std::string html = report::render_report(input);
     write_output_file(out, html);
     std::size_t drawings = 0;

@@ -122,9 +122,15 @@ TEST(CliReport, BadCommandLineExits2AndUnwritableOutExits1) {
   const auto dir = sweep_folder("cli");
   EXPECT_EQ(run_vigil("report '" + dir.string() + "' --bogus").exit_code, 2);
   const auto out = temp_root() / "no-such-folder" / "page.html";
-  const auto r = run_vigil("report '" + dir.string() + "' --out '" + out.string() + "'");
+  auto r = run_vigil("report '" + dir.string() + "' --out '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find(out.string() + ": cannot write"), std::string::npos) << r.output;
+  // DIR/report is a file: the default page cannot go there.
+  std::ofstream(dir / "report") << "in the way\n";
+  r = run_vigil("report '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find((dir / "report").string() + ": cannot create the report folder"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(dir / "report"), "in the way\n");
 }
 
 TEST(CliReport, SameFolderSameBytesAndEveryStringEscaped) {

@@ -218,6 +218,22 @@ TEST(ReportBrowser, SmokeSweepReportRenders) {
   const fs::path page = sweep / "report" / "index.html";
   const std::string html = read_text(page);
   ASSERT_FALSE(html.empty());
+  // Deterministic with its drawings too: the same folder again gives the same bytes.
+  r = run_vigil("report '" + sweep.string() + "' --out '" + (work_dir() / "again.html").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(html, read_text(work_dir() / "again.html"));
+  // Each drawing's caption names the guards its record counts (runs.jsonl read here, not by vigil).
+  std::ifstream runs(sweep / "runs.jsonl");
+  int captions = 0;
+  for (std::string line; std::getline(runs, line);) {
+    const auto rec = nlohmann::json::parse(line);
+    if (rec["range"] != 5 || rec["seed"] != 1) continue;
+    const std::string caption = rec["map_label"].get<std::string>() + ", " + rec["algorithm"].get<std::string>() + " (seed 1): " +
+                                std::to_string(rec["guards"].get<int>()) + " guards, d = 5 m";
+    EXPECT_NE(html.find("<figcaption>" + caption), std::string::npos) << caption;
+    ++captions;
+  }
+  EXPECT_EQ(captions, 14);
   // Self-contained: nothing the browser would fetch from elsewhere.
   for (const char* external : {"src=\"http", "href=\"http", "src=\"//", "<link", "@import", "url("})
     EXPECT_EQ(html.find(external), std::string::npos) << external;
