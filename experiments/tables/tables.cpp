@@ -119,9 +119,10 @@ std::string delta(const std::string& ours, const std::string& paper, int decimal
 }
 
 // How far ours may lie from the paper's before the report marks the cell (PaperDelta, vigil
-// report). Ratios and coverages: the spread of the row, which the paper prints for Tables 5 and 6
-// ("mean" and "σ" per row); guards and lengths: our sample SD over the runs. Where a row has no
-// spread (one CPP run, an unprinted σ) these stated thresholds stand in.
+// report). Ratios: the spread of the row as the paper prints it for Tables 5 and 6 (§5: "values
+// allow presentation of overall results as average values and sample standard deviations σ_GR,
+// σ_LR"); guards and lengths: our sample SD over the runs; coverages: our σ between solutions.
+// Where a row has no spread (one CPP run, an unprinted σ) these stated thresholds stand in.
 constexpr double kRatioThreshold = 0.05;          // GR, LR without any σ
 constexpr double kValueRelativeThreshold = 0.05;  // guards, lengths of a single run: 5 % of the paper's value
 constexpr double kCoverageThreshold = 0.1;        // %coverage: at least 0.1 percentage points
