@@ -10,8 +10,11 @@ foreach(source ${VIGIL_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE vigil_pipeline vigil_geometry vigil_planners vigil_distance vigil_tsp nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE VIGIL_EXE="$<TARGET_FILE:vigil>"
                                              VIGIL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  if(name MATCHES "^experiments_(sweep|disturbance)")  # experiments/sweep, experiments/disturbance
+  if(name MATCHES "^experiments_(sweep|disturbance|external)")  # experiments/sweep, disturbance, external
     target_link_libraries(${name} PRIVATE vigil_sweep)
+  endif()
+  if(name MATCHES "^experiments_external")  # experiments/external (child processes, external planners)
+    target_link_libraries(${name} PRIVATE vigil_external)
   endif()
   if(name MATCHES "^experiments_tables")  # experiments/tables (runs.jsonl -> tables)
     target_link_libraries(${name} PRIVATE vigil_tables)
