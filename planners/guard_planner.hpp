@@ -60,6 +60,10 @@ class GuardPlanner {
   virtual Params default_params() const = 0;
   // `input.params` holds every key of default_params() (already resolved).
   virtual Placement place(const PlannerInput& input) const = 0;
+  // True for a planner whose parameters the harness does not know (an external command,
+  // planners/EXTERNAL.md): plan_guards passes them to place() as given, unchecked, and runs with
+  // the defaults of its own parameters (no Part IV, the default ε_A).
+  virtual bool passes_params_through() const { return false; }
 };
 
 // Counts the work a planner does, for its stats.

@@ -107,9 +107,19 @@ PlanResult plan_guards(const std::string& name, const PlannerInput& input) {
 
 PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, const PlannerInput& input) {
   PlanResult result;
-  result.params = resolve_against(planner.default_params(), name, input.params);
+  // What plan_guards itself reads (reduce, area_tolerance): the resolved params, or for a planner
+  // that takes its params as given (an external command) the common defaults.
+  Params harness;
+  if (planner.passes_params_through()) {
+    if (!input.params.is_null() && !input.params.is_object()) throw ParamError("parameters must be a JSON object");
+    result.params = input.params.is_null() ? Params::object() : input.params;
+    harness = common_params();
+  } else {
+    result.params = resolve_against(planner.default_params(), name, input.params);
+    harness = result.params;
+  }
   PlannerInput resolved{input.workspace, input.index, input.range, result.params, input.seed};
-  const double tolerance = result.params["area_tolerance"].get<double>();
+  const double tolerance = harness["area_tolerance"].get<double>();
   // Length and area bounds relative to the map (geometry/free_space/workspace.hpp, README).
   double diagonal = input.workspace.diagonal;
   if (!(diagonal > 0)) {  // a workspace not built by make_workspace: its own bounding box
@@ -129,14 +139,14 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
   result.placement.stats["planner"] = std::move(planned.stats);
   result.placement.stats["guards_planned"] = result.placement.guards.size();
 
-  if (result.params["reduce"].get<bool>()) {
+  if (harness["reduce"].get<bool>()) {
     ReduceOptions options;
     options.area_tolerance = tolerance;
-    options.rule0 = result.params["reduce_rule0"].get<bool>();
-    options.passes = result.params["reduce_passes"].get<int>();
+    options.rule0 = harness["reduce_rule0"].get<bool>();
+    options.passes = harness["reduce_passes"].get<int>();
     if (options.passes < 1) throw ParamError("reduce_passes must be at least 1");
     try {
-      options.uncovered = parse_reduce_uncovered(result.params["reduce_uncovered"].get<std::string>());
+      options.uncovered = parse_reduce_uncovered(harness["reduce_uncovered"].get<std::string>());
     } catch (const std::invalid_argument& e) {
       throw ParamError(e.what());
     }

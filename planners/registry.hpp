@@ -41,7 +41,8 @@ struct PlanResult {
 // is complete. stats = {"planner": ..., "reduce": ..., "timing_s": {...}}.
 PlanResult plan_guards(const std::string& name, const PlannerInput& input);
 // The same with a planner object that need not be registered (tests, experiments); `name` is
-// used in messages and params are resolved against planner.default_params().
+// used in messages and params are resolved against planner.default_params() (or passed as given
+// when planner.passes_params_through(): the external planners of planners/EXTERNAL.md).
 PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, const PlannerInput& input);
 
 }  // namespace vigil::planners
