@@ -107,6 +107,9 @@ po::typed_value<Seed>* seed_value(std::uint64_t default_seed) {
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();
+  } catch (const ExitError& e) {
+    std::cerr << "vigil " << command << ": " << e.what() << "\n";
+    return e.code;
   } catch (const InputError& e) {
     std::cerr << "vigil " << command << ": " << e.what() << "\n";
     return 1;

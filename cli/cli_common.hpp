@@ -22,6 +22,13 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A failure with its own exit code (e.g. an external planner's: 1, or 4 for incomplete coverage);
+// main prints "vigil <cmd>: message" and exits with `code`.
+struct ExitError : std::runtime_error {
+  ExitError(int code_, const std::string& message) : std::runtime_error(message), code(code_) {}
+  int code;
+};
+
 // Parses `args` against `options` (+ positional names). Handles --help by printing `usage` and
 // the option list; returns false then. Unknown options and missing required ones throw UsageError.
 bool parse_args(const Args& args, const std::string& usage, const po::options_description& options,
@@ -53,7 +60,8 @@ void validate(boost::any& out, const std::vector<std::string>& values, Seed*, in
 po::typed_value<Seed>* seed_value(std::uint64_t default_seed = 1);
 
 // Runs a subcommand body, turning exceptions into messages on stderr and exit codes:
-// InputError -> 1 (bad file), UsageError and ParameterError -> 2 (bad command line), anything else -> 3.
+// InputError -> 1 (bad file), UsageError and ParameterError -> 2 (bad command line), ExitError -> its
+// code, anything else -> 3.
 int guarded(const std::string& command, const std::function<int()>& body);
 
 // Writes JSON with 2-space indent and a newline, or `text` when not in JSON mode.

@@ -17,8 +17,9 @@ int run_plan(const Args& args) {
     options.add_options()("output,o", po::value<std::string>(), "write the solution JSON here (default: standard output)");
     po::variables_map vm;
     if (!parse_args(args,
-                    "vigil plan MAP --algorithm ALG [vigil place flags] [--tsp-seed S] [--time-limit T] [--kicks K]\n"
-                    "           -o SOLUTION.json\nThe polygon filter defaults to the paper's r = 5 cm here.",
+                    "vigil plan MAP --algorithm ALG|--command \"PROGRAM ARG...\" [vigil place flags] [--tsp-seed S]\n"
+                    "           [--time-limit T] [--kicks K]\n"
+                    "           -o SOLUTION.json\n--command: an external planner, as in vigil place --help (planners/EXTERNAL.md).\nThe polygon filter defaults to the paper's r = 5 cm here.",
                     options, positional, vm))
       return 0;
     const auto placement = placement_spec(vm);

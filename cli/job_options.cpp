@@ -1,9 +1,11 @@
 #include "cli/job_options.hpp"
 
+#include <filesystem>
 #include <fstream>
 
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
+#include "experiments/external/child_process.hpp"
 #include "planners/registry.hpp"
 
 namespace vigil::cli {
@@ -28,7 +30,17 @@ std::string planner_list() {
 }  // namespace
 
 void add_placement_options(po::options_description& options) {
-  options.add_options()("algorithm,a", po::value<std::string>()->required(), ("placement algorithm: " + planner_list()).c_str())(
+  options.add_options()("algorithm,a", po::value<std::string>(), ("placement algorithm: " + planner_list()).c_str())(
+      "command", po::value<std::string>(),
+      "instead of --algorithm: an external planner, a command line split into words without a shell "
+      "('...' and \"...\" quote; relative paths are relative to the current directory), e.g. "
+      "--command \"python3 examples/planners/grid.py\". It reads protocol 1 on standard input and writes "
+      "{\"guards\": [[x, y], ...]} on standard output (planners/EXTERNAL.md); --param KEY=VALUE passes "
+      "unchecked. Its failures exit 1 (non-zero exit, signal, timeout, bad output, a guard outside W) or 4 "
+      "(its guards leave W uncovered), with the reason and the end of its standard error")(
+      "timeout", po::value<double>(),
+      "with --command: seconds before the planner's process group gets SIGTERM, then SIGKILL 2 s later "
+      "(default 600)")(
       "seed", seed_value(), "random seed of the placement (RDS, BP, greedy)")(
       "samples", po::value<int>(), "RDS: samples m (default 25); BP: samples of Parts II-III (default 1); greedy: "
       "points drawn in U per round (default 20)")(
@@ -46,13 +58,38 @@ void add_placement_options(po::options_description& options) {
 
 experiments::PlacementSpec placement_spec(const po::variables_map& vm) {
   experiments::PlacementSpec spec;
-  spec.algorithm = vm["algorithm"].as<std::string>();
+  if (vm.count("algorithm") == vm.count("command"))
+    throw UsageError("expected exactly one of --algorithm and --command (see --help)");
   spec.range = range_model(vm);
   spec.seed = vm["seed"].as<Seed>().value;
   if (vm["reduce"].as<bool>() && vm["no-reduce"].as<bool>()) throw UsageError("--reduce and --no-reduce conflict");
   auto& overrides = spec.overrides;
   if (vm.count("param"))
     for (const auto& p : vm["param"].as<std::vector<std::string>>()) add_param(overrides, p);
+  if (vm.count("command")) {  // an external planner (planners/EXTERNAL.md)
+    for (const char* flag : {"samples", "boundary", "mu-interior", "mu-exterior"})
+      if (vm.count(flag))
+        throw UsageError(std::string("--") + flag + " is a built-in planner's flag; pass --param KEY=VALUE to --command");
+    if (vm["reduce"].as<bool>() || vm["no-reduce"].as<bool>())
+      throw UsageError("--reduce / --no-reduce: Part IV is not run on an external planner's guards");
+    external::Command command;
+    try {
+      command.argv = external::resolve_command(process::split_command_line(vm["command"].as<std::string>()),
+                                               std::filesystem::current_path());
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--command: " + std::string(e.what()));
+    }
+    if (vm.count("timeout")) {
+      command.timeout_s = vm["timeout"].as<double>();
+      if (!(command.timeout_s > 0) || command.timeout_s > 1e7)
+        throw UsageError("--timeout: expected seconds in (0, 1e7], got " + std::to_string(command.timeout_s));
+    }
+    spec.algorithm = "external";
+    spec.command = std::move(command);
+    return spec;
+  }
+  if (vm.count("timeout")) throw UsageError("--timeout applies to --command only");
+  spec.algorithm = vm["algorithm"].as<std::string>();
   if (vm.count("samples")) overrides["samples"] = vm["samples"].as<int>();
   if (vm.count("boundary")) overrides["boundary"] = vm["boundary"].as<double>();
   if (vm.count("mu-interior")) overrides["mu_interior"] = vm["mu-interior"].as<double>();
@@ -96,6 +133,9 @@ nlohmann::json place_or_explain(const experiments::Environment& env, const exper
     return experiments::place_guards(env, spec);
   } catch (const planners::ParamError& e) {
     throw UsageError(e.what());
+  } catch (const external::ExternalPlannerError& e) {
+    // The planner's output is an input to us: exit 1, or 4 when its guards leave W uncovered.
+    throw ExitError(e.kind == "external_coverage" ? 4 : 1, e.what() + std::string(" [") + e.kind + "]");
   } catch (const planners::PlannerError& e) {
     std::cerr << "vigil: planner stats so far: " << e.stats.dump() << "\n";
     throw;

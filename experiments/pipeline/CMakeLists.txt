@@ -3,4 +3,4 @@
 add_library(vigil_pipeline pipeline.cpp)
 target_include_directories(vigil_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vigil_pipeline PRIVATE VIGIL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vigil_pipeline PUBLIC vigil_planners vigil_distance vigil_geometry vigil_tsp nlohmann_json::nlohmann_json)
+target_link_libraries(vigil_pipeline PUBLIC vigil_external vigil_planners vigil_distance vigil_geometry vigil_tsp nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 
 #include "common/input_error.hpp"
 #include "distance/guard_distances.hpp"
+#include "experiments/external/child_process.hpp"
 #include "distance/tour.hpp"
 #include "geometry/map/map_source.hpp"
 #include "planners/registry.hpp"
@@ -33,6 +34,11 @@ Environment load_environment(const std::string& map_spec, const std::filesystem:
   geometry::LoadReport report;
   const auto map = geometry::resolve_map(map_spec, maps_dir, &report);
   env.warnings = report.warnings;
+  if (map_spec.rfind("generated:", 0) != 0) {
+    std::filesystem::path file(map_spec);
+    if (!maps_dir.empty() && file.is_relative()) file = maps_dir / file;
+    env.map_file = std::filesystem::absolute(file).lexically_normal().string();
+  }
   env.workspace = geometry::make_workspace(map, free_space);
   env.load_s = seconds_since(start);
   start = std::chrono::steady_clock::now();
@@ -41,13 +47,41 @@ Environment load_environment(const std::string& map_spec, const std::filesystem:
   return env;
 }
 
+namespace {
+
+// An external planner through the same plan_guards as every built-in one: the same verifier at
+// the same place. Its incomplete coverage becomes an ExternalPlannerError like its other failures.
+planners::PlanResult plan_external(const Environment& env, const PlacementSpec& spec, std::string& log) {
+  const external::ExternalPlanner planner(*spec.command, {env.map_spec, env.map_file}, env.free_space);
+  const planners::PlannerInput input{env.workspace, *env.index, spec.range, spec.overrides, spec.seed};
+  try {
+    auto result = planners::plan_guards(planner, "external", input);
+    log = planner.last_log();
+    return result;
+  } catch (const external::ExternalPlannerError&) {
+    throw;
+  } catch (const planners::PlannerError& e) {  // only the verification throws this
+    const auto& err = planner.last_log();
+    throw external::ExternalPlannerError(
+        "external_coverage",
+        "external planner `" + external::command_text(spec.command->argv) + "`: " + e.what() +
+            (err.empty() ? "" : "; standard error ends: " + process::last_lines(err)),
+        err, e.stats);
+  }
+}
+
+}  // namespace
+
 nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   const auto start = std::chrono::steady_clock::now();
-  const auto result = planners::plan_guards(spec.algorithm, {env.workspace, *env.index, spec.range, spec.overrides, spec.seed});
+  std::string log;
+  const auto result = spec.command
+                          ? plan_external(env, spec, log)
+                          : planners::plan_guards(spec.algorithm, {env.workspace, *env.index, spec.range, spec.overrides, spec.seed});
   const double plan_s = seconds_since(start);
   nlohmann::json guards = nlohmann::json::array();
   for (const auto& g : result.placement.guards) guards.push_back({g.x, g.y});
-  return {{"map", env.map_spec},
+  nlohmann::json solution = {{"map", env.map_spec},
           {"workspace",
            {{"relevance", env.free_space.relevance}, {"robot_radius", env.free_space.robot_radius}, {"area", env.workspace.area}}},
           {"range", range_json(spec.range.range)},
@@ -61,6 +95,11 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
           {"stats", result.placement.stats},
           {"timing_s", {{"load", env.load_s}, {"visibility_index", env.index_s}, {"plan", plan_s}}},
           {"version", version()}};
+  if (spec.command) {
+    solution["command"] = spec.command->argv;
+    solution["log"] = log;
+  }
+  return solution;
 }
 
 std::vector<geometry::Point> solution_guards(const nlohmann::json& solution, const std::string& source) {

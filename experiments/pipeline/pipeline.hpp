@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "experiments/external/external_planner.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "geometry/visibility/range_model.hpp"
 #include "geometry/visibility/visibility.hpp"
@@ -23,6 +25,7 @@ constexpr double kPaperRelevance = 0.05;
 // A loaded map, ready for visibility queries.
 struct Environment {
   std::string map_spec;  // as given: a path or "generated:KIND:SEED"
+  std::string map_file;  // the map file's absolute path; empty for a generated map
   geometry::FreeSpaceOptions free_space;
   geometry::Workspace workspace;
   std::unique_ptr<geometry::VisibilityIndex> index;
@@ -34,14 +37,17 @@ Environment load_environment(const std::string& map_spec, const std::filesystem:
                              const geometry::FreeSpaceOptions& free_space);
 
 struct PlacementSpec {
-  std::string algorithm;
+  std::string algorithm;  // a registry name; "external" with `command`
   geometry::RangeModel range;
   nlohmann::json overrides = nlohmann::json::object();  // planner parameters the caller set
   std::uint64_t seed = 1;
+  std::optional<external::Command> command;  // an external planner (planners/EXTERNAL.md) instead
 };
 // Places and verifies guards (planners::plan_guards) and returns the solution document: map,
 // workspace, range, disk_vertices, algorithm, params (resolved), seed, guards, coverage, stats,
-// timing_s, version. Throws planners::ParamError / planners::PlannerError.
+// timing_s, version; for an external planner also "command" and "log" (its standard error).
+// Throws planners::ParamError / planners::PlannerError; for an external planner every failure,
+// incomplete coverage included, is an external::ExternalPlannerError with its kind.
 nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec);
 
 struct TourSpec {

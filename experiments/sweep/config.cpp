@@ -214,6 +214,31 @@ json algorithm_params(const Node& node, const std::string& planner) {
   return params;
 }
 
+// An algorithm entry's "command" (a list of strings, relative paths resolved against the config's
+// folder) and "timeout_s" (seconds > 0, external::kDefaultTimeout when absent).
+external::Command external_command(const Node& entry, const std::filesystem::path& config_dir) {
+  const Node command = entry.at("command");
+  const std::size_t n = command.nonempty_array();
+  std::vector<std::string> argv;
+  for (std::size_t k = 0; k < n; ++k) argv.push_back(command.at(k).string());
+  external::Command out;
+  try {
+    out.argv = external::resolve_command(argv, config_dir);
+  } catch (const std::invalid_argument& e) {
+    // "command[K]: problem" -> the node of word K
+    const std::string what = e.what();
+    const auto open = what.find('['), close = what.find("]: ");
+    if (open != std::string::npos && close != std::string::npos)
+      command.at(std::stoul(what.substr(open + 1, close - open - 1))).fail(what.substr(close + 3));
+    command.fail(what);
+  }
+  if (entry.has("timeout_s")) {
+    out.timeout_s = entry.at("timeout_s").number(0, true, "a time limit in seconds");
+    if (out.timeout_s > 1e7) entry.at("timeout_s").fail("expected at most 1e7 seconds, got " + entry.at("timeout_s").value().dump());
+  }
+  return out;
+}
+
 const std::set<std::string> kPlannerNames = [] {
   const auto names = planners::planner_names();
   return std::set<std::string>(names.begin(), names.end());
@@ -277,6 +302,7 @@ std::vector<BoundaryRule> paper_boundary_rules(const std::string& label) {
 SweepConfig parse_config(const json& document, const std::string& source, const std::filesystem::path& maps_dir) {
   SweepConfig c;
   c.source = source;
+  const auto config_dir = std::filesystem::absolute(std::filesystem::path(source)).parent_path();
   const Node root(document, "$", c.source);
   root.object({"description", "maps", "ranges", "disk_vertices", "workspace", "algorithms", "seeds", "tsp",
                "disturbance", "outputs"},
@@ -372,20 +398,41 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
   resolved["algorithms"] = json::array();
   for (std::size_t i = 0, n = algorithms.nonempty_array(); i < n; ++i) {
     const Node a = algorithms.at(i);
-    a.object({"label", "planner", "params", "seeds"}, {"label", "planner"});
+    a.object({"label", "planner", "command", "timeout_s", "params", "seeds"}, {"label"});
     AlgorithmEntry entry;
     entry.label = label(a.at("label"));
     if (!algorithm_labels.insert(entry.label).second) a.at("label").fail("duplicate algorithm label \"" + entry.label + "\"");
-    entry.planner = a.at("planner").string();
-    if (!kPlannerNames.count(entry.planner)) {
-      std::string known;
-      for (const auto& p : kPlannerNames) known += (known.empty() ? "" : ", ") + p;
-      a.at("planner").fail("unknown planner \"" + entry.planner + "\" (known: " + known + ")");
+    if (a.has("planner") == a.has("command"))
+      a.fail("expected exactly one of \"planner\" (a built-in planner) and \"command\" (an external planner, "
+             "planners/EXTERNAL.md)");
+    if (a.has("command")) {
+      entry.planner = "external";
+      entry.command = external_command(a, config_dir);
+      if (a.has("params")) {
+        // Passed to the command as given: the harness does not know an external planner's params.
+        if (!a.at("params").value().is_object()) a.at("params").fail("expected an object, got " + a.at("params").type());
+        entry.params = a.at("params").value();
+      }
+    } else {
+      if (a.has("timeout_s")) a.at("timeout_s").fail("applies to a \"command\" entry only");
+      entry.planner = a.at("planner").string();
+      if (!kPlannerNames.count(entry.planner)) {
+        std::string known;
+        for (const auto& p : kPlannerNames) known += (known.empty() ? "" : ", ") + p;
+        a.at("planner").fail("unknown planner \"" + entry.planner + "\" (known: " + known + ")");
+      }
+      if (a.has("params")) entry.params = algorithm_params(a.at("params"), entry.planner);
     }
-    if (a.has("params")) entry.params = algorithm_params(a.at("params"), entry.planner);
     entry.seeds = a.has("seeds") ? seeds(a.at("seeds")) : c.seeds;
-    resolved["algorithms"].push_back(
-        {{"label", entry.label}, {"planner", entry.planner}, {"params", entry.params}, {"seeds", seeds_json(entry.seeds)}});
+    if (entry.command)
+      resolved["algorithms"].push_back({{"label", entry.label},
+                                        {"command", entry.command->argv},
+                                        {"timeout_s", entry.command->timeout_s},
+                                        {"params", entry.params},
+                                        {"seeds", seeds_json(entry.seeds)}});
+    else
+      resolved["algorithms"].push_back(
+          {{"label", entry.label}, {"planner", entry.planner}, {"params", entry.params}, {"seeds", seeds_json(entry.seeds)}});
     c.algorithms.push_back(std::move(entry));
   }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "experiments/disturbance/disturbance.hpp"
+#include "experiments/external/external_planner.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "tsp/chained_lk.hpp"
 
@@ -33,7 +34,10 @@ struct MapEntry {
 
 struct AlgorithmEntry {
   std::string label;    // e.g. "RDS-opt"; the job id's third component
-  std::string planner;  // registry name
+  std::string planner;  // registry name; "external" for a command
+  // With "command" instead of "planner" (planners/EXTERNAL.md): the resolved command and its
+  // time limit; params then pass to it as given, unchecked.
+  std::optional<external::Command> command;
   nlohmann::json params = nlohmann::json::object();  // overrides, validated by resolve_params
   std::vector<std::uint64_t> seeds;                  // the config's seeds unless given here
 };
@@ -80,6 +84,8 @@ struct SweepConfig {
 
 // Parses and validates `config` (the document read from `source`). Map files are looked up under
 // `maps_dir` and parsed, so that a missing or broken map is reported before anything runs.
+// Relative paths in an algorithm's "command" are resolved against the folder of `source`
+// (external::resolve_command).
 SweepConfig parse_config(const nlohmann::json& config, const std::string& source, const std::filesystem::path& maps_dir);
 // Reads the file, then parse_config. `source` defaults to the path as given.
 SweepConfig load_config(const std::filesystem::path& path, const std::filesystem::path& maps_dir);

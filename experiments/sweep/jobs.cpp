@@ -22,7 +22,8 @@ std::vector<Job> enumerate_jobs(const SweepConfig& config) {
   // Which planners take a boundary distance (BP's b, Table 4): decided by their parameters.
   std::vector<bool> takes_boundary;
   for (const auto& a : config.algorithms)
-    takes_boundary.push_back(planners::resolve_params(a.planner, nlohmann::json::object()).contains("boundary"));
+    takes_boundary.push_back(!a.command &&  // an external planner's params are its own
+                             planners::resolve_params(a.planner, nlohmann::json::object()).contains("boundary"));
   for (std::size_t m = 0; m < config.maps.size(); ++m)
     for (const double d : config.maps[m].ranges)
       for (std::size_t a = 0; a < config.algorithms.size(); ++a) {

@@ -81,11 +81,11 @@ json record_header(const SweepConfig& config, const Job& job) {
   const auto& a = config.algorithms.at(job.algorithm);
   json params;
   try {
-    params = planners::resolve_params(a.planner, job.overrides);
+    params = a.command ? job.overrides : planners::resolve_params(a.planner, job.overrides);
   } catch (const std::exception&) {
     params = job.overrides;  // validated with the config; kept as given if the registry changed
   }
-  return {{"job", job.id},
+  json header = {{"job", job.id},
           {"map", m.spec},
           {"map_label", m.label},
           {"range", range_json(job.range)},
@@ -95,6 +95,8 @@ json record_header(const SweepConfig& config, const Job& job) {
           {"params", params},
           {"seed", job.seed},
           {"status", "ok"}};
+  if (a.command) header["command"] = a.command->argv;  // planners/EXTERNAL.md
+  return header;
 }
 
 json failed_record(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message) {
@@ -121,6 +123,7 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     stage = "plan";
     experiments::PlacementSpec spec;
     spec.algorithm = config.algorithms.at(job.algorithm).planner;
+    spec.command = config.algorithms.at(job.algorithm).command;
     spec.range = {job.range, config.disk_vertices};
     spec.overrides = job.overrides;
     spec.seed = job.seed;
@@ -179,6 +182,7 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     record["map_properties"] = entry.properties;
     record["stats"] = solution["stats"];
     record["disturbance"] = {{"position", position}, {"range", range}};
+    if (solution.contains("log")) record["log"] = solution["log"];  // an external planner's stderr
     record["solution_file"] = nullptr;
     if (config.keep_solutions) {
       const auto name = solution_file_name(job.id);
@@ -188,6 +192,11 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     }
     timing["total"] = seconds_since(start);
     record["timing_s"] = timing;
+    return record;
+  } catch (const external::ExternalPlannerError& e) {  // planners/EXTERNAL.md, "Failures"
+    auto record = failed(config, job, e.kind, e.what(), stage, timing, start);
+    record["error_stats"] = e.stats;
+    record["log"] = e.log;
     return record;
   } catch (const planners::PlannerError& e) {
     auto record = failed(config, job, "planner", e.what(), stage, timing, start);
