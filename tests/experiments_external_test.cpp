@@ -228,6 +228,20 @@ TEST(ExternalProtocol, FailuresOfThePipelineCarryTheirKind) {
   EXPECT_EQ(run("pair", 60).first, "external_output");
   EXPECT_EQ(run("far", 60).first, "external_outside");
   EXPECT_EQ(run("few", 60).first, "external_coverage");
+  const auto flood = run("flood", 60);
+  EXPECT_EQ(flood.first, "external_output");
+  EXPECT_NE(flood.second.find("wrote more than 67108864 bytes to standard output, the limit"), std::string::npos) << flood.second;
+
+  vigil::experiments::PlacementSpec spec;  // a program that vanished after the config was loaded
+  spec.algorithm = "external";
+  spec.range = {5, 24};
+  spec.command = vigil::external::Command{{(scratch() / "vanished.py").string()}, 60};
+  try {
+    vigil::experiments::place_guards(env, spec);
+    ADD_FAILURE() << "accepted";
+  } catch (const vigil::external::ExternalPlannerError& e) {
+    EXPECT_EQ(e.kind, "external_start") << e.what();
+  }
 }
 
 TEST(ExternalProtocol, GridPlannerIsDeterministicAndCovers) {

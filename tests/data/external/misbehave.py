@@ -27,6 +27,8 @@ elif mode == "pair":
     print(json.dumps({"guards": [first, [1.0, "two"]]}))
 elif mode == "far":
     print(json.dumps({"guards": [first, [1e9, 0]]}))
+elif mode == "flood":  # beyond the 64 MiB cap on standard output
+    sys.stdout.write("[" * (65 << 20))
 elif mode == "few":
     print(json.dumps({"guards": [first]}))
 else:
