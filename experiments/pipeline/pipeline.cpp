@@ -6,6 +6,7 @@
 
 #include "common/input_error.hpp"
 #include "distance/guard_distances.hpp"
+#include "experiments/external/child_process.hpp"
 #include "distance/tour.hpp"
 #include "distance/tour_check.hpp"
 #include "geometry/map/map_source.hpp"
@@ -35,6 +36,11 @@ Environment load_environment(const std::string& map_spec, const std::filesystem:
   geometry::LoadReport report;
   const auto map = geometry::resolve_map(map_spec, maps_dir, &report);
   env.warnings = report.warnings;
+  if (map_spec.rfind("generated:", 0) != 0) {
+    std::filesystem::path file(map_spec);
+    if (!maps_dir.empty() && file.is_relative()) file = maps_dir / file;
+    env.map_file = std::filesystem::absolute(file).lexically_normal().string();
+  }
   env.workspace = geometry::make_workspace(map, free_space);
   env.load_s = seconds_since(start);
   start = std::chrono::steady_clock::now();
@@ -48,9 +54,37 @@ Environment load_environment(const std::string& map_spec, const std::filesystem:
   return env;
 }
 
+namespace {
+
+// An external planner through the same plan_guards as every built-in one: the same verifier at
+// the same place. Its incomplete coverage becomes an ExternalPlannerError like its other failures.
+planners::PlanResult plan_external(const Environment& env, const PlacementSpec& spec, std::string& log) {
+  const external::ExternalPlanner planner(*spec.command, {env.map_spec, env.map_file}, env.free_space);
+  const planners::PlannerInput input{env.workspace, *env.index, spec.range, spec.overrides, spec.seed};
+  try {
+    auto result = planners::plan_guards(planner, "external", input);
+    log = planner.last_log();
+    return result;
+  } catch (const external::ExternalPlannerError&) {
+    throw;
+  } catch (const planners::PlannerError& e) {  // only the verification throws this
+    const auto& err = planner.last_log();
+    throw external::ExternalPlannerError(
+        "external_coverage",
+        "external planner `" + external::command_text(spec.command->argv) + "`: " + e.what() +
+            (err.empty() ? "" : "; standard error ends: " + process::last_lines(err)),
+        err, e.stats);
+  }
+}
+
+}  // namespace
+
 nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   const auto start = std::chrono::steady_clock::now();
-  const auto result = planners::plan_guards(spec.algorithm, {env.workspace, *env.index, spec.range, spec.overrides, spec.seed});
+  std::string log;
+  const auto result = spec.command
+                          ? plan_external(env, spec, log)
+                          : planners::plan_guards(spec.algorithm, {env.workspace, *env.index, spec.range, spec.overrides, spec.seed});
   const double plan_s = seconds_since(start);
   std::vector<geometry::Point> final_guards = result.placement.guards;
   // "coverage" describes "guards" in the W the tour runs in: the planner's own verification in
@@ -107,6 +141,10 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   if (env.filtered()) {
     solution["raw_map"] = raw_map;
     solution["timing_s"]["raw_map"] = raw_s;
+  }
+  if (spec.command) {
+    solution["command"] = spec.command->argv;
+    solution["log"] = log;
   }
   return solution;
 }
