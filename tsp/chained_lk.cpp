@@ -385,6 +385,9 @@ std::vector<int> rotate_to_zero(std::vector<int> order) {
   return order;
 }
 
+TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
+                     const LkOptions& options, Clock::time_point start);
+
 }  // namespace
 
 TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
@@ -405,7 +408,32 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     result.seconds = seconds_since(start);
     return result;
   }
-  const auto cand = candidate_lists(cost, options.neighbours, options.quadrant);
+  return chained_lk(cost, candidate_lists(cost, options.neighbours, options.quadrant), options, start);
+}
+
+TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
+                    const LkOptions& options) {
+  const int n = cost.size();
+  if (n <= 12) return solve_tsp(cost, options);
+  const auto start = Clock::now();
+  if (static_cast<int>(candidates.size()) != n)
+    throw std::invalid_argument("solve_tsp: one candidate list per node expected");
+  for (const auto& list : candidates)
+    if (list.empty()) throw std::invalid_argument("solve_tsp: an empty candidate list");
+  const double largest = max_cost_bound(cost);
+  if (!(largest <= max_cost(n)))
+    throw std::invalid_argument("solve_tsp: a cost of up to " + std::to_string(largest) +
+                                " exceeds the solver's limit 2^53 / n = " + std::to_string(max_cost(n)));
+  return chained_lk(cost, candidates, options, start);
+}
+
+namespace {
+
+// Chained LK from the greedy tour (or the caller's) over candidate lists `cand`, then the bound.
+TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
+                     const LkOptions& options, Clock::time_point start) {
+  const int n = cost.size();
+  TspResult result;
   std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
   ChainedLk lk(cost, cand, initial, options);
   lk.optimise_all();
@@ -431,6 +459,8 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
   }
   return result;
 }
+
+}  // namespace
 
 TspResult solve_tsp(const DistanceMatrix& matrix, const LkOptions& options) {
   return solve_tsp(CostFunction(matrix), options);

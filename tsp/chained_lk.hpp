@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tsp/distance_matrix.hpp"
+#include "tsp/neighbours.hpp"
 
 namespace vigil::tsp {
 
@@ -40,5 +41,11 @@ struct TspResult {
 // unless the time limit cuts the run short.
 TspResult solve_tsp(const CostFunction& cost, const LkOptions& options = {});
 TspResult solve_tsp(const DistanceMatrix& matrix, const LkOptions& options = {});
+// The same with the caller's candidate lists (each sorted by cost, costs equal to cost(i, node),
+// none empty for n > 12) instead of candidate_lists(): for a Callback cost, where finding the
+// nearest neighbours would take n^2 costs. The 1-tree bound also evaluates all n^2 costs once,
+// so with such a cost set lower_bound = false and bound the tour by other means.
+TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
+                    const LkOptions& options = {});
 
 }  // namespace vigil::tsp

@@ -1,11 +1,13 @@
 // Edge costs of a symmetric TSP: the dense DistanceMatrix the pipeline produces (shortest-path
 // lengths between guards), and CostFunction, which also evaluates TSPLIB coordinate metrics
-// (EUC_2D, CEIL_2D, ATT, GEO) on the fly with the integer rounding TSPLIB prescribes.
+// (EUC_2D, CEIL_2D, ATT, GEO) on the fly with the integer rounding TSPLIB prescribes, or asks a
+// caller's callback (costs computed on demand, no n x n storage: the pipeline's sparse mode).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -42,8 +44,12 @@ class DistanceMatrix {
 };
 
 // How a CostFunction computes d(i,j). The coordinate kinds follow TSPLIB (Reinelt 1991);
-// Euclidean is the plain unrounded distance, for coordinate inputs outside TSPLIB.
-enum class Metric { Matrix, Euc2D, Ceil2D, Att, Geo, Euclidean };
+// Euclidean is the plain unrounded distance, for coordinate inputs outside TSPLIB. Callback asks a
+// function of the caller for every cost (which may compute and cache it).
+enum class Metric { Matrix, Euc2D, Ceil2D, Att, Geo, Euclidean, Callback };
+
+// d(i, j) for a Callback cost: symmetric, non-negative, d(i, i) = 0, deterministic.
+using CostCallback = std::function<double(int, int)>;
 
 struct Point {
   double x = 0;
@@ -78,11 +84,27 @@ class CostFunction {
     }
   }
 
+  // n nodes whose costs come from `callback`. `integral`: every cost is an integer; `largest`: an
+  // upper bound on every cost (the caller's, since n^2 costs are not scanned).
+  CostFunction(int n, CostCallback callback, bool integral, double largest)
+      : metric_(Metric::Callback),
+        n_(n),
+        integral_(integral),
+        largest_(largest),
+        callback_(std::make_shared<const CostCallback>(std::move(callback))) {
+    if (n < 0) throw std::invalid_argument("CostFunction: negative size");
+    if (!*callback_) throw std::invalid_argument("CostFunction: empty callback");
+  }
+
   int size() const { return n_; }
   Metric metric() const { return metric_; }
+  // The caller's bound on every cost (Callback only).
+  double largest() const { return largest_; }
   // True when every cost is an integer, so a lower bound may be rounded up.
   bool integral() const { return integral_; }
-  bool has_coordinates() const { return metric_ != Metric::Matrix && metric_ != Metric::Geo; }
+  bool has_coordinates() const {
+    return metric_ != Metric::Matrix && metric_ != Metric::Geo && metric_ != Metric::Callback;
+  }
   const std::vector<Point>& points() const { return points_; }
 
   double operator()(int i, int j) const {
@@ -101,6 +123,8 @@ class CostFunction {
         const double t = std::floor(r + 0.5);
         return t < r ? t + 1.0 : t;
       }
+      case Metric::Callback:
+        return (*callback_)(i, j);
       case Metric::Geo: {
         if (i == j) return 0.0;
         constexpr double kRadius = 6378.388;
@@ -127,7 +151,9 @@ class CostFunction {
   Metric metric_;
   int n_;
   bool integral_ = false;
+  double largest_ = 0;
   std::shared_ptr<const DistanceMatrix> matrix_;
+  std::shared_ptr<const CostCallback> callback_;
   std::vector<Point> points_;
 };
 
@@ -141,6 +167,7 @@ inline double max_cost(int n) { return 9007199254740992.0 / static_cast<double>(
 // the coordinate metrics; the earth's half circumference for GEO). Infinite when a cost overflows.
 inline double max_cost_bound(const CostFunction& cost) {
   if (cost.metric() == Metric::Geo) return 20039.0 + 1.0;  // floor(6378.388 * pi + 1)
+  if (cost.metric() == Metric::Callback) return cost.largest();
   double largest = 0;
   if (cost.metric() == Metric::Matrix) {
     for (int i = 0; i < cost.size(); ++i)

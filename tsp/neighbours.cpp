@@ -138,6 +138,7 @@ std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::ve
     if (degree[i] < 2) endpoints.push_back(i);
   std::vector<char> visited(static_cast<std::size_t>(n), 0);
   int start = endpoints.empty() ? 0 : endpoints.front();
+  std::size_t next_free = 0;
   while (true) {
     int prev = -1, cur = start;
     while (true) {
@@ -155,6 +156,15 @@ std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::ve
     if (static_cast<int>(order.size()) == n) break;
     double best = 0;
     int best_node = -1;
+    if (cost.metric() == Metric::Callback) {
+      // Costs on demand: scanning every free endpoint would ask for O(fragments^2) of them. Join
+      // the nearest free endpoint among cur's candidates, else the first free one in node order.
+      for (const Neighbour& nb : candidates[cur])
+        if (!visited[nb.node] && degree[nb.node] < 2 && (best_node < 0 || nb.cost < best)) best = nb.cost, best_node = nb.node;
+      while (best_node < 0 && visited[endpoints[next_free]]) ++next_free;
+      start = best_node >= 0 ? best_node : endpoints[next_free];
+      continue;
+    }
     for (int e : endpoints) {
       if (visited[e]) continue;
       const double c = cost(cur, e);
