@@ -2,6 +2,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -65,12 +66,14 @@ bool GuardDistances::tangent(int node, Point from) const {
   return orientation(from, n.position, n.ray_first) * orientation(from, n.position, n.ray_last) >= 0;
 }
 
-GuardDistances::GuardDistances(const TriangleMesh& mesh, std::vector<Point> guards, const RoadmapOptions& options)
-    : walker_(mesh), options_(options), guards_(std::move(guards)) {
+GuardDistances::GuardDistances(const TriangleMesh& mesh, std::vector<Point> guards, const RoadmapOptions& options,
+                               DistanceStorage storage)
+    : walker_(mesh), options_(options), storage_(storage), guards_(std::move(guards)) {
   using Clock = std::chrono::steady_clock;
   auto start = Clock::now();
   const int G = size();
-  std::vector<TriangleMesh::Location> where(guards_.size());
+  std::vector<TriangleMesh::Location>& where = where_;
+  where.resize(guards_.size());
   for (int i = 0; i < G; ++i) {
     where[i] = mesh.locate(guards_[i]);
     if (where[i].kind == TriangleMesh::Location::Kind::outside)
@@ -129,6 +132,7 @@ GuardDistances::GuardDistances(const TriangleMesh& mesh, std::vector<Point> guar
 
   // Guard pairs: a shortest path is either the direct segment or g_i -> u ... w -> g_j with u, w
   // roadmap nodes visible from g_i and g_j. h[w] = min_u |g_i u| + D(u, w) is computed once per i.
+  if (storage_ == DistanceStorage::on_demand) return;
   start = Clock::now();
   matrix_ = tsp::DistanceMatrix(G, 0.0);
   std::vector<double> h(static_cast<std::size_t>(R));
@@ -148,6 +152,22 @@ GuardDistances::GuardDistances(const TriangleMesh& mesh, std::vector<Point> guar
     }
   }
   timings_.matrix_s = seconds_since(start);
+}
+
+double GuardDistances::distance(int i, int j) const {
+  if (i == j) return 0.0;
+  if (i > j) std::swap(i, j);  // the matrix computes the pair (min, max): same rounding
+  const int R = static_cast<int>(nodes_.size());
+  // min over w of (min over u of |g_i u| + D(u, w)) + |w g_j|, as the matrix loop associates it.
+  double best = kInf;
+  for (const auto& [w, dw] : guard_nodes_[j]) {
+    double h = kInf;
+    for (const auto& [u, du] : guard_nodes_[i]) h = std::min(h, du + node_dist_[static_cast<std::size_t>(u) * R + w]);
+    best = std::min(best, h + dw);
+  }
+  const double straight = geometry::distance(guards_[i], guards_[j]);
+  if (best > straight && walker_.contains(where_[i], guards_[i], guards_[j])) best = straight;
+  return best;
 }
 
 std::vector<Point> GuardDistances::path(int i, int j) const {

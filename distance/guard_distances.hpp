@@ -1,6 +1,7 @@
 // Shortest paths in W between guards (ALGORITHMS.md §7 steps 1-2): a roadmap over the reflex
 // vertices of W, all-pairs shortest paths on it by Boost.Graph Dijkstra, then the symmetric
-// DistanceMatrix among the guards and, on demand, the polyline of any guard-to-guard path.
+// DistanceMatrix among the guards (or, for many guards, no matrix: any distance on demand) and,
+// on demand, the polyline of any guard-to-guard path.
 #pragma once
 
 #include <vector>
@@ -35,16 +36,29 @@ struct RoadmapNode {
 };
 std::vector<RoadmapNode> roadmap_nodes(const TriangleMesh& mesh);
 
+// Whether GuardDistances fills the n x n matrix (8 n^2 bytes) or keeps only the roadmap and the
+// guard-to-node edges (O(n * visible nodes)) and computes each distance when asked.
+enum class DistanceStorage { dense, on_demand };
+
 class GuardDistances {
  public:
   // Throws std::invalid_argument naming the first guard that lies outside W.
-  GuardDistances(const TriangleMesh& mesh, std::vector<Point> guards, const RoadmapOptions& options = {});
+  GuardDistances(const TriangleMesh& mesh, std::vector<Point> guards, const RoadmapOptions& options = {},
+                 DistanceStorage storage = DistanceStorage::dense);
 
   int size() const { return static_cast<int>(guards_.size()); }
   const std::vector<Point>& guards() const { return guards_; }
+  bool dense() const { return storage_ == DistanceStorage::dense; }
   // Shortest-path lengths in metres; +inf between guards in different connected parts of W.
+  // Dense storage only (empty otherwise).
   const tsp::DistanceMatrix& matrix() const { return matrix_; }
-  double operator()(int i, int j) const { return matrix_(i, j); }
+  double operator()(int i, int j) const { return dense() ? matrix_(i, j) : distance(i, j); }
+  // The same length computed now, in either storage, by the same formula and order of floating
+  // point operations as the matrix: equal to matrix()(i, j) bit for bit. O(|visible nodes of i| *
+  // |visible nodes of j|) plus one segment walk.
+  double distance(int i, int j) const;
+  // Number of roadmap nodes guard i sees (its edges into the roadmap).
+  std::size_t visible_nodes(int i) const { return guard_nodes_[i].size(); }
   // The shortest path from guard i to guard j: starts at guards[i], ends at guards[j], bends only
   // at roadmap nodes; consecutive duplicates removed. Empty when j is unreachable from i.
   std::vector<Point> path(int i, int j) const;
@@ -58,6 +72,8 @@ class GuardDistances {
   bool tangent(int node, Point from) const;
   SegmentWalker walker_;
   RoadmapOptions options_;
+  DistanceStorage storage_;
+  std::vector<TriangleMesh::Location> where_;  // the guards' locations in the mesh
   std::vector<Point> guards_;
   std::vector<RoadmapNode> nodes_;
   std::size_t roadmap_edges_ = 0;
