@@ -72,7 +72,13 @@ void add_tour_options(po::options_description& options, const std::string& seed_
       "time-limit", po::value<double>()->default_value(0),
       "seconds for the TSP search (0: none; a limit makes the tour depend on the machine)")(
       "kicks", po::value<long long>()->default_value(-1), "chained-LK kicks (< 0: one per guard, linkern's default)")(
-      "no-pruning", po::bool_switch(), "keep non-tangent roadmap edges (slower, same distances)");
+      "no-pruning", po::bool_switch(), "keep non-tangent roadmap edges (slower, same distances)")(
+      "sparse", po::value<std::string>()->default_value("auto"),
+      ("auto|on|off: the tour over sparse candidate lists (the 10 guards nearest by shortest path, distances on "
+       "demand, memory O(n)) instead of the n x n matrix; auto: above " +
+       std::to_string(experiments::kSparseTourThreshold) +
+       " guards. The sparse tour's lower bound is the Held-Karp bound of the straight-line distances")
+          .c_str());
 }
 
 experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& seed_option) {
@@ -82,6 +88,11 @@ experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& 
   spec.lk.kicks = vm["kicks"].as<long long>();
   if (!(spec.lk.time_limit >= 0)) throw UsageError("--time-limit: must be >= 0 seconds");
   spec.tangent_pruning = !vm["no-pruning"].as<bool>();
+  const std::string sparse = vm["sparse"].as<std::string>();
+  if (sparse == "auto") spec.sparse = experiments::SparseMode::automatic;
+  else if (sparse == "on") spec.sparse = experiments::SparseMode::on;
+  else if (sparse == "off") spec.sparse = experiments::SparseMode::off;
+  else throw UsageError("--sparse: expected auto, on or off, not '" + sparse + "'");
   return spec;
 }
 

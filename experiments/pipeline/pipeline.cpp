@@ -89,18 +89,31 @@ void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& 
       guards[g] = *snapped;  // within 1 nm of W: in W (VisibilityIndex::snap_into)
     else
       throw std::invalid_argument("guards[" + std::to_string(g) + "] lies outside the workspace of " + env.map_spec);
-  const distance::GuardDistances distances(env.index->mesh(), guards, {spec.tangent_pruning});
+  const bool sparse = sparse_tour(spec.sparse, guards.size());
+  const distance::GuardDistances distances(env.index->mesh(), guards, {spec.tangent_pruning},
+                                           sparse ? distance::DistanceStorage::on_demand : distance::DistanceStorage::dense);
   const auto tour = distance::inspection_tour(distances, spec.lk);
+  const auto check_start = std::chrono::steady_clock::now();
+  if (const std::string problem = distance::check_tour(distances, tour); !problem.empty())
+    throw std::logic_error("the tour failed its check in W: " + problem);  // a bug of ours: exit 3
+  const double check_s = seconds_since(check_start);
   nlohmann::json path = nlohmann::json::array();
   for (const auto& p : tour.path) path.push_back({p.x, p.y});
   solution["tour"] = {{"order", tour.order},
                       {"length", tour.length},
                       {"lower_bound", tour.lower_bound},
+                      {"lower_bound_kind", tour.lower_bound_kind},
+                      {"distances", sparse ? "sparse" : "dense"},
                       {"exact", tour.exact},
                       {"tsp_seed", spec.lk.seed},
                       {"roadmap_nodes", distances.nodes().size()},
                       {"roadmap_edges", distances.roadmap_edges()},
                       {"path", path}};
+  if (sparse)
+    solution["tour"]["sparse"] = {{"candidate_edges", tour.sparse.candidate_edges},
+                                  {"certified_lists", tour.sparse.certified_lists},
+                                  {"distance_evaluations", tour.sparse.distance_evaluations},
+                                  {"cache_hits", tour.sparse.cache_hits}};
   if (!solution.contains("timing_s") || !solution["timing_s"].is_object()) solution["timing_s"] = nlohmann::json::object();
   const auto& t = distances.timings();
   solution["timing_s"]["tour"] = {{"roadmap", t.roadmap_s},
@@ -108,7 +121,17 @@ void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& 
                                   {"guard_visibility", t.guards_s},
                                   {"distance_matrix", t.matrix_s},
                                   {"tsp", tour.solve_seconds},
-                                  {"total", t.total() + tour.solve_seconds}};
+                                  {"check", check_s},
+                                  {"total", t.total() + tour.solve_seconds + check_s}};
+  if (sparse) {
+    solution["timing_s"]["tour"]["candidates"] = tour.sparse.candidates_s;
+    solution["timing_s"]["tour"]["bound"] = tour.sparse.bound_s;
+  }
+}
+
+bool sparse_tour(SparseMode mode, std::size_t guards) {
+  return mode == SparseMode::on ||
+         (mode == SparseMode::automatic && guards > static_cast<std::size_t>(kSparseTourThreshold));
 }
 
 nlohmann::json without_timings(nlohmann::json solution) {

@@ -44,13 +44,27 @@ struct PlacementSpec {
 // timing_s, version. Throws planners::ParamError / planners::PlannerError.
 nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec);
 
+// Whether the tour runs over the dense n x n distance matrix or over sparse candidate lists with
+// distances on demand (distance/tour.hpp). auto: sparse above kSparseTourThreshold guards.
+enum class SparseMode { automatic, on, off };
+// Above this many guards `auto` goes sparse. Measured (README "Inspection tour", at 3,000-6,000
+// guards on rus02): the dense path holds two n x n matrices of doubles (16 n^2 bytes: 0.4 GB at
+// 5,000, 1.6 GB at 10,000) and pays n^2 / 2 distance computations, while the sparse one is
+// faster from a few thousand guards on; 5,000 keeps every tour of the paper's grid at d >= 2 m
+// and all the tests' tours dense, as before.
+constexpr int kSparseTourThreshold = 5000;
+
 struct TourSpec {
   tsp::LkOptions lk;            // seed, time limit, kicks of the TSP solver
   bool tangent_pruning = true;  // roadmap pruning (same distances, fewer edges)
+  SparseMode sparse = SparseMode::automatic;
 };
-// Adds "tour" {order, length, lower_bound, exact, roadmap_nodes, roadmap_edges, path} and
-// timing_s.tour to `solution`, whose "guards" must lie in env's workspace. Throws
-// std::invalid_argument naming a guard outside W or guards in different parts of W.
+// True when a tour over `guards` guards runs sparse under `mode`.
+bool sparse_tour(SparseMode mode, std::size_t guards);
+// Adds "tour" {order, length, lower_bound, lower_bound_kind, distances, exact, roadmap_nodes,
+// roadmap_edges, path, and in sparse mode "sparse" (candidate statistics)} and timing_s.tour to
+// `solution`, whose "guards" must lie in env's workspace. Throws std::invalid_argument naming a
+// guard outside W or guards in different parts of W.
 void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec);
 
 // The guards of a solution document, validated ([[x, y], ...] of finite numbers); `source` names
