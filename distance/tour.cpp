@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -27,7 +28,9 @@ std::invalid_argument disconnected(int i, int j) {
 // §7 "Integer edge costs": the solver sees shortest-path lengths in whole millimetres.
 double millimetres(double metres) { return std::round(metres * 1000.0); }
 
-// The solver's costs in sparse mode: a guard's candidate list first (it holds the costs the
+// The solver's costs in sparse mode. The graph stays the paper's complete one (§2: "Without loss
+// of generality G(V, E) is assumed to be complete."): every pair has its cost, only computed when
+// the solver asks, not stored. Lookup order: a guard's candidate list first (it holds the costs the
 // solver asks for most), then a direct-mapped cache of fixed size O(n), then the exact length
 // computed on demand. Every answer is the computed value, so what the cache holds never changes
 // a result, only the time.
@@ -148,11 +151,29 @@ void solve_sparse(const GuardDistances& distances, const tsp::LkOptions& options
   auto start = Clock::now();
   const auto candidates = sparse_candidates(distances, sparse, tour.sparse);
   tour.sparse.candidates_s = seconds_since(start);
+  // The bound depends on the guards only, so it runs on the second core while the solver runs:
+  // one_tree_bound steers its steps with its own greedy tour on the Euclidean candidates, and
+  // gives the same value on every run (its iteration budget depends on n alone).
+  std::vector<tsp::Point> points;
+  points.reserve(static_cast<std::size_t>(n));
+  for (const Point& g : distances.guards()) points.push_back({g.x, g.y});
+  const tsp::CostFunction euclidean(tsp::Metric::Euclidean, std::move(points));
+  std::future<tsp::OneTreeBound> bound;
+  if (options.lower_bound && n > 12)
+    bound = std::async(std::launch::async, [&euclidean, &options, &tour] {
+      const auto bound_start = Clock::now();
+      tsp::OneTreeOptions bo;
+      bo.time_limit = options.bound_time_limit;
+      auto b = tsp::one_tree_bound(euclidean, bo);
+      tour.sparse.bound_s = seconds_since(bound_start);
+      return b;
+    });
   auto costs = std::make_shared<OnDemandCosts>(distances, candidates);
   const tsp::CostFunction cost(n, [costs](int i, int j) { return (*costs)(i, j); }, true, largest_cost(distances));
   tsp::LkOptions lk = options;
   lk.lower_bound = false;  // the 1-tree over all n^2 shortest paths is what sparse mode avoids
   const tsp::TspResult result = tsp::solve_tsp(cost, candidates, lk);
+  const tsp::OneTreeBound euclidean_bound = bound.valid() ? bound.get() : tsp::OneTreeBound{};
   tour.order = result.order;
   tour.exact = result.exact;
   tour.sparse.cache_hits = costs->hits();
@@ -170,18 +191,8 @@ void solve_sparse(const GuardDistances& distances, const tsp::LkOptions& options
   // over the complete Euclidean graph (Prim over all n^2 pairs, costs on the fly, O(n) memory),
   // not over a subgraph: a 1-tree over the sparse candidate graph would not be a bound, its MST
   // can exceed the complete graph's. In metres, unrounded: no n/2 mm correction is needed.
-  start = Clock::now();
-  std::vector<tsp::Point> points;
-  points.reserve(static_cast<std::size_t>(n));
-  for (const Point& g : distances.guards()) points.push_back({g.x, g.y});
-  const tsp::CostFunction euclidean(tsp::Metric::Euclidean, std::move(points));
-  tsp::OneTreeOptions bo;
-  bo.tour = result.order;
-  bo.upper_bound = tsp::tour_length(euclidean, result.order);
-  bo.time_limit = options.bound_time_limit;
-  tour.lower_bound = options.lower_bound ? std::max(0.0, tsp::one_tree_bound(euclidean, bo).bound) : 0.0;
+  tour.lower_bound = std::max(0.0, euclidean_bound.bound);
   tour.lower_bound_kind = "euclidean_one_tree";
-  tour.sparse.bound_s = seconds_since(start);
 }
 
 }  // namespace
