@@ -172,6 +172,8 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     const auto& tour = solution["tour"];
     record["tour"] = {{"length", tour["length"]},
                       {"lower_bound", tour["lower_bound"]},
+                      {"lower_bound_kind", tour["lower_bound_kind"]},
+                      {"distances", tour["distances"]},
                       {"exact", tour["exact"]},
                       {"tsp_seed", tour["tsp_seed"]},
                       {"roadmap_nodes", tour["roadmap_nodes"]},
