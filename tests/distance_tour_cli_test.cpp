@@ -89,6 +89,44 @@ TEST(TourCli, WritesTourAndKeepsOtherKeys) {
   }
 }
 
+// --sparse on forces the sparse tour on a small map: the same guards, a valid tour in W, the
+// Euclidean bound below the dense tour's length; auto stays dense below the threshold; a bad
+// mode is a command-line error.
+TEST(TourCli, SparseModes) {
+  VIGIL_REQUIRE_EXE();
+  TempDir dir;
+  const auto workspace = geometry::make_workspace(geometry::resolve_map(kMap));
+  const auto guards = guards_in(workspace, 60);
+  nlohmann::json in{{"guards", nlohmann::json::array()}};
+  for (const Point& g : guards) in["guards"].push_back({g.x, g.y});
+  write(dir.path / "sol.json", in.dump());
+  nlohmann::json out[2];
+  const char* modes[2] = {"auto", "on"};
+  for (int m = 0; m < 2; ++m) {
+    const auto run = run_vigil(std::string("tour ") + kMap + " --solution " + (dir.path / "sol.json").string() +
+                               " --sparse " + modes[m] + " -o " + (dir.path / "out.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    out[m] = read_json(dir.path / "out.json");
+    EXPECT_TRUE(tsp::is_permutation_of(out[m]["tour"]["order"].get<std::vector<int>>(), 60));
+    std::vector<Point> path;
+    for (const auto& p : out[m]["tour"]["path"]) path.push_back({p[0].get<double>(), p[1].get<double>()});
+    const geometry::VisibilityIndex index(workspace.polygons);
+    const distance::SegmentWalker walker(index.mesh());
+    for (std::size_t k = 1; k < path.size(); ++k) EXPECT_TRUE(walker.contains(path[k - 1], path[k]));
+    EXPECT_NEAR(out[m]["tour"]["length"].get<double>(), distance::polyline_length(path), 1e-9 * (1 + path.size()));
+  }
+  EXPECT_EQ(out[0]["tour"]["distances"], "dense");
+  EXPECT_EQ(out[0]["tour"]["lower_bound_kind"], "shortest_path_one_tree");
+  EXPECT_EQ(out[1]["tour"]["distances"], "sparse");
+  EXPECT_EQ(out[1]["tour"]["lower_bound_kind"], "euclidean_one_tree");
+  EXPECT_TRUE(out[1]["tour"].contains("sparse"));
+  EXPECT_LE(out[1]["tour"]["lower_bound"].get<double>(), out[0]["tour"]["length"].get<double>());
+  EXPECT_LE(out[1]["tour"]["lower_bound"].get<double>(), out[1]["tour"]["length"].get<double>());
+  const auto bad = run_vigil(std::string("tour ") + kMap + " --solution " + (dir.path / "sol.json").string() + " --sparse maybe");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--sparse"), std::string::npos) << bad.output;
+}
+
 TEST(TourCli, ClearErrors) {
   VIGIL_REQUIRE_EXE();
   TempDir dir;
