@@ -47,11 +47,11 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec);
 // Whether the tour runs over the dense n x n distance matrix or over sparse candidate lists with
 // distances on demand (distance/tour.hpp). auto: sparse above kSparseTourThreshold guards.
 enum class SparseMode { automatic, on, off };
-// Above this many guards `auto` goes sparse. Measured (README "Inspection tour", at 3,000-6,000
-// guards on rus02): the dense path holds two n x n matrices of doubles (16 n^2 bytes: 0.4 GB at
-// 5,000, 1.6 GB at 10,000) and pays n^2 / 2 distance computations, while the sparse one is
-// faster from a few thousand guards on; 5,000 keeps every tour of the paper's grid at d >= 2 m
-// and all the tests' tours dense, as before.
+// Above this many guards `auto` goes sparse. Measured (README "Many guards: the sparse tour",
+// scripts/scale-tour on rus02 thinned to 2,972 and 5,944 guards): dense is faster at 3,000 (4.3 s
+// against 5.3 s of CPU) and has the tighter bound, sparse is faster at 6,000 (8.1 s against
+// 10.0 s) with 36 MB instead of 830 MB; the dense path holds two n x n matrices of doubles
+// (16 n^2 bytes: 0.4 GB at 5,000, 1.6 GB at 10,000). Every test's tour stays dense.
 constexpr int kSparseTourThreshold = 5000;
 
 struct TourSpec {
