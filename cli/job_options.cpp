@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
@@ -114,7 +115,13 @@ void add_tour_options(po::options_description& options, const std::string& seed_
       "time-limit", po::value<double>()->default_value(0),
       "seconds for the TSP search (0: none; a limit makes the tour depend on the machine)")(
       "kicks", po::value<long long>()->default_value(-1), "chained-LK kicks (< 0: one per guard, linkern's default)")(
-      "no-pruning", po::bool_switch(), "keep non-tangent roadmap edges (slower, same distances)");
+      "no-pruning", po::bool_switch(), "keep non-tangent roadmap edges (slower, same distances)")(
+      "sparse", po::value<std::string>()->default_value("auto"),
+      ("auto|on|off: the tour over sparse candidate lists (the 10 guards nearest by shortest path, distances on "
+       "demand, memory O(n)) instead of the n x n matrix; auto: above " +
+       std::to_string(experiments::kSparseTourThreshold) +
+       " guards. The sparse tour's lower bound is the Held-Karp bound of the straight-line distances")
+          .c_str());
 }
 
 experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& seed_option) {
@@ -124,6 +131,11 @@ experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& 
   spec.lk.kicks = vm["kicks"].as<long long>();
   if (!(spec.lk.time_limit >= 0)) throw UsageError("--time-limit: must be >= 0 seconds");
   spec.tangent_pruning = !vm["no-pruning"].as<bool>();
+  const std::string sparse = vm["sparse"].as<std::string>();
+  if (sparse == "auto") spec.sparse = experiments::SparseMode::automatic;
+  else if (sparse == "on") spec.sparse = experiments::SparseMode::on;
+  else if (sparse == "off") spec.sparse = experiments::SparseMode::off;
+  else throw UsageError("--sparse: expected auto, on or off, not '" + sparse + "'");
   return spec;
 }
 
@@ -161,13 +173,19 @@ void write_solution(const po::variables_map& vm, const nlohmann::json& solution)
               << solution["tour"]["lower_bound"].get<double>() << ")";
   if (solution.contains("raw_map") && solution["raw_map"].is_object()) {
     const auto& raw = solution["raw_map"];
-    std::cout << "; in the unfiltered map: ";
-    if (raw.contains("guards_repair"))
-      std::cout << raw["guards_repair"].get<std::size_t>() << " guards added, " << raw["guards_moved"].get<std::size_t>()
-                << " moved, ";
-    std::cout << "covered fraction " << raw["coverage"]["covered_fraction"].get<double>();
-    if (raw.contains("tour"))
-      std::cout << ", " << raw["tour"]["legs_outside"].get<std::size_t>() << " tour legs outside";
+    // A solution written by an older vigil, or a bare guard file, has no raw coverage here.
+    const auto number = [&](const char* block, const char* key) -> std::optional<double> {
+      const auto b = raw.find(block);
+      if (b == raw.end() || !b->is_object()) return std::nullopt;
+      const auto v = b->find(key);
+      return v != b->end() && v->is_number() ? std::optional<double>(v->get<double>()) : std::nullopt;
+    };
+    std::cout << "; in the unfiltered map:";
+    if (raw.contains("guards_repair") && raw["guards_repair"].is_number() && raw.contains("guards_moved"))
+      std::cout << " " << raw["guards_repair"].get<std::size_t>() << " guards added, " << raw["guards_moved"].get<std::size_t>()
+                << " moved,";
+    if (const auto f = number("coverage", "covered_fraction")) std::cout << " covered fraction " << *f << ",";
+    if (const auto legs = number("tour", "legs_outside")) std::cout << " " << *legs << " tour legs outside";
   }
   std::cout << " -> " << path << "\n";
 }

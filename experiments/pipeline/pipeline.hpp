@@ -66,15 +66,29 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec);
 // coverage belong there.
 bool repaired(const nlohmann::json& solution);
 
+// Whether the tour runs over the dense n x n distance matrix or over sparse candidate lists with
+// distances on demand (distance/tour.hpp). auto: sparse above kSparseTourThreshold guards.
+enum class SparseMode { automatic, on, off };
+// Above this many guards `auto` goes sparse. Measured (README "Many guards: the sparse tour",
+// scripts/scale-tour on rus02 thinned to 2,972 and 5,944 guards): dense is faster at 3,000 (4.3 s
+// against 5.3 s of CPU) and has the tighter bound, sparse is faster at 6,000 (8.1 s against
+// 10.0 s) with 36 MB instead of 830 MB; the dense path holds two n x n matrices of doubles
+// (16 n^2 bytes: 0.4 GB at 5,000, 1.6 GB at 10,000). Every test's tour stays dense.
+constexpr int kSparseTourThreshold = 5000;
+
 struct TourSpec {
   tsp::LkOptions lk;            // seed, time limit, kicks of the TSP solver
   bool tangent_pruning = true;  // roadmap pruning (same distances, fewer edges)
+  SparseMode sparse = SparseMode::automatic;
 };
-// Adds "tour" {order, length, lower_bound, exact, roadmap_nodes, roadmap_edges, path} and
-// timing_s.tour to `solution`, whose "guards" must lie in env's workspace (the raw W when the
-// solution says "workspace": {"repair": true}), and, when the filter is on, raw_map.tour: which
-// legs leave the raw W and by how much (distance/tour_check). Throws
-// std::invalid_argument naming a guard outside W or guards in different parts of W.
+// True when a tour over `guards` guards runs sparse under `mode`.
+bool sparse_tour(SparseMode mode, std::size_t guards);
+// Adds "tour" {order, length, lower_bound, lower_bound_kind, distances, exact, roadmap_nodes,
+// roadmap_edges, path, and in sparse mode "sparse" (candidate statistics)} and timing_s.tour to
+// `solution`, whose "guards" must lie in env's workspace (the raw W when the solution says
+// "workspace": {"repair": true}), and, when the filter is on, raw_map.tour: which legs leave the
+// raw W and by how much (distance/tour_check). Throws std::invalid_argument naming a guard
+// outside W or guards in different parts of W.
 void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec);
 
 // The guards of a solution document, validated ([[x, y], ...] of finite numbers); `source` names
