@@ -10,6 +10,7 @@
 #include "common/input_error.hpp"
 #include "experiments/sweep/config.hpp"
 #include "experiments/sweep/jobs.hpp"
+#include "experiments/sweep/record.hpp"
 #include "experiments/sweep/runs_file.hpp"
 
 namespace vigil::sweep {
@@ -132,6 +133,44 @@ TEST(SweepConfig, EveryBadConfigNamesItsJsonPath) {
         << "patch " << c.patch << "\n  got: " << message << "\n  expected: " << c.message;
   }
   EXPECT_NE(error_of(json::array()).find("cfg.json: $: expected an object, got array"), std::string::npos);
+}
+
+// workspace.repair and workspace.filter (issue 10 §1): validated with their paths, written into
+// the resolved config only when they differ from the paper's procedure (so older folders resume),
+// and the record of a repaired job carries the raw-map check of the repaired plan.
+TEST(SweepConfig, RepairAndFilterVariant) {
+  EXPECT_NE(error_of(json::parse(R"({"maps": ["generated:office:1"], "ranges": [5], "seeds": 1,
+      "algorithms": [{"label": "BP", "planner": "bp"}], "workspace": {"filter": "outside"}})"))
+                .find("$.workspace.filter: expected \"paper\" or \"inside\""),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"maps": ["generated:office:1"], "ranges": [5], "seeds": 1,
+      "algorithms": [{"label": "BP", "planner": "bp"}], "workspace": {"repair": 1}})"))
+                .find("$.workspace.repair"),
+            std::string::npos);
+  const auto paper = parse(base());
+  EXPECT_FALSE(paper.repair);
+  EXPECT_FALSE(paper.resolved["workspace"].contains("repair"));
+  EXPECT_FALSE(paper.resolved["workspace"].contains("filter"));
+  auto j = json::parse(R"({"maps": ["generated:office:1"], "ranges": [5], "seeds": 1,
+      "algorithms": [{"label": "BP", "planner": "bp"}], "workspace": {"repair": true, "filter": "inside"}})");
+  const auto config = parse(j);
+  EXPECT_TRUE(config.repair);
+  EXPECT_TRUE(config.workspace.inside_filter);
+  EXPECT_EQ(config.resolved["workspace"]["repair"], true);
+  EXPECT_EQ(config.resolved["workspace"]["filter"], "inside");
+  EXPECT_TRUE(parse(config.resolved).repair);  // the resolved config loads to itself
+
+  EnvironmentCache cache(config, {});
+  const auto jobs = enumerate_jobs(config);
+  ASSERT_EQ(jobs.size(), 1u);
+  const auto record = run_job(config, jobs[0], cache, ::testing::TempDir());
+  ASSERT_EQ(record["status"], "ok") << record.dump();
+  EXPECT_EQ(record["coverage"]["workspace"], "raw");
+  EXPECT_EQ(record["raw_map"]["repaired"], true);
+  EXPECT_EQ(record["raw_map"]["coverage"]["complete"], true);
+  EXPECT_EQ(record["raw_map"]["tour"]["valid"], true);
+  EXPECT_EQ(record["raw_map"]["guards_planned"].get<std::size_t>() + record["raw_map"]["guards_repair"].get<std::size_t>(),
+            record["guards"].get<std::size_t>());
 }
 
 TEST(SweepConfig, LoadConfigReportsTheFileForUnreadableOrInvalidJson) {
