@@ -58,6 +58,10 @@ class GuardPlanner {
   virtual ~GuardPlanner() = default;
   // Every parameter with its default value; the registry rejects keys not listed here.
   virtual Params default_params() const = 0;
+  // The value checks that need no workspace (enum names, lower bounds), in one place: the
+  // registry runs them when it resolves parameters (so `vigil sweep --dry-run` refuses a
+  // misspelt value with its JSON path) and place() runs them again. Throws ParamError.
+  virtual void check_params(const Params& resolved) const { (void)resolved; }
   // `input.params` holds every key of default_params() (already resolved).
   virtual Placement place(const PlannerInput& input) const = 0;
   // True for a planner whose parameters the harness does not know (an external command,

@@ -69,8 +69,22 @@ namespace {
 Params resolve_against(const Params& defaults, const std::string& name, const Params& overrides);
 }
 
+// The checks of the parameters plan_guards itself reads, then the planner's own.
+static void check_resolved(const GuardPlanner& planner, const Params& resolved) {
+  if (resolved["reduce_passes"].get<int>() < 1) throw ParamError("reduce_passes must be at least 1");
+  try {
+    parse_reduce_uncovered(resolved["reduce_uncovered"].get<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw ParamError(e.what());
+  }
+  planner.check_params(resolved);
+}
+
 Params resolve_params(const std::string& name, const Params& overrides) {
-  return resolve_against(make_planner(name)->default_params(), name, overrides);
+  const auto planner = make_planner(name);
+  Params resolved = resolve_against(planner->default_params(), name, overrides);
+  check_resolved(*planner, resolved);
+  return resolved;
 }
 
 namespace {
@@ -116,6 +130,7 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     harness = common_params();
   } else {
     result.params = resolve_against(planner.default_params(), name, input.params);
+    check_resolved(planner, result.params);
     harness = result.params;
   }
   PlannerInput resolved{input.workspace, input.index, input.range, result.params, input.seed};

@@ -180,6 +180,22 @@ Point point_on(const std::vector<std::pair<Point, Point>>& edges, double length,
   return edges.back().second;
 }
 
+// BP's value checks that need no workspace (GuardPlanner::check_params); the boundary's bound
+// relative to the map is checked in BpRun, which has the map.
+void check_bp_params(const Params& p) {
+  const std::string circle = p["large_region_circle"].get<std::string>();
+  const std::string target = p["small_region_target"].get<std::string>();
+  if (circle != "vertices" && circle != "arc")
+    throw ParamError("large_region_circle must be 'vertices' or 'arc', got '" + circle + "'");
+  if (target != "component" && target != "part")
+    throw ParamError("small_region_target must be 'component' or 'part', got '" + target + "'");
+  if (p["samples"].get<int>() < 1) throw ParamError("samples must be at least 1");
+  if (!(p["mu_interior"].get<double>() >= 0) || !(p["mu_exterior"].get<double>() >= 0))
+    throw ParamError("mu_interior and mu_exterior must be non-negative");
+  if (!(p["length_tolerance"].get<double>() > 0)) throw ParamError("length_tolerance must be positive");
+  if (p["max_failures"].get<int>() < 0) throw ParamError("max_failures must be non-negative");
+}
+
 class BpRun {
  public:
   BpRun(const PlannerInput& input)
@@ -203,14 +219,9 @@ class BpRun {
     samples_ = in_.params["samples"].get<int>();
     const std::string circle = in_.params["large_region_circle"].get<std::string>();
     const std::string target = in_.params["small_region_target"].get<std::string>();
-    if (circle != "vertices" && circle != "arc") throw ParamError("large_region_circle must be 'vertices' or 'arc'");
-    if (target != "component" && target != "part") throw ParamError("small_region_target must be 'component' or 'part'");
-    if (samples_ < 1) throw ParamError("samples must be at least 1");
+    check_bp_params(in_.params);
     exact_arc_ = circle == "arc";
     target_part_ = target == "part";
-    if (!(mu_i >= 0) || !(mu_e >= 0)) throw ParamError("mu_interior and mu_exterior must be non-negative");
-    if (!(length_tolerance > 0)) throw ParamError("length_tolerance must be positive");
-    if (max_failures_ < 0) throw ParamError("max_failures must be non-negative");
 
     // Part I (§6.1): cover δB = ∂(W ⊖ disk(b)), cutting away what each new guard sees.
     auto start = Clock::now();
@@ -532,6 +543,7 @@ class BpPlanner final : public GuardPlanner {
             {"reduce", true}};  // Part IV; false gives BP-notopt
   }
 
+  void check_params(const Params& p) const override { check_bp_params(p); }
   Placement place(const PlannerInput& input) const override { return BpRun(input).run(); }
 };
 

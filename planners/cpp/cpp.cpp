@@ -89,17 +89,26 @@ class CppPlanner final : public GuardPlanner {
             {"max_depth", 64}};               // recursion limit before the grid fallback
   }
 
+  void check_params(const Params& p) const override {
+    if (!partition_from_name(p["partition"].get<std::string>()))
+      throw ParamError("partition must be 'hertel_mehlhorn', 'triangles', 'trapezoids' or 'trapezoids_merged', got '" +
+                       p["partition"].get<std::string>() + "'");
+    const std::string position = p["guard_position"].get<std::string>();
+    const std::string feasibility = p["feasibility"].get<std::string>();
+    if (position != "mec" && position != "centroid")
+      throw ParamError("guard_position must be 'mec' or 'centroid', got '" + position + "'");
+    if (feasibility != "inradius" && feasibility != "range")
+      throw ParamError("feasibility must be 'inradius' or 'range', got '" + feasibility + "'");
+  }
+
   Placement place(const PlannerInput& input) const override {
+    check_params(input.params);
     const std::string partition = input.params["partition"].get<std::string>();
     const std::string position = input.params["guard_position"].get<std::string>();
     const std::string feasibility = input.params["feasibility"].get<std::string>();
     const int max_depth = input.params["max_depth"].get<int>();
     const double tol = input.params["area_tolerance"].get<double>();
     const auto partition_kind = partition_from_name(partition);
-    if (!partition_kind)
-      throw ParamError("partition must be 'hertel_mehlhorn', 'triangles', 'trapezoids' or 'trapezoids_merged'");
-    if (position != "mec" && position != "centroid") throw ParamError("guard_position must be 'mec' or 'centroid'");
-    if (feasibility != "inradius" && feasibility != "range") throw ParamError("feasibility must be 'inradius' or 'range'");
 
     State s{input, position == "mec", tol, max_depth, 0};
     // Feasibility radius: the 24-gon's inradius guarantees the piece lies inside the range model

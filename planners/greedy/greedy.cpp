@@ -119,15 +119,19 @@ class GreedyPlanner final : public GuardPlanner {
     return {{"samples", 20}, {"candidates", 10}, {"prune", true}, {"max_rounds", 100000}};
   }
 
+  void check_params(const Params& p) const override {
+    if (p["samples"].get<int>() < 1) throw ParamError("samples must be at least 1");
+    if (p["candidates"].get<int>() < 0) throw ParamError("candidates must be non-negative");
+    if (p["max_rounds"].get<int>() < 1) throw ParamError("max_rounds must be at least 1");
+  }
+
   Placement place(const PlannerInput& input) const override {
     const int samples = input.params["samples"].get<int>();
     const int per_sample = input.params["candidates"].get<int>();
     const bool prune = input.params["prune"].get<bool>();
     const int max_rounds = input.params["max_rounds"].get<int>();
     const double tol = input.params["area_tolerance"].get<double>();
-    if (samples < 1) throw ParamError("samples must be at least 1");
-    if (per_sample < 0) throw ParamError("candidates must be non-negative");
-    if (max_rounds < 1) throw ParamError("max_rounds must be at least 1");
+    check_params(input.params);
 
     const auto start = Clock::now();
     Rng rng(input.seed);

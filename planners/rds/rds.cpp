@@ -32,17 +32,22 @@ class RdsPlanner final : public GuardPlanner {
             {"interior_fallback_after", 20}};
   }
 
+  void check_params(const Params& p) const override {
+    const std::string border_sampling = p["border_sampling"].get<std::string>();
+    if (border_sampling != "arc_length" && border_sampling != "component_area")
+      throw ParamError("border_sampling must be 'arc_length' or 'component_area', got '" + border_sampling + "'");
+    if (p["samples"].get<int>() < 1) throw ParamError("samples must be at least 1");
+    if (p["max_retries"].get<int>() < 0) throw ParamError("max_retries must be non-negative");
+  }
+
   Placement place(const PlannerInput& input) const override {
+    check_params(input.params);
     const int m = input.params["samples"].get<int>();
     const bool with_border_point = input.params["include_border_point"].get<bool>();
     const int max_retries = input.params["max_retries"].get<int>();
     const int fallback_after = input.params["interior_fallback_after"].get<int>();
     const std::string border_sampling = input.params["border_sampling"].get<std::string>();
-    if (border_sampling != "arc_length" && border_sampling != "component_area")
-      throw ParamError("border_sampling must be 'arc_length' or 'component_area'");
     const double tolerance = input.params["area_tolerance"].get<double>();
-    if (m < 1) throw ParamError("samples must be at least 1");
-    if (max_retries < 0) throw ParamError("max_retries must be non-negative");
 
     Rng rng(input.seed);  // one generator, consumed in a fixed order (§5 random streams)
     WorkCounters work;
