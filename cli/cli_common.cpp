@@ -78,8 +78,9 @@ geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, doubl
   return options;
 }
 
-geometry::Workspace load_workspace(const po::variables_map& vm) {
-  const auto options = free_space_options(vm, 0.0);
+geometry::Workspace load_workspace(const po::variables_map& vm) { return load_workspace(vm, free_space_options(vm, 0.0)); }
+
+geometry::Workspace load_workspace(const po::variables_map& vm, const geometry::FreeSpaceOptions& options) {
   geometry::LoadReport report;
   const auto map = geometry::resolve_map(vm["map"].as<std::string>(), vm["maps-dir"].as<std::string>(), &report);
   for (const auto& w : report.warnings) std::cerr << "warning: " << w << "\n";

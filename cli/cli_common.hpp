@@ -42,6 +42,7 @@ nlohmann::json range_to_json(double range);
 // The options every command that works on a workspace shares: positional MAP, --maps-dir,
 // --relevance (polygon filter, off by default) and --robot-radius.
 void add_workspace_options(po::options_description& options, po::positional_options_description& positional);
+geometry::Workspace load_workspace(const po::variables_map& vm, const geometry::FreeSpaceOptions& options);
 geometry::Workspace load_workspace(const po::variables_map& vm);
 // The free-space options of those flags; `default_relevance` applies when --relevance is not given.
 // --filter paper|inside (UsageError otherwise).

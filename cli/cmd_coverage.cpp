@@ -1,9 +1,11 @@
 // vigil coverage MAP --guards FILE [--range D] [--disk-vertices K]
+#include <cmath>
 #include <iomanip>
 
 #include "cli/cli_common.hpp"
 #include "cli/guard_file.hpp"
 #include "common/input_error.hpp"
+#include "experiments/pipeline/pipeline.hpp"
 #include "geometry/visibility/coverage.hpp"
 
 namespace vigil::cli {
@@ -14,7 +16,10 @@ int run_coverage(const Args& args) {
     po::positional_options_description positional;
     add_workspace_options(options, positional);
     add_range_options(options);
-    options.add_options()("guards", po::value<std::string>()->required(), "JSON file {\"guards\": [[x, y], ...]}")(
+    options.add_options()("guards", po::value<std::string>()->required(),
+                          "JSON file {\"guards\": [[x, y], ...]}; a solution file (with \"range\") is checked with "
+                          "its own range, k and workspace (filter, robot radius; the raw W if it was repaired) "
+                          "unless given here, and its incomplete coverage is exit 4")(
         "tolerance", po::value<double>()->default_value(geometry::kDefaultAreaTolerance),
         "uncovered pieces up to this area (m^2) are slivers, not reported")(
         "require-complete", po::bool_switch(), "exit with status 4 unless the coverage is complete")(
@@ -23,11 +28,33 @@ int run_coverage(const Args& args) {
     if (!parse_args(args, "vigil coverage MAP --guards FILE [--range D|inf] [--disk-vertices K] [--json]", options,
                     positional, vm))
       return 0;
-    const auto range = range_model(vm);
+    auto range = range_model(vm);
     const double tolerance = vm["tolerance"].as<double>();
     if (!(tolerance >= 0)) throw UsageError("--tolerance must be non-negative");
-    auto guards = load_guards(vm["guards"].as<std::string>());
-    const auto workspace = load_workspace(vm);
+    const std::string file = vm["guards"].as<std::string>();
+    const auto document = read_json_file(file);
+    auto guards = experiments::solution_guards(document, file);
+    // A solution claims coverage for its own range and workspace: check that claim, not d = inf
+    // on the unfiltered map (issue 10 §2). Flags given here still win.
+    const bool solution = document.is_object() && document.contains("range");
+    auto free_space = free_space_options(vm, 0.0);
+    if (solution) {
+      const auto own = solution_range_model(document, file);
+      if (vm["range"].defaulted()) range.range = own.range;
+      if (vm["disk-vertices"].defaulted()) range.disk_vertices = own.disk_vertices;
+      if (const auto w = document.find("workspace"); w != document.end() && w->is_object()) {
+        if (vm["relevance"].defaulted() && w->contains("relevance") && (*w)["relevance"].is_number())
+          free_space.relevance = (*w)["relevance"].get<double>();
+        if (vm["robot-radius"].defaulted() && w->contains("robot_radius") && (*w)["robot_radius"].is_number())
+          free_space.robot_radius = (*w)["robot_radius"].get<double>();
+        if (vm["filter"].defaulted() && w->contains("filter") && (*w)["filter"] == "inside") free_space.inside_filter = true;
+        // A repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
+        if (vm["relevance"].defaulted() && experiments::repaired(document)) free_space.relevance = 0;
+      }
+      if (!(free_space.relevance >= 0) || !(free_space.robot_radius >= 0))
+        throw InputError(file, 0, "\"workspace\": relevance and robot_radius must be >= 0");
+    }
+    const auto workspace = load_workspace(vm, free_space);
     geometry::check_range("--range", range.range, workspace.diagonal, false);
     geometry::check_area_tolerance("--tolerance", tolerance, workspace.area);
     const geometry::VisibilityIndex index(workspace.polygons);
@@ -51,6 +78,7 @@ int run_coverage(const Args& args) {
         pieces.push_back({{"area", geometry::area(piece)}, {"outer", ring_json(piece.outer)}, {"holes", holes}});
       }
       print_json({{"guards", guards.size()},
+                  {"relevance", free_space.relevance},
                   {"range", range_to_json(range.range)},
                   {"disk_vertices", range.disk_vertices},
                   {"workspace_area", report.workspace_area},
@@ -60,11 +88,14 @@ int run_coverage(const Args& args) {
                   {"pieces", pieces}});
     } else {
       std::cout << std::setprecision(10) << "guards:           " << guards.size() << "\n"
+                << "range:            " << (std::isinf(range.range) ? std::string("inf") : std::to_string(range.range))
+                << (solution && vm["range"].defaulted() ? " (the solution's)" : "") << ", k = " << range.disk_vertices
+                << ", filter r = " << free_space.relevance << " m\n"
                 << "covered fraction: " << report.covered_fraction << "\n"
                 << "uncovered area:   " << report.uncovered_area << " m^2\n"
                 << "uncovered pieces: " << report.uncovered_pieces.size() << " (larger than " << tolerance << " m^2)\n";
     }
-    return report.complete() || !vm["require-complete"].as<bool>() ? 0 : 4;
+    return report.complete() || !(vm["require-complete"].as<bool>() || solution) ? 0 : 4;
   });
 }
 

@@ -134,6 +134,35 @@ TEST(Cli, CoverageOfAGuardFile) {
   EXPECT_NEAR(json_of(four)["covered_fraction"].get<double>(), 1.0, 1e-9);
 }
 
+// A solution file is checked for what it claims: its own range, k and workspace, and an
+// incomplete one is exit 4 without --require-complete (issue 10 §2). Before, `coverage` checked
+// d = inf on the unfiltered map and passed trivially.
+TEST(Cli, CoverageOfASolutionUsesItsRangeAndWorkspace) {
+  const fs::path dir = temp_dir();
+  const auto sol = (dir / "sol.json").string();
+  ASSERT_EQ(run_vigil("place generated:office:1 -a rds --range 2 --seed 1 -o " + sol).exit_code, 0);
+  const auto full = run_vigil("coverage generated:office:1 --guards " + sol + " --json");
+  ASSERT_EQ(full.exit_code, 0) << full.output;
+  EXPECT_EQ(json_of(full)["range"], 2.0);
+  EXPECT_EQ(json_of(full)["complete"], true);
+  nlohmann::json solution = nlohmann::json::parse(std::ifstream(sol));
+  const auto guards = solution["guards"];
+  ASSERT_GE(guards.size(), 2u);
+  std::size_t incomplete = 0;
+  for (std::size_t drop = 0; drop < guards.size() && drop < 8; ++drop) {
+    auto fewer = solution;
+    fewer["guards"].erase(drop);
+    const auto path = (dir / ("fewer" + std::to_string(drop) + ".json")).string();
+    std::ofstream(path) << fewer.dump();
+    const auto r = run_vigil("coverage generated:office:1 --guards " + path);
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.output;
+    incomplete += r.exit_code == 4;
+    // Checked at the solution's d = 2, not the old default d = inf.
+    if (r.exit_code == 4) EXPECT_NE(r.output.find("range:            2"), std::string::npos) << r.output;
+  }
+  EXPECT_GT(incomplete, 0u) << "no single guard of an RDS plan at d = 2 was needed";
+}
+
 TEST(Cli, CoverageRejectsBadGuardFiles) {
   const fs::path dir = temp_dir();
   write(dir / "room.txt", kRoom);
