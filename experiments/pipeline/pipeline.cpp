@@ -111,7 +111,9 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
       raw_map["guards_repair"] = repair.added;
       raw_map["repair_stats"] = repair.stats;
     }
-    const auto final_coverage = planners::raw_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, tol);
+    // Without a repair the final guards are the planned ones: one union of their views, not two.
+    const auto final_coverage =
+        spec.repair ? planners::raw_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, tol) : planned;
     raw_map["coverage"] = final_coverage.to_json();
     if (spec.repair)
       coverage = {{"covered_fraction", final_coverage.covered_fraction},
