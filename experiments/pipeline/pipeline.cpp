@@ -101,6 +101,7 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
     raw_map = {{"area", env.raw().area},
                {"repaired", spec.repair},
                {"planned", planned.to_json()}};
+    planners::RawCoverage final_coverage = planned;  // without a repair, the guards are the planned ones
     if (spec.repair) {
       const auto repair =
           planners::repair_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, spec.seed, tol);
@@ -110,10 +111,8 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
       raw_map["max_move"] = repair.max_move;
       raw_map["guards_repair"] = repair.added;
       raw_map["repair_stats"] = repair.stats;
+      final_coverage = repair.coverage;  // its own final verification, not a second union
     }
-    // Without a repair the final guards are the planned ones: one union of their views, not two.
-    const auto final_coverage =
-        spec.repair ? planners::raw_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, tol) : planned;
     raw_map["coverage"] = final_coverage.to_json();
     if (spec.repair)
       coverage = {{"covered_fraction", final_coverage.covered_fraction},

@@ -120,6 +120,9 @@ Repair repair_coverage(const geometry::Workspace& raw, const geometry::Visibilit
   if (!check.complete())
     throw PlannerError("repair: " + std::to_string(check.uncovered_area) + " m^2 of the raw workspace still unseen",
                        repair.stats);
+  repair.coverage.workspace_area = check.workspace_area;  // every guard lies in the raw W by now
+  repair.coverage.uncovered_area = check.uncovered_area;
+  repair.coverage.covered_fraction = check.covered_fraction;
   return repair;
 }
 

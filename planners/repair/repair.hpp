@@ -40,6 +40,7 @@ struct Repair {
   std::size_t added = 0;      // guards_repair: chosen greedily to see what the originals leave unseen
   double uncovered_before = 0;  // m² of the raw W the (moved) originals leave unseen
   nlohmann::json stats;       // the greedy core's work counters and rounds
+  RawCoverage coverage;       // the repaired set's coverage of the raw W (the final verification)
 };
 // Moves every guard outside the raw W to the nearest point of its boundary, then covers what is
 // still unseen of the raw W by the greedy set cover over dual samples (planners/greedy; its
