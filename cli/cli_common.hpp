@@ -48,6 +48,11 @@ geometry::Workspace load_workspace(const po::variables_map& vm);
 // --filter paper|inside (UsageError otherwise).
 bool inside_filter(const po::variables_map& vm);
 geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, double default_relevance);
+// The workspace a solution's guards were placed in: its "workspace" (relevance, filter, robot
+// radius) where the command line left the flag at its default, else free_space_options(vm,
+// default_relevance). Used by tour, coverage and draw. Throws InputError naming `file`.
+geometry::FreeSpaceOptions solution_free_space(const po::variables_map& vm, const nlohmann::json& solution,
+                                               const std::string& file, double default_relevance);
 
 // --range D|inf and --disk-vertices K.
 void add_range_options(po::options_description& options);

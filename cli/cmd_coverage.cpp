@@ -37,22 +37,13 @@ int run_coverage(const Args& args) {
     // A solution claims coverage for its own range and workspace: check that claim, not d = inf
     // on the unfiltered map (issue 10 §2). Flags given here still win.
     const bool solution = document.is_object() && document.contains("range");
-    auto free_space = free_space_options(vm, 0.0);
+    auto free_space = solution ? solution_free_space(vm, document, file, 0.0) : free_space_options(vm, 0.0);
     if (solution) {
       const auto own = solution_range_model(document, file);
       if (vm["range"].defaulted()) range.range = own.range;
       if (vm["disk-vertices"].defaulted()) range.disk_vertices = own.disk_vertices;
-      if (const auto w = document.find("workspace"); w != document.end() && w->is_object()) {
-        if (vm["relevance"].defaulted() && w->contains("relevance") && (*w)["relevance"].is_number())
-          free_space.relevance = (*w)["relevance"].get<double>();
-        if (vm["robot-radius"].defaulted() && w->contains("robot_radius") && (*w)["robot_radius"].is_number())
-          free_space.robot_radius = (*w)["robot_radius"].get<double>();
-        if (vm["filter"].defaulted() && w->contains("filter") && (*w)["filter"] == "inside") free_space.inside_filter = true;
-        // A repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
-        if (vm["relevance"].defaulted() && experiments::repaired(document)) free_space.relevance = 0;
-      }
-      if (!(free_space.relevance >= 0) || !(free_space.robot_radius >= 0))
-        throw InputError(file, 0, "\"workspace\": relevance and robot_radius must be >= 0");
+      // A repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
+      if (vm["relevance"].defaulted() && experiments::repaired(document)) free_space.relevance = 0;
     }
     const auto workspace = load_workspace(vm, free_space);
     geometry::check_range("--range", range.range, workspace.diagonal, false);

@@ -58,12 +58,7 @@ int run_draw(const Args& args) {
       solution = read_json_file(solution_path);
       if (!solution.is_object()) throw InputError(solution_path, 0, "expected a JSON object");
       // Guards were placed in the workspace the solution names; draw in that one unless told.
-      if (solution.contains("workspace") && solution["workspace"].is_object()) {
-        const auto& w = solution["workspace"];
-        if (vm["relevance"].defaulted() && w.contains("relevance") && w["relevance"].is_number()) free_space.relevance = w["relevance"].get<double>();
-        if (vm["robot-radius"].defaulted() && w.contains("robot_radius") && w["robot_radius"].is_number())
-          free_space.robot_radius = w["robot_radius"].get<double>();
-      }
+      free_space = solution_free_space(vm, solution, solution_path, experiments::kPaperRelevance);
       if (solution.contains("map") && solution["map"].is_string() &&
           std::filesystem::path(solution["map"].get<std::string>()).stem() != std::filesystem::path(vm["map"].as<std::string>()).stem())
         std::cerr << "warning: the solution was made for " << solution["map"].get<std::string>() << ", drawn on " << vm["map"].as<std::string>() << "\n";

@@ -87,21 +87,7 @@ int run_tour(const Args& args) {
 
     // The tour must run in the W the guards were placed in, so a solution's filter and radius win
     // over this command's defaults.
-    auto free_space = free_space_options(vm, 0.0);
-    if (solution.contains("workspace") && solution["workspace"].is_object()) {
-      const auto& w = solution["workspace"];
-      if (vm["relevance"].defaulted() && w.contains("relevance") && w["relevance"].is_number())
-        free_space.relevance = w["relevance"].get<double>();
-      if (vm["robot-radius"].defaulted() && w.contains("robot_radius") && w["robot_radius"].is_number())
-        free_space.robot_radius = w["robot_radius"].get<double>();
-      if (vm["filter"].defaulted() && w.contains("filter")) {
-        if (!w["filter"].is_string() || (w["filter"] != "paper" && w["filter"] != "inside"))
-          throw InputError(file, 0, "\"workspace.filter\" must be \"paper\" or \"inside\"");
-        free_space.inside_filter = w["filter"] == "inside";
-      }
-    }
-    if (!(free_space.relevance >= 0) || !(free_space.robot_radius >= 0))
-      throw InputError(file, 0, "\"workspace\": relevance and robot_radius must be >= 0");
+    const auto free_space = solution_free_space(vm, solution, file, 0.0);
     const auto env = load_environment(vm, free_space);
     try {
       experiments::add_tour(solution, env, spec);
