@@ -1,5 +1,7 @@
 #include "tsp/neighbours.hpp"
 
+#include "tsp/planar_grid.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <numeric>
@@ -9,13 +11,23 @@ namespace vigil::tsp {
 
 namespace {
 
-// Inserts (c, j) into a cost-sorted array of at most `cap` entries.
-void keep_best(std::vector<Neighbour>& best, int cap, int j, double c) {
+// A candidate with the rank that breaks ties in cost.
+struct Ranked {
+  int node;
+  double cost;
+  int tie;
+};
+
+// Inserts (j, c) into an array of at most `cap` entries sorted by (cost, tie): the result does
+// not depend on the order in which candidates arrive.
+void keep_best(std::vector<Ranked>& best, int cap, int j, double c, int tie) {
   if (cap <= 0) return;
-  if (static_cast<int>(best.size()) == cap && best.back().cost <= c) return;
-  if (static_cast<int>(best.size()) < cap) best.push_back({j, c});
-  else best.back() = {j, c};
-  for (std::size_t p = best.size() - 1; p > 0 && best[p - 1].cost > best[p].cost; --p) std::swap(best[p - 1], best[p]);
+  const auto before = [](const Ranked& a, const Ranked& b) { return std::tie(a.cost, a.tie) < std::tie(b.cost, b.tie); };
+  const Ranked candidate{j, c, tie};
+  if (static_cast<int>(best.size()) == cap && !before(candidate, best.back())) return;
+  if (static_cast<int>(best.size()) < cap) best.push_back(candidate);
+  else best.back() = candidate;
+  for (std::size_t p = best.size() - 1; p > 0 && before(best[p], best[p - 1]); --p) std::swap(best[p - 1], best[p]);
 }
 
 int quadrant_of(const Point& a, const Point& b) {
@@ -45,19 +57,24 @@ std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, in
   if (k <= 0) return lists;
   const auto by_cost = [](const Neighbour& a, const Neighbour& b) { return std::tie(a.cost, a.node) < std::tie(b.cost, b.node); };
   if (!cost.has_coordinates()) {
-    std::vector<Neighbour> nearest;
+    std::vector<Ranked> nearest;
     for (int i = 0; i < n; ++i) {
       nearest.clear();
       for (int j = 0; j < n; ++j)
-        if (j != i) keep_best(nearest, k, j, cost(i, j));
-      lists[i] = nearest;
+        if (j != i) keep_best(nearest, k, j, cost(i, j), j);
+      for (const Ranked& r : nearest) lists[i].push_back({r.node, r.cost});
     }
     return lists;
   }
   // Planar metrics are monotone in the squared Euclidean distance, so the selection runs on
-  // squared distances over an x-sorted sweep that stops once |dx| exceeds every list's worst
-  // entry; only the chosen neighbours are costed.
+  // squared distances over the cells of a bucket grid in square rings around the node, until no
+  // unvisited point can still enter a list; only the chosen neighbours are costed. Ties in
+  // distance (coincident points, lattices) are broken as the x-sorted sweep that came before the
+  // grid broke them, so that the lists, and every tour, stay what they were: by rank in
+  // (x, index) order, first the points after i in increasing rank, then those before it in
+  // decreasing rank.
   const auto& pts = cost.points();
+  const PlanarGrid grid(pts);
   std::vector<int> by_x(static_cast<std::size_t>(n));
   std::iota(by_x.begin(), by_x.end(), 0);
   std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return std::tie(pts[a].x, a) < std::tie(pts[b].x, b); });
@@ -65,38 +82,54 @@ std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, in
   for (int r = 0; r < n; ++r) rank[by_x[r]] = r;
   const int q = std::max(0, quadrant);
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<Neighbour> nearest;
-  std::vector<Neighbour> quad[4];
-  const auto worst = [](const std::vector<Neighbour>& v, int cap) { return static_cast<int>(v.size()) < cap ? kInf : v.back().cost; };
+  std::vector<Ranked> nearest;
+  std::vector<Ranked> quad[4];
+  // The largest squared distance a list still accepts (infinite while it is not full).
+  const auto worst = [](const std::vector<Ranked>& v, int cap) { return static_cast<int>(v.size()) < cap ? kInf : v.back().cost; };
   for (int i = 0; i < n; ++i) {
     nearest.clear();
     for (auto& qq : quad) qq.clear();
+    const Point& p = pts[i];
     const auto consider = [&](int j) {
-      const double dx = pts[j].x - pts[i].x, dy = pts[j].y - pts[i].y;
+      if (j == i) return;
+      const double dx = pts[j].x - p.x, dy = pts[j].y - p.y;
       const double d2 = dx * dx + dy * dy;
-      keep_best(nearest, k, j, d2);
-      if (q > 0) keep_best(quad[quadrant_of(pts[i], pts[j])], q, j, d2);
+      const int tie = rank[j] > rank[i] ? rank[j] - rank[i] : n + rank[i] - rank[j];
+      keep_best(nearest, k, j, d2, tie);
+      if (q > 0) keep_best(quad[quadrant_of(p, pts[j])], q, j, d2, tie);
     };
-    for (int r = rank[i] + 1; r < n; ++r) {
-      const double dx = pts[by_x[r]].x - pts[i].x;
-      const double limit = std::max({worst(nearest, k), q > 0 ? worst(quad[0], q) : 0.0, q > 0 ? worst(quad[1], q) : 0.0,
-                                     q > 0 && dx == 0 ? worst(quad[2], q) : 0.0});
-      if (dx * dx > limit) break;
-      consider(by_x[r]);
-    }
-    for (int r = rank[i] - 1; r >= 0; --r) {
-      const double dx = pts[i].x - pts[by_x[r]].x;
-      const double limit = std::max({worst(nearest, k), q > 0 ? worst(quad[2], q) : 0.0, q > 0 ? worst(quad[3], q) : 0.0,
-                                     q > 0 && dx == 0 ? worst(quad[0], q) : 0.0});
-      if (dx * dx > limit) break;
-      consider(by_x[r]);
+    const int cx = grid.column(p.x), cy = grid.row(p.y);
+    for (int r = 0;; ++r) {
+      grid.visit_ring(cx, cy, r, consider);
+      if (grid.covers_all(cx, cy, r)) break;
+      // Lower bounds on the distance from p to an unvisited point: overall, and in each quadrant
+      // (whose points lie beyond the block only on that quadrant's two sides). A side that already
+      // reaches past the bounding box has no point beyond it. The slack absorbs the rounding of
+      // the cell assignment, so that a tie at the block's edge is never cut off.
+      const PlanarGrid::Block b = grid.block(cx, cy, r);
+      const double slack = 1e-9 * (b.right - b.left);
+      const double l = b.left_done ? kInf : p.x - b.left, rr = b.right_done ? kInf : b.right - p.x;
+      const double lo = b.bottom_done ? kInf : p.y - b.bottom, hi = b.top_done ? kInf : b.top - p.y;
+      const auto beyond = [&](double a, double c) {
+        const double d = std::max(0.0, std::min(a, c) - slack);
+        return d * d;
+      };
+      bool done = beyond(std::min(l, rr), std::min(lo, hi)) > worst(nearest, k);
+      if (done && q > 0) {
+        // quadrant_of: 0 = (dx >= 0, dy > 0), 1 = (dx > 0, dy <= 0), 2 = (dx <= 0, dy < 0), 3 = (dx < 0, dy >= 0).
+        done = beyond(rr, hi) > worst(quad[0], q) && beyond(rr, lo) > worst(quad[1], q) &&
+               beyond(l, lo) > worst(quad[2], q) && beyond(l, hi) > worst(quad[3], q);
+      }
+      if (done) break;
     }
     std::vector<Neighbour>& out = lists[i];
-    for (auto& qq : quad) out.insert(out.end(), qq.begin(), qq.end());
+    for (auto& qq : quad)
+      for (const Ranked& r : qq) out.push_back({r.node, r.cost});
     // Fill up to k with the nearest not yet present; quadrant picks may push the list past k.
-    for (const Neighbour& nb : nearest) {
+    for (const Ranked& nb : nearest) {
       if (static_cast<int>(out.size()) >= k) break;
-      if (std::none_of(out.begin(), out.end(), [&](const Neighbour& o) { return o.node == nb.node; })) out.push_back(nb);
+      if (std::none_of(out.begin(), out.end(), [&](const Neighbour& o) { return o.node == nb.node; }))
+        out.push_back({nb.node, nb.cost});
     }
     for (Neighbour& nb : out) nb.cost = cost(i, nb.node);
     std::sort(out.begin(), out.end(), by_cost);

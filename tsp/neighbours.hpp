@@ -16,8 +16,8 @@ struct Neighbour {
 
 // For every node, up to `k` candidates sorted by cost: with coordinates, the `quadrant` nearest
 // in each of the four quadrants around the node first, filled up with the nearest overall;
-// without coordinates, the k nearest. (j in list(i) does not imply i in list(j).)
-// With coordinates an x-sorted sweep with pruning (no k-d tree needed); otherwise O(n^2).
+// without coordinates, the k nearest. (j in list(i) does not imply i in list(j).) With coordinates a bucket grid searched in rings, O(n k) on
+// well-spread points (tsp/planar_grid.hpp); otherwise O(n^2).
 std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, int k, int quadrant);
 
 // Greedy edge tour (shortest feasible edges first among the candidate edges, then fragments
