@@ -59,3 +59,65 @@ TEST(OneTree, TsplibBoundsWithinTenPercent) {
 }
 
 }  // namespace
+
+namespace {
+
+// The minimum 1-tree under c + pi over ALL pairs, by Prim written here (O(n^2)): the oracle for the
+// bound's final exact evaluation, which for planar costs searches a grid instead of all pairs.
+double all_pairs_one_tree(const CostFunction& c, const std::vector<double>& pi) {
+  const int n = c.size();
+  std::vector<double> key(static_cast<std::size_t>(n), INFINITY);
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  double total = 0;
+  key[1] = 0;
+  for (int step = 0; step < n - 1; ++step) {
+    int u = -1;
+    for (int v = 1; v < n; ++v)
+      if (!done[v] && (u < 0 || key[v] < key[u])) u = v;
+    done[u] = 1;
+    total += key[u];
+    for (int v = 1; v < n; ++v)
+      if (!done[v]) key[v] = std::min(key[v], c(u, v) + pi[u] + pi[v]);
+  }
+  std::vector<double> at0;
+  for (int v = 1; v < n; ++v) at0.push_back(c(0, v) + pi[0] + pi[v]);
+  std::sort(at0.begin(), at0.end());
+  double sum_pi = 0;
+  for (double p : pi) sum_pi += p;
+  return total + at0[0] + at0[1] - 2 * sum_pi;
+}
+
+void expect_exact_final_tree(Metric metric, const std::vector<Point>& p, const std::string& what, bool planar = true) {
+  const CostFunction c(metric, p);
+  OneTreeOptions o;
+  o.max_iterations = 60;  // a few penalty updates, so that pi is far from zero
+  const OneTreeBound b = one_tree_bound(c, o);
+  const double w = all_pairs_one_tree(c, b.pi);
+  const double expected = c.integral() ? std::ceil(w - 1e-6) : w;
+  EXPECT_NEAR(b.bound, expected, 1e-7 * std::abs(expected)) << what;
+  if (planar) EXPECT_TRUE(b.planar_final) << what << ": the grid search fell back to all pairs";
+}
+
+}  // namespace
+
+TEST(OneTree, FinalTreeIsTheAllPairsMinimumOnPlanarInstances) {
+  vigil::Rng rng(23);
+  for (int n : {200, 700}) {
+    std::vector<Point> uniform, clustered;
+    for (int i = 0; i < n; ++i) uniform.push_back({rng.uniform(0, 1e5), rng.uniform(0, 1e5)});
+    for (int i = 0; i < n; ++i) {
+      const int cluster = i % 4;
+      clustered.push_back({cluster * 1e6 + rng.uniform(0, 300), (cluster % 2) * 5e5 + rng.uniform(0, 300)});
+    }
+    const std::string size = " n=" + std::to_string(n);
+    expect_exact_final_tree(Metric::Euclidean, uniform, "uniform" + size);
+    expect_exact_final_tree(Metric::Euc2D, uniform, "uniform EUC_2D" + size);
+    expect_exact_final_tree(Metric::Att, uniform, "uniform ATT" + size);
+    // Tight clusters far apart: the largest tree edge spans the gap, so the radius holds whole
+    // clusters and the search may give way to Prim over all pairs; the value must agree either way.
+    expect_exact_final_tree(Metric::Ceil2D, clustered, "clusters CEIL_2D" + size, false);
+  }
+  std::vector<Point> line;
+  for (int i = 0; i < 300; ++i) line.push_back({static_cast<double>((i * 101) % 300), 0.0});
+  expect_exact_final_tree(Metric::Euc2D, line, "collinear");
+}

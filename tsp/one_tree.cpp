@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <tuple>
 
 #include "tsp/neighbours.hpp"
+#include "tsp/planar_grid.hpp"
 
 namespace vigil::tsp {
 
@@ -131,6 +133,124 @@ TreeValue sparse_one_tree(const SparseGraph& g, const std::vector<double>& pi, s
   return {total - 2 * sum_pi, true};
 }
 
+// The largest Euclidean distance between two points whose cost is at most c (planar metrics are
+// non-decreasing in it): EUC_2D rounds to nearest, CEIL_2D up, ATT is ceil-ish of e / sqrt(10).
+double euclidean_radius(Metric metric, double c) {
+  double r = c;
+  if (metric == Metric::Euc2D) r = c + 0.5;
+  else if (metric == Metric::Att) r = std::sqrt(10.0) * (c + 1.0);
+  return r * (1 + 1e-9) + 1e-9;
+}
+
+// The exact minimum 1-tree under c(i,j) + pi_i + pi_j for planar costs, without all n^2 pairs.
+// The minimum spanning tree of the sparse graph on nodes 1..n-1 (candidates and tour edges, so
+// connected) has a largest edge B. Every edge of the complete graph's minimum spanning tree is a
+// cheapest edge across some cut, which the sparse tree also crosses with an edge of at most B, so
+// it weighs at most B; hence the spanning tree of the edges of weight <= B alone is a minimum one
+// of the complete graph. Such an edge has c(u,v) <= B - pi_u - min(pi), so a grid search around
+// u within that Euclidean radius finds them all. Returns false (and leaves `w` alone) when that
+// edge set would exceed `max_edges`, e.g. for tight clusters far apart; the caller then runs Prim
+// over all pairs.
+bool planar_one_tree(const CostFunction& cost, const SparseGraph& g, const std::vector<double>& pi,
+                     std::size_t max_edges, double& w) {
+  const int n = cost.size();
+  // B: Prim over the sparse graph, nodes 1..n-1, keeping the largest edge taken.
+  std::vector<double> key(static_cast<std::size_t>(n), kInf);
+  std::vector<char> in_tree(static_cast<std::size_t>(n), 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  key[1] = 0;
+  heap.push({0.0, 1});
+  double largest = 0;
+  int count = 0;
+  while (!heap.empty()) {
+    const auto [k, u] = heap.top();
+    heap.pop();
+    if (in_tree[u] || k > key[u]) continue;
+    in_tree[u] = 1;
+    ++count;
+    largest = std::max(largest, k);
+    for (const Neighbour& nb : g.adj[u]) {
+      const int v = nb.node;
+      if (v == 0 || in_tree[v]) continue;
+      const double c = nb.cost + pi[u] + pi[v];
+      if (c < key[v]) {
+        key[v] = c;
+        heap.push({c, v});
+      }
+    }
+  }
+  if (count < n - 1) return false;
+  double pi_min = kInf;
+  for (int v = 1; v < n; ++v) pi_min = std::min(pi_min, pi[v]);
+
+  struct Edge {
+    double c;
+    int a, b;
+  };
+  std::vector<Edge> edges;
+  const auto& pts = cost.points();
+  const PlanarGrid grid(pts);
+  for (int u = 1; u < n; ++u) {
+    const double reach = largest - pi[u] - pi_min;
+    if (reach < 0) continue;
+    const double radius = euclidean_radius(cost.metric(), reach);
+    const Point& p = pts[u];
+    const int cx = grid.column(p.x), cy = grid.row(p.y);
+    bool too_many = false;
+    for (int r = 0;; ++r) {
+      grid.visit_ring(cx, cy, r, [&](int v) {
+        if (v <= u) return;  // each pair once, node 0 apart
+        const double dx = pts[v].x - p.x, dy = pts[v].y - p.y;
+        if (dx * dx + dy * dy > radius * radius) return;
+        const double c = cost(u, v) + pi[u] + pi[v];
+        if (c <= largest) edges.push_back({c, u, v});
+      });
+      if (edges.size() > max_edges) {
+        too_many = true;
+        break;
+      }
+      if (grid.covers_all(cx, cy, r)) break;
+      const PlanarGrid::Block b = grid.block(cx, cy, r);
+      const double slack = 1e-9 * (b.right - b.left);
+      double beyond = kInf;
+      if (!b.left_done) beyond = std::min(beyond, p.x - b.left);
+      if (!b.right_done) beyond = std::min(beyond, b.right - p.x);
+      if (!b.bottom_done) beyond = std::min(beyond, p.y - b.bottom);
+      if (!b.top_done) beyond = std::min(beyond, b.top - p.y);
+      if (beyond - slack > radius) break;
+    }
+    if (too_many) return false;
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return std::tie(x.c, x.a, x.b) < std::tie(y.c, y.a, y.b); });
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  const auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  double total = 0;
+  int joined = 0;
+  for (const Edge& e : edges) {
+    const int a = find(e.a), b = find(e.b);
+    if (a == b) continue;
+    parent[a] = b;
+    total += e.c;
+    if (++joined == n - 2) break;
+  }
+  if (joined != n - 2) return false;  // cannot happen by the argument above; Prim decides then
+  double e1 = kInf, e2 = kInf;
+  for (int v = 1; v < n; ++v) {
+    const double c = cost(0, v) + pi[0] + pi[v];
+    if (c < e1) e2 = e1, e1 = c;
+    else if (c < e2) e2 = c;
+  }
+  double sum_pi = 0;
+  for (double x : pi) sum_pi += x;
+  w = total + e1 + e2 - 2 * sum_pi;
+  return true;
+}
+
 double round_bound(const CostFunction& cost, double w) {
   // Optimal tours of integral instances have integral length; 1e-6 absorbs summation noise.
   return cost.integral() ? std::ceil(w - 1e-6) : w;
@@ -221,7 +341,13 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
     first = false;
   }
   double w = best_w;
-  if (!dense) w = dense_one_tree(cost, best_pi, degree).w;  // exact: a valid bound for these penalties
+  // Exact over the complete graph: a valid bound for these penalties (the iterations above ran on
+  // the sparse graph, whose 1-tree may weigh more than the complete graph's).
+  if (!dense) {
+    const std::size_t max_edges = 64 * static_cast<std::size_t>(n);
+    result.planar_final = cost.has_coordinates() && planar_one_tree(cost, graph, best_pi, max_edges, w);
+    if (!result.planar_final) w = dense_one_tree(cost, best_pi, degree).w;
+  }
   result.bound = round_bound(cost, w);
   result.pi = best_pi;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

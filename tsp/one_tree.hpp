@@ -26,11 +26,16 @@ struct OneTreeBound {
   int iterations = 0;
   double seconds = 0;
   bool tour_found = false;  // the best 1-tree was a tour: the bound is the optimum
+  // How the final exact 1-tree was found for n > 150: over the grid-searched edges of planar costs
+  // (one_tree.cpp, planar_one_tree) or by Prim over all n^2 pairs.
+  bool planar_final = false;
 };
 
 // For n <= 150 every iteration builds the exact 1-tree in O(n^2). For larger n the iterations
 // use a sparse candidate graph (O(m log n) each) and the returned bound is re-evaluated once
-// exactly with the best penalties, so it stays a true lower bound.
+// exactly with the best penalties, so it stays a true lower bound: over all pairs within a radius
+// that provably holds every edge of the complete graph's minimum tree (planar costs), or by Prim
+// over all pairs.
 OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& options = {});
 
 }  // namespace vigil::tsp
