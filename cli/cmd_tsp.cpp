@@ -14,7 +14,9 @@ int run_tsp(const Args& args) {
     po::options_description options("options");
     options.add_options()("file", po::value<std::string>()->required(), "TSPLIB instance (TYPE: TSP)")(
         "seed", seed_value(), "random seed")(
-        "time-limit", po::value<double>()->default_value(0), "seconds for the search (0: no limit)")(
+        "time-limit", po::value<double>()->default_value(0),
+        "seconds for the whole solve, set-up included (0: no limit); with the bound on, 80 % go to the "
+        "tour and 20 % to the bound's subgradient iterations, plus its one final exact 1-tree")(
         "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern)")(
         "mak-morton", "also grow LK moves from the other end (slower, better tours)")(
         "no-bound", "skip the 1-tree lower bound")("json", "print JSON (includes the tour)")(
@@ -34,9 +36,12 @@ int run_tsp(const Args& args) {
     const tsp::TsplibInstance inst = tsp::read_tsplib(file);
     tsp::LkOptions lk;
     lk.seed = vm["seed"].as<Seed>().value;
-    lk.time_limit = time_limit;
     lk.kicks = kicks;
     lk.lower_bound = vm.count("no-bound") == 0;
+    // One budget for the command: the tour's search counts from before the candidate lists, and
+    // the bound's iterations get the rest, so that --time-limit T ends near T (issue 9 item 4).
+    lk.time_limit = lk.lower_bound ? 0.8 * time_limit : time_limit;
+    lk.bound_time_limit = lk.lower_bound ? 0.2 * time_limit : 0;
     lk.mak_morton = vm.count("mak-morton") > 0;
     const tsp::TspResult r = tsp::solve_tsp(inst.cost, lk);
     if (vm.count("output"))

@@ -88,6 +88,13 @@ class ChainedLk {
 
   double length() const { return length_; }
   std::vector<int> order() const { return tour_.order(); }
+  // A wall-clock end for the search (the caller's time limit): the queue stops being worked once
+  // it has passed. Every move applied so far shortened the tour, so the tour stays valid.
+  void set_deadline(Clock::time_point deadline) {
+    deadline_ = deadline;
+    has_deadline_ = true;
+  }
+  bool past_deadline() const { return has_deadline_ && Clock::now() > deadline_; }
 
   // Lin-Kernighan from every node until no improving move is left (don't-look bits as a queue).
   void optimise_all() {
@@ -144,7 +151,9 @@ class ChainedLk {
         queue_head_ = 0;
       }
       improve_from(t1);
+      if (has_deadline_ && (++pops_ & 63) == 0 && past_deadline()) break;
     }
+    for (std::size_t k = queue_head_; k < queue_.size(); ++k) queued_[queue_[k]] = 0;
     queue_.clear();
     queue_head_ = 0;
   }
@@ -376,6 +385,9 @@ class ChainedLk {
   std::vector<std::pair<int, int>> added_;
   double best_gain_ = 0;
   std::size_t best_size_ = 0;
+  Clock::time_point deadline_{};
+  bool has_deadline_ = false;
+  std::uint64_t pops_ = 0;
 };
 
 // Rotates the tour to start at node 0 (a canonical form for callers and tests).
@@ -436,6 +448,10 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
   TspResult result;
   std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
   ChainedLk lk(cost, cand, initial, options);
+  // The time limit counts from the solve's start, so it covers the candidate lists and the start
+  // tour as well as the search.
+  if (options.time_limit > 0)
+    lk.set_deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit)));
   lk.optimise_all();
   const long long kicks = options.kicks < 0 ? n : options.kicks;
   for (long long k = 0; k < kicks; ++k) {
