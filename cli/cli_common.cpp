@@ -11,13 +11,15 @@
 namespace vigil::cli {
 
 bool parse_args(const Args& args, const std::string& usage, const po::options_description& options,
-                const po::positional_options_description& positional, po::variables_map& vm) {
+                const po::positional_options_description& positional, po::variables_map& vm,
+                const std::string& epilog) {
   po::options_description all(options);
   all.add_options()("help,h", "show this help");
   try {
     po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
     if (vm.count("help")) {
       std::cout << "usage: " << usage << "\n\n" << all << "\n";
+      if (!epilog.empty()) std::cout << epilog << "\n";
       return false;
     }
     po::notify(vm);

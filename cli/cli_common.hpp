@@ -30,9 +30,11 @@ struct ExitError : std::runtime_error {
 };
 
 // Parses `args` against `options` (+ positional names). Handles --help by printing `usage` and
-// the option list; returns false then. Unknown options and missing required ones throw UsageError.
+// the option list (then `epilog`, e.g. the planner parameters); returns false then. Unknown
+// options and missing required ones throw UsageError.
 bool parse_args(const Args& args, const std::string& usage, const po::options_description& options,
-                const po::positional_options_description& positional, po::variables_map& vm);
+                const po::positional_options_description& positional, po::variables_map& vm,
+                const std::string& epilog = "");
 
 // A visibility range: a non-negative number of metres, or "inf". Throws UsageError otherwise.
 double parse_range(const std::string& text, const std::string& option_name);

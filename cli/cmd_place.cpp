@@ -3,6 +3,7 @@
 // Stage 4, sensor placement (ALGORITHMS.md §3, §5, §6). The solution file is deterministic for
 // a seed apart from wall-clock times, which live only under "timing_s" keys.
 #include "cli/job_options.hpp"
+#include "planners/registry.hpp"
 
 namespace vigil::cli {
 
@@ -26,7 +27,7 @@ int run_place(const Args& args) {
                     "on its standard output, verified exactly like a built-in planner's; its standard error is kept\n"
                     "(last 64 KiB) as the solution's \"log\". Try:\n"
                     "  vigil place generated:office:1 --range 5 --command \"python3 examples/planners/grid.py\" -o s.json",
-                    options, positional, vm))
+                    options, positional, vm, planners::params_help()))
       return 0;
     const auto spec = placement_spec(vm);  // bad flags fail before the map is loaded
     const auto env = load_environment(vm, free_space_options(vm, experiments::kPaperRelevance));

@@ -2,6 +2,7 @@
 // The whole inspection-planning problem in one call (ALGORITHMS.md §1-§7): `vigil place`, then
 // `vigil tour` on the same loaded workspace; the output is the solution with its "tour".
 #include "cli/job_options.hpp"
+#include "planners/registry.hpp"
 #include "common/input_error.hpp"
 
 namespace vigil::cli {
@@ -20,7 +21,7 @@ int run_plan(const Args& args) {
                     "vigil plan MAP --algorithm ALG|--command \"PROGRAM ARG...\" [vigil place flags] [--tsp-seed S]\n"
                     "           [--time-limit T] [--kicks K]\n"
                     "           -o SOLUTION.json\n--command: an external planner, as in vigil place --help (planners/EXTERNAL.md).\nThe polygon filter defaults to the paper's r = 5 cm here.",
-                    options, positional, vm))
+                    options, positional, vm, planners::params_help()))
       return 0;
     const auto placement = placement_spec(vm);
     const auto tour = tour_spec(vm, "tsp-seed");

@@ -43,11 +43,10 @@ void add_placement_options(po::options_description& options) {
       "with --command: seconds before the planner's process group gets SIGTERM, then SIGKILL 2 s later "
       "(default 600)")(
       "seed", seed_value(), "random seed of the placement (RDS, BP, greedy)")(
-      "samples", po::value<int>(), "RDS: samples m (default 25); BP: samples of Parts II-III (default 1); greedy: "
-      "points drawn in U per round (default 20)")(
-      "boundary", po::value<double>(), "BP: boundary distance b in metres (default min(d, 1 m))")(
-      "mu-interior", po::value<double>(), "BP: mu_I of the interior part (default 0.66)")(
-      "mu-exterior", po::value<double>(), "BP: mu_E of the exterior part (default 0.66)")(
+      "samples", po::value<int>(), "the same as --param samples=M (RDS: m; BP: m of Parts II-III; greedy: points per round)")(
+      "boundary", po::value<double>(), "the same as --param boundary=B (BP: boundary distance b in metres)")(
+      "mu-interior", po::value<double>(), "the same as --param mu_interior=X (BP: mu_I)")(
+      "mu-exterior", po::value<double>(), "the same as --param mu_exterior=X (BP: mu_E)")(
       "reduce", po::bool_switch(), "run Part IV guard reduction (CPP-opt, RDS-opt; BP's default)")(
       "no-reduce", po::bool_switch(), "no guard reduction (CPP's and RDS's default; BP-notopt)")(
       "no-repair", po::bool_switch(),
@@ -55,10 +54,8 @@ void add_placement_options(po::options_description& options) {
       "checked in the unfiltered map (shrunk by the robot radius only); what they leave unseen there is "
       "covered by extra guards (raw_map.guards_repair) and the tour is computed there")(
       "param", po::value<std::vector<std::string>>()->composing(),
-      "planner parameter KEY=VALUE (repeatable; configs/SCHEMA.md lists them), e.g. CPP's partition=trapezoids "
-      "(the paper's Seidel trapezoidal decomposition), trapezoids_merged, hertel_mehlhorn (the planner's default) "
-      "or triangles; Part IV's reduce_uncovered=unpaired (default, the literal step 4) or others; BP's "
-      "large_region_circle=vertices (default) or arc and small_region_target=component (default) or part");
+      "planner parameter KEY=VALUE (repeatable): every planner's parameters are listed at the end of this "
+      "help and in configs/SCHEMA.md, e.g. CPP's partition=trapezoids (the paper's Seidel trapezoidal decomposition)");
 }
 
 experiments::PlacementSpec placement_spec(const po::variables_map& vm) {

@@ -25,6 +25,7 @@ const std::map<std::string, std::pair<int (*)(const vigil::cli::Args&), const ch
       {"report", {run_report, "one self-contained HTML page of a sweep: tables beside the paper's, figures: vigil report DIR"}},
       {"draw", {run_draw, "draw a map with guards, visibility/coverage and tour -> OUT.svg|.png|.pdf"}},
       {"tsp", {run_tsp, "solve a TSPLIB instance with chained Lin-Kernighan"}},
+      {"params", {run_params, "every planner's parameters: type, allowed values, default, meaning"}},
   };
   return table;
 }

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "common/parameter_error.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "geometry/visibility/range_model.hpp"
 #include "geometry/visibility/visibility.hpp"
+#include "planners/params.hpp"
 
 namespace vigil::planners {
 
@@ -40,11 +40,6 @@ struct Placement {
   nlohmann::json stats = nlohmann::json::object();
 };
 
-// A wrong or unknown parameter (name or type); front ends report it as a usage error.
-struct ParamError : ParameterError {
-  explicit ParamError(const std::string& problem) : ParameterError("", problem) {}
-};
-
 // A planner that could not finish (e.g. its retry cap was hit) or whose result failed coverage
 // verification. The message says why; `stats` holds what the planner had gathered.
 struct PlannerError : std::runtime_error {
@@ -56,11 +51,12 @@ struct PlannerError : std::runtime_error {
 class GuardPlanner {
  public:
   virtual ~GuardPlanner() = default;
-  // Every parameter with its default value; the registry rejects keys not listed here.
-  virtual Params default_params() const = 0;
-  // The value checks that need no workspace (enum names, lower bounds), in one place: the
-  // registry runs them when it resolves parameters (so `vigil sweep --dry-run` refuses a
-  // misspelt value with its JSON path) and place() runs them again. Throws ParamError.
+  // Every parameter, declared once (planners/params.hpp): the registry rejects keys not listed
+  // here and values outside their declared type, bounds and choices, when it resolves parameters
+  // (so `vigil sweep --dry-run` refuses a misspelt value with its JSON path).
+  virtual ParamSpecs param_specs() const = 0;
+  Params default_params() const { return defaults_of(param_specs()); }
+  // Checks across parameters that one declaration cannot state (none so far); throws ParamError.
   virtual void check_params(const Params& resolved) const { (void)resolved; }
   // `input.params` holds every key of default_params() (already resolved).
   virtual Placement place(const PlannerInput& input) const = 0;

@@ -57,63 +57,132 @@ std::unique_ptr<GuardPlanner> make_planner(const std::string& name) {
   return it->second();
 }
 
-Params common_params() {
-  return {{"reduce", false},
-          {"reduce_rule0", false},
-          {"reduce_passes", 1},
-          {"reduce_uncovered", "unpaired"},
-          {"area_tolerance", geometry::kDefaultAreaTolerance}};
+ParamSpecs common_param_specs() {
+  return {
+      {.name = "reduce",
+       .default_value = false,
+       .doc = "Part IV guard reduction afterwards (§4.3; CPP-opt, RDS-opt; ALGORITHMS.md §6.8)"},
+      {.name = "reduce_rule0",
+       .default_value = false,
+       .doc = "Part IV option, not in the paper: drop fully redundant pairs first"},
+      {.name = "reduce_passes",
+       .default_value = 1,
+       .min = 1,
+       .max = 100,
+       .doc = "Part IV passes; more than 1 is not in the paper"},
+      {.name = "reduce_uncovered",
+       .default_value = "unpaired",
+       .choices = {"unpaired", "others"},
+       .doc = "Part IV's U: W minus the unpaired guards' views (step 4, literal), or minus what every other current "
+              "guard sees (the sentence before the procedure); README 'Readings of §4.3'"},
+      {.name = "area_tolerance",
+       .default_value = geometry::kDefaultAreaTolerance,
+       .min = 0,
+       .doc = "epsilon_A in m^2: uncovered pieces below it count as covered, in the planners and the verification; at "
+              "most max(1e-6 m^2, 1e-4 of the area of W)"},
+  };
+}
+
+Params common_params() { return defaults_of(common_param_specs()); }
+
+ParamSpecs all_param_specs(const GuardPlanner& planner) {
+  ParamSpecs specs = planner.param_specs();
+  for (const ParamSpec& common : common_param_specs()) {
+    bool declared = false;
+    for (const ParamSpec& own : specs) declared = declared || own.name == common.name;
+    if (!declared) specs.push_back(common);
+  }
+  return specs;
 }
 
 namespace {
-Params resolve_against(const Params& defaults, const std::string& name, const Params& overrides);
-}
-
-// The checks of the parameters plan_guards itself reads, then the planner's own.
-static void check_resolved(const GuardPlanner& planner, const Params& resolved) {
-  if (resolved["reduce_passes"].get<int>() < 1) throw ParamError("reduce_passes must be at least 1");
-  try {
-    parse_reduce_uncovered(resolved["reduce_uncovered"].get<std::string>());
-  } catch (const std::invalid_argument& e) {
-    throw ParamError(e.what());
-  }
-  planner.check_params(resolved);
+Params resolve_against(const ParamSpecs& specs, const std::string& name, const Params& overrides);
 }
 
 Params resolve_params(const std::string& name, const Params& overrides) {
   const auto planner = make_planner(name);
-  Params resolved = resolve_against(planner->default_params(), name, overrides);
-  check_resolved(*planner, resolved);
+  Params resolved = resolve_against(all_param_specs(*planner), name, overrides);
+  planner->check_params(resolved);
   return resolved;
 }
 
 namespace {
-Params resolve_against(const Params& defaults, const std::string& name, const Params& overrides) {
-  Params resolved = defaults;
-  const Params common = common_params();  // named: items() must not outlive its object
-  // A planner may override a common default (BP reduces by default, ALGORITHMS.md §6.8).
-  for (const auto& [key, value] : common.items())
-    if (!resolved.contains(key)) resolved[key] = value;
+Params resolve_against(const ParamSpecs& specs, const std::string& name, const Params& overrides) {
+  Params resolved = defaults_of(specs);
   if (!overrides.is_null() && !overrides.is_object()) throw ParamError("parameters must be a JSON object");
   if (overrides.is_null()) return resolved;
   for (const auto& [key, value] : overrides.items()) {
-    if (!resolved.contains(key)) {
+    const ParamSpec* spec = nullptr;
+    for (const ParamSpec& s : specs)
+      if (s.name == key) spec = &s;
+    if (!spec) {
       std::string known;
-      for (const auto& item : resolved.items()) known += (known.empty() ? "" : ", ") + item.key();
+      for (const ParamSpec& s : specs) known += (known.empty() ? "" : ", ") + s.name;
       throw ParamError("algorithm '" + name + "' has no parameter '" + key + "' (known: " + known + ")");
     }
     if (value.is_number_float() && !std::isfinite(value.get<double>()))
       throw ParamError("parameter '" + key + "' of '" + name + "' must be a finite number, got " +
                        std::to_string(value.get<double>()));
-    if (!same_kind(value, resolved[key]))
-      throw ParamError("parameter '" + key + "' of '" + name + "' expects a value like " + resolved[key].dump() +
-                       ", got " + value.dump());
+    if (!same_kind(value, spec->default_value))
+      throw ParamError("parameter '" + key + "' of '" + name + "' expects " + type_name(*spec) + " (like " +
+                       spec->default_value.dump() + "), got " + value.dump());
     // Keep a float default a float, so that the solution file prints the same type.
-    resolved[key] = resolved[key].is_number_float() ? nlohmann::json(value.get<double>()) : value;
+    const nlohmann::json v = spec->default_value.is_number_float() ? nlohmann::json(value.get<double>()) : value;
+    try {
+      check_value(*spec, v);
+    } catch (const ParamError& e) {
+      throw ParamError("parameter '" + key + "' of '" + name + "': " + e.what());
+    }
+    resolved[key] = v;
   }
   return resolved;
 }
+
+// A table cell: | and newlines would break the row.
+std::string cell(std::string text) {
+  for (char& c : text)
+    if (c == '|' || c == '\n') c = ' ';
+  return text;
+}
+
+std::string default_text(const ParamSpec& spec) {
+  if (spec.default_value.is_number_float()) {
+    std::ostringstream out;
+    out.precision(12);
+    out << spec.default_value.get<double>();
+    return out.str();
+  }
+  return spec.default_value.dump();
+}
 }  // namespace
+
+std::string params_markdown() {
+  std::ostringstream out;
+  out << "| planner | parameter | type and values | default | meaning |\n|---|---|---|---|---|\n";
+  for (const ParamSpec& s : common_param_specs())
+    out << "| all | `" << s.name << "` | " << cell(value_domain(s)) << " | `" << default_text(s) << "` | "
+        << cell(s.doc) << " |\n";
+  for (const auto& name : planner_names()) {
+    const auto planner = make_planner(name);
+    for (const ParamSpec& s : planner->param_specs())
+      out << "| " << name << " | `" << s.name << "` | " << cell(value_domain(s)) << " | `" << default_text(s)
+          << "` | " << cell(s.doc) << " |\n";
+  }
+  return out.str();
+}
+
+std::string params_help() {
+  std::ostringstream out;
+  out << "Planner parameters (--param NAME=VALUE; configs: an algorithm's \"params\"):\n";
+  const auto block = [&out](const std::string& who, const ParamSpecs& specs) {
+    out << "  " << who << ":\n";
+    for (const ParamSpec& s : specs)
+      out << "    " << s.name << " = " << default_text(s) << "  (" << value_domain(s) << ")  " << s.doc << "\n";
+  };
+  block("every planner", common_param_specs());
+  for (const auto& name : planner_names()) block(name, make_planner(name)->param_specs());
+  return out.str();
+}
 
 PlanResult plan_guards(const std::string& name, const PlannerInput& input) {
   return plan_guards(*make_planner(name), name, input);
@@ -129,8 +198,8 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     result.params = input.params.is_null() ? Params::object() : input.params;
     harness = common_params();
   } else {
-    result.params = resolve_against(planner.default_params(), name, input.params);
-    check_resolved(planner, result.params);
+    result.params = resolve_against(all_param_specs(planner), name, input.params);
+    planner.check_params(result.params);
     harness = result.params;
   }
   PlannerInput resolved{input.workspace, input.index, input.range, result.params, input.seed};
@@ -159,7 +228,6 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     options.area_tolerance = tolerance;
     options.rule0 = harness["reduce_rule0"].get<bool>();
     options.passes = harness["reduce_passes"].get<int>();
-    if (options.passes < 1) throw ParamError("reduce_passes must be at least 1");
     try {
       options.uncovered = parse_reduce_uncovered(harness["reduce_uncovered"].get<std::string>());
     } catch (const std::invalid_argument& e) {

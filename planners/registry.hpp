@@ -19,16 +19,23 @@ std::vector<std::string> planner_names();  // sorted
 // Throws ParamError for an unknown name.
 std::unique_ptr<GuardPlanner> make_planner(const std::string& name);
 
-// Parameters every run accepts on top of the planner's own, handled by plan_guards:
-//   reduce (false)          run Part IV guard reduction afterwards (CPP-opt, RDS-opt)
-//   reduce_rule0 (false)    reduction option (not in the paper): drop fully redundant pairs
-//   reduce_passes (1)       reduction passes; > 1 is not in the paper
-//   area_tolerance (ε_A)    sliver tolerance of every "area > 0" test and of the verification
+// Parameters every run accepts on top of the planner's own, handled by plan_guards: Part IV
+// (reduce, reduce_rule0, reduce_passes, reduce_uncovered) and the area tolerance ε_A.
+ParamSpecs common_param_specs();
 Params common_params();
+// What a planner accepts: its own declarations, then the common ones it does not redeclare (a
+// planner may change a common default: BP reduces by default, ALGORITHMS.md §6.8).
+ParamSpecs all_param_specs(const GuardPlanner& planner);
 
-// The planner's defaults and common_params(), overridden by `overrides`. Throws ParamError for a
-// key no one knows or a value whose JSON type differs from the default's (ints pass as numbers).
+// The planner's defaults and the common ones, overridden by `overrides`. Throws ParamError for a
+// key no one knows, a value whose JSON type differs from the declared one (an integer passes for
+// a number) or a value outside its declared bounds or choices.
 Params resolve_params(const std::string& name, const Params& overrides);
+
+// Every planner's parameters as a Markdown table (configs/SCHEMA.md embeds it; a test compares),
+// and as plain text for `--help`.
+std::string params_markdown();
+std::string params_help();
 
 struct PlanResult {
   Placement placement;

@@ -373,7 +373,7 @@ TEST(CliSweep, BadConfigsAndCommandLinesGiveMessageAndExitCode) {
   const std::string ok_algorithms = R"("algorithms": [{"label": "CPP", "planner": "cpp"}], "seeds": 1)";
   const std::vector<Case> cases = {
       {R"({"maps": ["generated:office:1"], "ranges": [5], "algorithms": [{"label": "R", "planner": "rds", "params": {"samples": 0}}], "seeds": 1})",
-       "", "$.algorithms[0].params.samples: expected integer >= 1, got 0", 1},
+       "", "$.algorithms[0].params.samples: expected integer in [1, 10000], got 0", 1},
       {R"({"maps": ["no/such/map.txt"], "ranges": [5], )" + ok_algorithms + "}", "", "$.maps[0]: ", 1},
       {R"({"maps": ["generated:office:1"], "ranges": [-5], )" + ok_algorithms + "}", "", "$.ranges[0]: expected a range in metres > 0", 1},
       {R"({"maps": ["generated:office:1"], "ranges": [5], "extra": 1, )" + ok_algorithms + "}", "", "$: unknown key \"extra\"", 1},

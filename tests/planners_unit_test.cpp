@@ -187,7 +187,7 @@ TEST(PlannersRegistry, RejectsUnknownAlgorithmAndParameters) {
 
 // A planner that forgets part of an L-shaped room: plan_guards must refuse its result.
 struct OneCornerPlanner final : GuardPlanner {
-  Params default_params() const override { return Params::object(); }
+  ParamSpecs param_specs() const override { return {}; }
   Placement place(const PlannerInput&) const override { return {{{0.5, 0.5}}, {}}; }
 };
 

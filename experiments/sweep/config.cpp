@@ -166,50 +166,41 @@ json boundary_json(const std::vector<BoundaryRule>& rules) {
   return out;
 }
 
-// Value constraints of the planner parameters whose type alone does not make them valid.
-struct ParamBound {
-  const char* key;
-  double min;
-  bool strict;
-};
-constexpr ParamBound kParamBounds[] = {
-    {"samples", 1, false},        {"reduce_passes", 1, false}, {"max_retries", 1, false},
-    {"max_failures", 1, false},   {"max_depth", 1, false},     {"area_tolerance", 0, false},
-    {"boundary", 0, false},       {"mu_interior", 0, true},    {"mu_exterior", 0, true},
-    {"length_tolerance", 0, true}, {"interior_fallback_after", 0, false},
-};
-
+// Checked against the planner's declarations (planners/params.hpp), each value at its own path.
 json algorithm_params(const Node& node, const std::string& planner) {
   if (!node.value().is_object()) node.fail("expected an object of planner parameters, got " + node.type());
-  const json defaults = planners::resolve_params(planner, json::object());
+  const planners::ParamSpecs specs = planners::all_param_specs(*planners::make_planner(planner));
   json params = json::object();
   for (const auto& [key, value] : node.value().items()) {
     const Node p = node.at(key);
-    if (!defaults.contains(key)) {
+    const planners::ParamSpec* spec = nullptr;
+    for (const auto& s : specs)
+      if (s.name == key) spec = &s;
+    if (!spec) {
       std::string known;
-      for (const auto& item : defaults.items()) known += (known.empty() ? "" : ", ") + item.key();
+      for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
       p.fail("planner \"" + planner + "\" has no parameter \"" + key + "\" (known: " + known + ")");
     }
     json v = value;
+    const json& d = spec->default_value;
     // JSON has one number type; a float parameter written as 1 means 1.0.
-    if (defaults[key].is_number_float() && v.is_number_integer()) v = v.get<double>();
-    const json& d = defaults[key];
+    if (d.is_number_float() && v.is_number_integer()) v = v.get<double>();
     if (d.is_number_integer() && !v.is_number_integer())
       p.fail("expected an integer, got " + (v.is_number() ? v.dump() : std::string(v.type_name())));
     if (d.is_number_float() && !v.is_number()) p.fail("expected a number, got " + std::string(v.type_name()));
-    for (const auto& bound : kParamBounds)
-      if (key == bound.key) {
-        if (d.is_number_integer())
-          p.integer(static_cast<long long>(bound.min));
-        else
-          p.number(bound.min, bound.strict);
-      }
+    if (d.is_boolean() && !v.is_boolean()) p.fail("expected true or false, got " + std::string(v.type_name()));
+    if (d.is_string() && !v.is_string()) p.fail("expected a string, got " + std::string(v.type_name()));
     try {
-      planners::resolve_params(planner, json{{key, v}});
+      planners::check_value(*spec, v);
     } catch (const planners::ParamError& e) {
       p.fail(e.what());
     }
     params[key] = v;
+  }
+  try {  // the planner's checks across parameters
+    planners::resolve_params(planner, params);
+  } catch (const planners::ParamError& e) {
+    node.fail(e.what());
   }
   return params;
 }

@@ -180,22 +180,6 @@ Point point_on(const std::vector<std::pair<Point, Point>>& edges, double length,
   return edges.back().second;
 }
 
-// BP's value checks that need no workspace (GuardPlanner::check_params); the boundary's bound
-// relative to the map is checked in BpRun, which has the map.
-void check_bp_params(const Params& p) {
-  const std::string circle = p["large_region_circle"].get<std::string>();
-  const std::string target = p["small_region_target"].get<std::string>();
-  if (circle != "vertices" && circle != "arc")
-    throw ParamError("large_region_circle must be 'vertices' or 'arc', got '" + circle + "'");
-  if (target != "component" && target != "part")
-    throw ParamError("small_region_target must be 'component' or 'part', got '" + target + "'");
-  if (p["samples"].get<int>() < 1) throw ParamError("samples must be at least 1");
-  if (!(p["mu_interior"].get<double>() >= 0) || !(p["mu_exterior"].get<double>() >= 0))
-    throw ParamError("mu_interior and mu_exterior must be non-negative");
-  if (!(p["length_tolerance"].get<double>() > 0)) throw ParamError("length_tolerance must be positive");
-  if (p["max_failures"].get<int>() < 0) throw ParamError("max_failures must be non-negative");
-}
-
 class BpRun {
  public:
   BpRun(const PlannerInput& input)
@@ -219,7 +203,6 @@ class BpRun {
     samples_ = in_.params["samples"].get<int>();
     const std::string circle = in_.params["large_region_circle"].get<std::string>();
     const std::string target = in_.params["small_region_target"].get<std::string>();
-    check_bp_params(in_.params);
     exact_arc_ = circle == "arc";
     target_part_ = target == "part";
 
@@ -530,20 +513,52 @@ class BpRun {
 
 class BpPlanner final : public GuardPlanner {
  public:
-  Params default_params() const override {
-    return {{"boundary", 0.0},  // b; <= 0: min(d, 1 m) (§6.0, maps without a Table 4 entry)
-            {"mu_interior", 0.66},
-            {"mu_exterior", 0.66},
-            {"length_tolerance", 1e-6},
-            {"max_failures", 1000},
-            {"trace", false},   // record every strategy decision in stats.planner.trace
-            {"samples", 1},     // m of Parts II-III (RDS schema, §4.3); 1 = Algorithm 3 as run in the paper
-            {"large_region_circle", "vertices"},  // or "arc": the exact longest arc of the 2d circle in R (§6.6)
-            {"small_region_target", "component"},  // or "part": what p sees of all of I (or E), §6.7
-            {"reduce", true}};  // Part IV; false gives BP-notopt
+  ParamSpecs param_specs() const override {
+    return {
+        {.name = "boundary",
+         .default_value = 0.0,
+         .min = 0,
+         .doc = "b in m: guards of Part I lie on the border dB of W shrunk by b (§4.3, Table 4); 0: min(d, 1 m) "
+                "(§6.0, maps without a Table 4 entry); at most half the map's diagonal"},
+        {.name = "mu_interior",
+         .default_value = 0.66,
+         .min = 0,
+         .min_exclusive = true,
+         .doc = "mu_I: an interior region above mu_I pi d^2 gets the large-region strategy (§4.3; 0.66 in Sect. 5)"},
+        {.name = "mu_exterior",
+         .default_value = 0.66,
+         .min = 0,
+         .min_exclusive = true,
+         .doc = "mu_E: the same for the exterior (§4.3; 0.66 in Sect. 5)"},
+        {.name = "length_tolerance",
+         .default_value = 1e-6,
+         .min = 0,
+         .min_exclusive = true,
+         .doc = "pieces of dB shorter than this (m) count as covered: Part I runs while dB is longer"},
+        {.name = "max_failures",
+         .default_value = 1000,
+         .min = 1,
+         .max = 10000000,
+         .doc = "consecutive strategy attempts without gain before BP gives up"},
+        {.name = "trace", .default_value = false, .doc = "record every strategy decision in stats.planner.trace"},
+        {.name = "samples",
+         .default_value = 1,
+         .min = 1,
+         .max = 10000,
+         .doc = "m of Parts II-III, the RDS schema the text allows (§4.3); 1 = Algorithm 3 as run in the paper"},
+        {.name = "large_region_circle",
+         .default_value = "vertices",
+         .choices = {"vertices", "arc"},
+         .doc = "large-region strategy: the 2d circle's k vertices tested in R, or the exact longest arc inside R (§6.6)"},
+        {.name = "small_region_target",
+         .default_value = "component",
+         .choices = {"component", "part"},
+         .doc = "small-region strategy: g' covers what p sees of its own component (the literal §4.3), or of all of "
+                "I (resp. E) (§6.7)"},
+        {.name = "reduce", .default_value = true, .doc = "Part IV (§4.3); false gives BP-notopt"},
+    };
   }
 
-  void check_params(const Params& p) const override { check_bp_params(p); }
   Placement place(const PlannerInput& input) const override { return BpRun(input).run(); }
 };
 

@@ -80,29 +80,33 @@ Circle circle_of_three(Point a, Point b, Point c) {
 
 class CppPlanner final : public GuardPlanner {
  public:
-  Params default_params() const override {
-    // The planner's own default stays the merged triangulation (what `vigil place` users have
-    // always got); the paper's variants ask for "trapezoids" in their configs (README, CPP row).
-    return {{"partition", "hertel_mehlhorn"},  // or "triangles", "trapezoids", "trapezoids_merged", §3
-            {"guard_position", "mec"},        // or "centroid" (CPP-centroid), §3 [ambiguity]
-            {"feasibility", "inradius"},      // or "range" (the paper's literal |g v| <= d)
-            {"max_depth", 64}};               // recursion limit before the grid fallback
-  }
-
-  void check_params(const Params& p) const override {
-    if (!partition_from_name(p["partition"].get<std::string>()))
-      throw ParamError("partition must be 'hertel_mehlhorn', 'triangles', 'trapezoids' or 'trapezoids_merged', got '" +
-                       p["partition"].get<std::string>() + "'");
-    const std::string position = p["guard_position"].get<std::string>();
-    const std::string feasibility = p["feasibility"].get<std::string>();
-    if (position != "mec" && position != "centroid")
-      throw ParamError("guard_position must be 'mec' or 'centroid', got '" + position + "'");
-    if (feasibility != "inradius" && feasibility != "range")
-      throw ParamError("feasibility must be 'inradius' or 'range', got '" + feasibility + "'");
+  // The planner's own default partition stays the merged triangulation (what `vigil place` users
+  // have always got); the paper's variants ask for "trapezoids" in their configs (README, CPP row).
+  ParamSpecs param_specs() const override {
+    return {
+        {.name = "partition",
+         .default_value = "hertel_mehlhorn",
+         .choices = {"hertel_mehlhorn", "triangles", "trapezoids", "trapezoids_merged"},
+         .doc = "the primal convex partition (ALGORITHMS.md §3): trapezoids = the vertical trapezoidal decomposition "
+                "§4.1 names (\"Seidel's algorithm [23]\"), unmerged; trapezoids_merged = those merged while convex; "
+                "hertel_mehlhorn = the constrained triangulation merged while convex; triangles = unmerged"},
+        {.name = "guard_position",
+         .default_value = "mec",
+         .choices = {"mec", "centroid"},
+         .doc = "a feasible piece's guard: the centre of its minimum enclosing circle, or its centroid (§3 [ambiguity])"},
+        {.name = "feasibility",
+         .default_value = "inradius",
+         .choices = {"inradius", "range"},
+         .doc = "a piece is feasible within the range k-gon's inradius of its guard, or within d (the literal |g v| <= d)"},
+        {.name = "max_depth",
+         .default_value = 64,
+         .min = 0,
+         .max = 1000,
+         .doc = "recursion limit of the splitting of infeasible pieces before the grid fallback (0: the grid at once)"},
+    };
   }
 
   Placement place(const PlannerInput& input) const override {
-    check_params(input.params);
     const std::string partition = input.params["partition"].get<std::string>();
     const std::string position = input.params["guard_position"].get<std::string>();
     const std::string feasibility = input.params["feasibility"].get<std::string>();

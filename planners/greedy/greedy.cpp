@@ -115,14 +115,25 @@ namespace {
 
 class GreedyPlanner final : public GuardPlanner {
  public:
-  Params default_params() const override {
-    return {{"samples", 20}, {"candidates", 10}, {"prune", true}, {"max_rounds", 100000}};
-  }
-
-  void check_params(const Params& p) const override {
-    if (p["samples"].get<int>() < 1) throw ParamError("samples must be at least 1");
-    if (p["candidates"].get<int>() < 0) throw ParamError("candidates must be non-negative");
-    if (p["max_rounds"].get<int>() < 1) throw ParamError("max_rounds must be at least 1");
+  ParamSpecs param_specs() const override {
+    return {
+        {.name = "samples",
+         .default_value = 20,
+         .min = 1,
+         .max = 10000,
+         .doc = "points drawn uniformly in the uncovered region U per round (not in the paper; README 'Beyond the paper')"},
+        {.name = "candidates",
+         .default_value = 10,
+         .min = 0,
+         .max = 10000,
+         .doc = "guard candidates drawn in each sample's visibility region, besides the sample itself"},
+        {.name = "prune", .default_value = true, .doc = "drop guards whose whole view the other guards see"},
+        {.name = "max_rounds",
+         .default_value = 100000,
+         .min = 1,
+         .max = 10000000,
+         .doc = "rounds before the planner gives up"},
+    };
   }
 
   Placement place(const PlannerInput& input) const override {
@@ -131,7 +142,6 @@ class GreedyPlanner final : public GuardPlanner {
     const bool prune = input.params["prune"].get<bool>();
     const int max_rounds = input.params["max_rounds"].get<int>();
     const double tol = input.params["area_tolerance"].get<double>();
-    check_params(input.params);
 
     const auto start = Clock::now();
     Rng rng(input.seed);

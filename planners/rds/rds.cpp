@@ -18,30 +18,37 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 class RdsPlanner final : public GuardPlanner {
  public:
-  Params default_params() const override {
-    return {{"samples", 25},  // m (Sect. 5: m = 25 in the comparisons)
-            // Option, not in the pseudo-code (§5 [ambiguity]): p_b is a candidate as well.
-            {"include_border_point", false},
-            // "arc_length": p_b uniform by length over all of ∂U (§5 [interpretation]);
-            // "component_area": a component of U with probability ∝ its area, then its border.
-            {"border_sampling", "arc_length"},
-            // Consecutive iterations without a new guard before RDS gives up (§5 termination).
-            {"max_retries", 1000},
-            // Recovery, not in the paper: after this many consecutive iterations without gain,
-            // also try m points drawn uniformly in U itself and p_b (0 disables).
-            {"interior_fallback_after", 20}};
-  }
-
-  void check_params(const Params& p) const override {
-    const std::string border_sampling = p["border_sampling"].get<std::string>();
-    if (border_sampling != "arc_length" && border_sampling != "component_area")
-      throw ParamError("border_sampling must be 'arc_length' or 'component_area', got '" + border_sampling + "'");
-    if (p["samples"].get<int>() < 1) throw ParamError("samples must be at least 1");
-    if (p["max_retries"].get<int>() < 0) throw ParamError("max_retries must be non-negative");
+  ParamSpecs param_specs() const override {
+    return {
+        {.name = "samples",
+         .default_value = 25,
+         .min = 1,
+         .max = 10000,
+         .doc = "m: points sampled in the border point's visibility region, the best becomes a guard (§4.2, "
+                "Algorithm 2; m = 25 in the comparisons)"},
+        {.name = "include_border_point",
+         .default_value = false,
+         .doc = "the border point p_b is a candidate as well (not in the pseudo-code, §5 [ambiguity])"},
+        {.name = "border_sampling",
+         .default_value = "arc_length",
+         .choices = {"arc_length", "component_area"},
+         .doc = "p_b uniform by length over all of the border of U (§5 [interpretation]), or a component of U "
+                "with probability by area first"},
+        {.name = "max_retries",
+         .default_value = 1000,
+         .min = 1,
+         .max = 10000000,
+         .doc = "consecutive iterations without a new guard before RDS gives up (§5 termination)"},
+        {.name = "interior_fallback_after",
+         .default_value = 20,
+         .min = 0,
+         .max = 10000000,
+         .doc = "recovery, not in the paper: after this many iterations without gain, also try m points drawn in U "
+                "and p_b (0: off)"},
+    };
   }
 
   Placement place(const PlannerInput& input) const override {
-    check_params(input.params);
     const int m = input.params["samples"].get<int>();
     const bool with_border_point = input.params["include_border_point"].get<bool>();
     const int max_retries = input.params["max_retries"].get<int>();
