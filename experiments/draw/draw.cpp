@@ -357,6 +357,130 @@ std::string render_log_scatter(const ScatterChart& chart, ImageFormat format, in
   return canvas.finish();
 }
 
+std::string render_trend_chart(const TrendChart& chart, ImageFormat format, int width_px) {
+  const std::size_t n_col = chart.columns.size(), n_ser = chart.series.size();
+  if (n_col == 0 || n_ser == 0) throw std::invalid_argument("trend chart without data: " + chart.title);
+  double lo = INFINITY, hi = -INFINITY;
+  auto extend = [&](const std::optional<double>& v) {
+    if (v && *v > 0 && std::isfinite(*v)) lo = std::min(lo, std::log2(*v)), hi = std::max(hi, std::log2(*v));
+  };
+  for (const auto& s : chart.series) {
+    for (const auto& v : s.values) extend(v);
+    for (const auto& v : s.lows) extend(v);
+    for (const auto& v : s.highs) extend(v);
+  }
+  if (!(lo <= hi)) throw std::invalid_argument("trend chart without positive values: " + chart.title);
+  // Whole powers of two around the data, at least 0.5 .. 2.
+  lo = std::min(-1.0, std::floor(lo)), hi = std::max(1.0, std::ceil(hi));
+
+  const double legend_w = 330, left = 70, top_margin = 40, bottom = 60;
+  const int height_px = static_cast<int>(std::max(420.0, top_margin + bottom + 20.0 + 18.0 * n_ser));
+  Canvas canvas(format, width_px, height_px, chart.title);
+  cairo_t* cr = canvas.cr();
+  const double plot_w = width_px - left - legend_w, plot_h = height_px - top_margin - bottom;
+  const double col_w = plot_w / n_col;
+  auto x_of = [&](std::size_t c, std::size_t s) {
+    // Series sit a little apart within a column, so that equal values do not hide each other.
+    return left + (c + 0.5) * col_w + (static_cast<double>(s) - 0.5 * (n_ser - 1)) * std::min(2.0, 0.4 * col_w / n_ser);
+  };
+  auto y_of = [&](double v) { return top_margin + plot_h * (1.0 - (std::log2(v) - lo) / (hi - lo)); };
+  set(cr, kText);
+  text(cr, (left + plot_w / 2.0), 24, chart.title, 16, 0.5, true);
+  cairo_set_line_width(cr, 1.0);
+  for (double e = lo; e <= hi + 1e-9; e += 1) {
+    const double y = std::round(y_of(std::exp2(e))) + 0.5;
+    if (e == 0) cairo_set_source_rgb(cr, 0.6, 0.6, 0.6); else cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, left, y);
+    cairo_line_to(cr, left + plot_w, y);
+    cairo_stroke(cr);
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", std::exp2(e));
+    set(cr, kText);
+    text(cr, left - 8, y + 4, label, 11, 1.0);
+  }
+  for (std::size_t c = 0; c < n_col; ++c) {
+    set(cr, kText);
+    text(cr, left + (c + 0.5) * col_w, top_margin + plot_h + 18, chart.columns[c], 11, 0.5);
+  }
+  auto style = [&](std::size_t s, double alpha = 1.0) {
+    set(cr, kSeries[s % kSeries.size()], alpha);
+    // Past the palette, the same colours again dashed, then dotted.
+    const std::size_t round = (s / kSeries.size()) % 3;
+    const double dashes[2][2] = {{6, 3}, {1.5, 2.5}};
+    if (round == 0) cairo_set_dash(cr, nullptr, 0, 0);
+    else cairo_set_dash(cr, dashes[round - 1], 2, 0);
+  };
+  for (std::size_t s = 0; s < n_ser; ++s) {
+    const auto& series = chart.series[s];
+    // Whiskers: the run's fastest to slowest repetition.
+    style(s, 0.45);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_line_width(cr, 1.0);
+    for (std::size_t c = 0; c < n_col && c < series.lows.size() && c < series.highs.size(); ++c)
+      if (series.lows[c] && series.highs[c] && *series.lows[c] > 0 && *series.highs[c] > 0) {
+        cairo_move_to(cr, x_of(c, s), y_of(*series.lows[c]));
+        cairo_line_to(cr, x_of(c, s), y_of(*series.highs[c]));
+      }
+    cairo_stroke(cr);
+    // The line: one stroke per series (broken where a run did not measure it). A benchmark with a
+    // single point still gets a short stroke, so that every series is one path.
+    style(s);
+    cairo_set_line_width(cr, kTrendLineWidth);
+    bool open = false;
+    std::size_t points = 0, last = 0;
+    for (std::size_t c = 0; c < n_col && c < series.values.size(); ++c) {
+      if (!series.values[c] || !(*series.values[c] > 0)) {
+        open = false;
+        continue;
+      }
+      const double x = x_of(c, s), y = y_of(*series.values[c]);
+      if (open) cairo_line_to(cr, x, y); else cairo_move_to(cr, x, y);
+      open = true;
+      ++points;
+      last = c;
+    }
+    if (points == 1) {
+      const double y = y_of(*series.values[last]);
+      cairo_move_to(cr, x_of(last, s) - 4, y);
+      cairo_line_to(cr, x_of(last, s) + 4, y);
+    }
+    if (points == 0) {  // nothing measured: still one (invisible) path, so the count holds
+      cairo_move_to(cr, left, top_margin);
+      cairo_line_to(cr, left, top_margin);
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    set(cr, kSeries[s % kSeries.size()]);
+    for (std::size_t c = 0; c < n_col && c < series.values.size(); ++c)
+      if (series.values[c] && *series.values[c] > 0) {
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, x_of(c, s), y_of(*series.values[c]), 2.5, 0, 2 * M_PI);
+      }
+    cairo_fill(cr);
+    if (series.flagged && points > 0) {
+      set(cr, kText);
+      cairo_set_line_width(cr, 1.25);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x_of(last, s), y_of(*series.values[last]), 6.0, 0, 2 * M_PI);
+      cairo_stroke(cr);
+    }
+  }
+  cairo_set_line_width(cr, 1.0);
+  axes(cr, {left, top_margin, plot_w, plot_h}, height_px, "recorded runs (commit), oldest left", chart.y_label);
+  for (std::size_t s = 0; s < n_ser; ++s) {
+    const double y = top_margin + 10 + s * 18;
+    style(s);
+    cairo_set_line_width(cr, 3.0);
+    // A filled swatch, not a stroke: only the series lines carry kTrendLineWidth.
+    cairo_rectangle(cr, left + plot_w + 15, y - 5, 18, 3);
+    cairo_fill(cr);
+    set(cr, kText);
+    const auto& label = chart.series[s].label;
+    text(cr, left + plot_w + 40, y + 2, chart.series[s].flagged ? label + "  (REGRESSION)" : label, 11);
+  }
+  return canvas.finish();
+}
+
 void draw_map(const MapScene& scene, const std::filesystem::path& out, int width_px) {
   write_output_file(out, render_map(scene, format_of(out), width_px));
 }
@@ -367,6 +491,10 @@ void draw_bar_chart(const BarChart& chart, const std::filesystem::path& out, int
 
 void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& out, int width_px, int height_px) {
   write_output_file(out, render_log_scatter(chart, format_of(out), width_px, height_px));
+}
+
+void draw_trend_chart(const TrendChart& chart, const std::filesystem::path& out, int width_px) {
+  write_output_file(out, render_trend_chart(chart, format_of(out), width_px));
 }
 
 }  // namespace vigil::experiments::draw

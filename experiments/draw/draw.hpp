@@ -1,6 +1,7 @@
 // Pictures of plans, like the paper's Figs. 1, 6 and 11-14 (the workspace W with its holes, the
 // guards, optionally their range-limited visibility regions or the uncovered pieces, the tour),
-// and the GR/LR bar charts of Fig. 8. Cairo renders them; the format follows the file extension.
+// and the GR/LR bar charts of Fig. 8, Fig. 10's time against guards, and the benchmark trend
+// charts of scripts/bench-trend. Cairo renders them; the format follows the file extension.
 #pragma once
 
 #include <filesystem>
@@ -65,5 +66,27 @@ struct ScatterChart {
 };
 void draw_log_scatter(const ScatterChart& chart, const std::filesystem::path& out, int width_px = 900, int height_px = 500);
 std::string render_log_scatter(const ScatterChart& chart, ImageFormat format, int width_px = 900, int height_px = 500);
+
+// A benchmark suite's history (scripts/bench-trend): one line per benchmark across the recorded
+// runs (columns, oldest left), each value relative to that benchmark's own typical time so that
+// nanosecond and second benchmarks share a log2 axis; whiskers from the run's fastest to slowest
+// repetition; a ring around a flagged newest point.
+struct TrendSeries {
+  std::string label;
+  std::vector<std::optional<double>> values;  // one per column; nullopt = not measured in that run
+  std::vector<std::optional<double>> lows, highs;  // same size, or empty
+  bool flagged = false;  // the newest value is a regression by the history's rule
+};
+struct TrendChart {
+  std::string title, y_label;
+  std::vector<std::string> columns;  // x tick labels, e.g. the commits
+  std::vector<TrendSeries> series;
+};
+// Series lines use this width and nothing else does, so that a chart's series can be counted in
+// its SVG ("stroke-width:1.75"): exactly one stroked path per series.
+inline constexpr double kTrendLineWidth = 1.75;
+// The height follows the number of series (the legend lists them all).
+void draw_trend_chart(const TrendChart& chart, const std::filesystem::path& out, int width_px = 1000);
+std::string render_trend_chart(const TrendChart& chart, ImageFormat format, int width_px = 1000);
 
 }  // namespace vigil::experiments::draw
