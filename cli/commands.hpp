@@ -21,5 +21,6 @@ int run_draw(const Args& args);        // cmd_draw.cpp
 int run_report(const Args& args);      // cmd_report.cpp
 int run_sweep(const Args& args);       // cmd_sweep.cpp
 int run_merge(const Args& args);       // cmd_sweep.cpp
+int run_bench(const Args& args);       // record | trend: the benchmark history (cmd_bench.cpp)
 
 }  // namespace vigil::cli

@@ -23,6 +23,7 @@ const std::map<std::string, std::pair<int (*)(const vigil::cli::Args&), const ch
       {"merge", {run_merge, "combine sweep shard outputs: vigil merge OUT DIR..."}},
       {"tables", {run_tables, "the paper's tables, comparison sheet and Fig. 8 charts of a sweep: vigil tables DIR"}},
       {"report", {run_report, "one self-contained HTML page of a sweep: tables beside the paper's, figures: vigil report DIR"}},
+      {"bench", {run_bench, "bench record | trend: benchmark history, regression check against its noise band, trend charts"}},
       {"draw", {run_draw, "draw a map with guards, visibility/coverage and tour -> OUT.svg|.png|.pdf"}},
       {"tsp", {run_tsp, "solve a TSPLIB instance with chained Lin-Kernighan"}},
   };
