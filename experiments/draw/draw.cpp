@@ -470,10 +470,12 @@ std::string render_trend_chart(const TrendChart& chart, ImageFormat format, int 
   for (std::size_t s = 0; s < n_ser; ++s) {
     const double y = top_margin + 10 + s * 18;
     style(s);
-    cairo_set_line_width(cr, 3.0);
-    // A filled swatch, not a stroke: only the series lines carry kTrendLineWidth.
-    cairo_rectangle(cr, left + plot_w + 15, y - 5, 18, 3);
-    cairo_fill(cr);
+    // Colour and dash of the line, drawn wider: only the series lines carry kTrendLineWidth.
+    cairo_set_line_width(cr, 2.5);
+    cairo_move_to(cr, left + plot_w + 12, y - 4);
+    cairo_line_to(cr, left + plot_w + 34, y - 4);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
     set(cr, kText);
     const auto& label = chart.series[s].label;
     text(cr, left + plot_w + 40, y + 2, chart.series[s].flagged ? label + "  (REGRESSION)" : label, 11);
