@@ -155,10 +155,11 @@ int trend_command(const Args& args) {
   po::options_description options("vigil bench trend");
   options.add_options()("history", po::value<std::string>()->required(), "history folder (experiments/bench/history)")(
       "against", po::value<std::string>(), "a scripts/bench run folder checked as the newest point (not recorded)")(
-      "out", po::value<std::string>(), "write OUT/<suite>.svg, OUT/<suite>.png and OUT/index.html");
+      "out", po::value<std::string>(), "write OUT/<suite>.svg, OUT/<suite>.png and OUT/index.html")(
+      "every", po::bool_switch(), "also judge every recorded entry against the ones before it and count the verdicts per commit");
   po::positional_options_description positional;
   po::variables_map vm;
-  if (!parse_args(args, "vigil bench trend --history DIR [--against RUN_DIR] [--out DIR]", options, positional, vm)) return 0;
+  if (!parse_args(args, "vigil bench trend --history DIR [--against RUN_DIR] [--out DIR] [--every]", options, positional, vm)) return 0;
   const std::string history_dir = vm["history"].as<std::string>();
   std::vector<SuiteView> views;
   for (auto& h : trend::read_history_dir(history_dir)) views.push_back({std::move(h), {}});
@@ -214,6 +215,30 @@ int trend_command(const Args& args) {
             << (regressions.empty() ? std::string() : "\nflagged:")
             << "\n";
   for (const auto& r : regressions) std::cout << "  " << r << "\n";
+
+  if (vm["every"].as<bool>()) {
+    // Per commit (in the order first recorded): how many of its entries the rule could judge and
+    // what it said, over all suites.
+    std::vector<std::string> order;
+    std::map<std::string, std::map<trend::Verdict, int>> counts;
+    std::map<std::string, std::vector<std::string>> flagged;
+    for (const auto& v : views)
+      for (const auto& c : trend::check_every_entry(v.history, kRule)) {
+        if (!counts.count(c.commit)) order.push_back(c.commit);
+        ++counts[c.commit][c.check.verdict];
+        if (c.check.verdict == trend::Verdict::regression) flagged[c.commit].push_back(v.history.suite + ":" + c.benchmark);
+      }
+    std::cout << "\nevery entry against the ones before it:\n  commit   judged  REGRESSION  faster  too few\n";
+    for (const auto& commit : order) {
+      auto& n = counts[commit];
+      char row[160];
+      std::snprintf(row, sizeof row, "  %-7s  %6d  %10d  %6d  %7d", commit.c_str(), n[trend::Verdict::ok] + n[trend::Verdict::regression] + n[trend::Verdict::faster],
+                    n[trend::Verdict::regression], n[trend::Verdict::faster], n[trend::Verdict::too_few]);
+      std::cout << row;
+      for (const auto& f : flagged[commit]) std::cout << "  " << f;
+      std::cout << "\n";
+    }
+  }
 
   if (vm.count("out")) {
     const fs::path out = vm["out"].as<std::string>();

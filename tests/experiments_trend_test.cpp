@@ -100,6 +100,14 @@ TEST(TrendRule, HistoryChecksTheNewestEntryOfEachBenchmarkWithinItsSubset) {
   for (int i = 0; i < 5; ++i) h.entries.push_back(parse_entry(line("b", name("f", i), 9.0, "full"), "t", 1));
   h.entries.push_back(parse_entry(line("a", "new", 1.5), "t", 1));
   h.entries.push_back(parse_entry(line("b", "new", 2.1), "t", 1));
+  // Every entry judged against the ones before it: "a" from its fourth entry on, its last a regression.
+  const auto every = check_every_entry(h);
+  ASSERT_EQ(every.size(), h.entries.size());
+  EXPECT_EQ(every[2].check.verdict, Verdict::too_few);
+  EXPECT_EQ(every[3].check.verdict, Verdict::ok);
+  EXPECT_EQ(every[15].benchmark, "a");
+  EXPECT_EQ(every[15].check.verdict, Verdict::regression);
+  EXPECT_EQ(every[10].check.verdict, Verdict::too_few);  // the first "full" entry of "b"
   const auto checks = check_history(h);
   ASSERT_EQ(checks.size(), 2u);
   EXPECT_EQ(checks[0].benchmark, "a");

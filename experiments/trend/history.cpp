@@ -314,4 +314,16 @@ std::vector<BenchmarkCheck> check_history(const History& history, const Rule& ru
   return out;
 }
 
+std::vector<BenchmarkCheck> check_every_entry(const History& history, const Rule& rule) {
+  std::vector<BenchmarkCheck> out;
+  for (std::size_t i = 0; i < history.entries.size(); ++i) {
+    const Entry& e = history.entries[i];
+    std::vector<double> previous;
+    for (std::size_t j = 0; j < i; ++j)
+      if (history.entries[j].benchmark == e.benchmark && history.entries[j].subset == e.subset) previous.push_back(history.entries[j].median_s);
+    out.push_back({e.benchmark, e.commit, check(previous, e.median_s, rule)});
+  }
+  return out;
+}
+
 }  // namespace vigil::experiments::trend

@@ -96,5 +96,8 @@ struct BenchmarkCheck {
   Check check;
 };
 std::vector<BenchmarkCheck> check_history(const History& history, const Rule& rule = {});
+// The same check for every entry against the ones before it, in file order: how the rule would have
+// judged each recorded run (what `vigil bench trend --every` counts).
+std::vector<BenchmarkCheck> check_every_entry(const History& history, const Rule& rule = {});
 
 }  // namespace vigil::experiments::trend
