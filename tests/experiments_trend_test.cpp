@@ -294,4 +294,42 @@ TEST_F(TrendFiles, TrendAgainstAFreshRunAndItsErrors) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
 }
 
+// scripts/bench end to end on a stand-in suite: a shell script that answers like a Google Benchmark
+// executable (writes its --benchmark_out file; 4, 6 and 5 ms), so that run.json and --record are
+// checked without timing anything.
+TEST_F(TrendFiles, ScriptsBenchWritesRunJsonAndRecords) {
+  VIGIL_REQUIRE_EXE();
+  const fs::path repo = fs::path(VIGIL_TEST_DATA).parent_path().parent_path();
+  fs::create_directories(dir_ / "build" / "experiments" / "bench");
+  fs::create_directories(dir_ / "history");
+  const fs::path fake = dir_ / "build" / "experiments" / "bench" / "bm_fake";
+  write(fake,
+        "#!/bin/sh\nfor a in \"$@\"; do case \"$a\" in --benchmark_out=*) out=\"${a#--benchmark_out=}\";; esac; done\n"
+        "printf '%s' '{\"context\":{},\"benchmarks\":["
+        "{\"name\":\"f/1\",\"run_name\":\"f/1\",\"run_type\":\"iteration\",\"cpu_time\":4,\"real_time\":4,\"time_unit\":\"ms\"},"
+        "{\"name\":\"f/1\",\"run_name\":\"f/1\",\"run_type\":\"iteration\",\"cpu_time\":6,\"real_time\":6,\"time_unit\":\"ms\"},"
+        "{\"name\":\"f/1\",\"run_name\":\"f/1\",\"run_type\":\"iteration\",\"cpu_time\":5,\"real_time\":5,\"time_unit\":\"ms\"}]}' > \"$out\"\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const std::string command = "VIGIL=" + std::string(VIGIL_EXE) + " " + (repo / "scripts" / "bench").string() + " --quick --record --history " +
+                              (dir_ / "history").string() + " --out " + (dir_ / "out").string() + " --source " + repo.string() + " " +
+                              (dir_ / "build").string() + " 2>&1";
+  const auto r = vigil::test::run_vigil_in_shell(command);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string run = read_text(dir_ / "out" / "run.json");
+  EXPECT_NE(run.find("\"subset\": \"quick\""), std::string::npos) << run;
+  EXPECT_NE(run.find("\"bm_fake\""), std::string::npos) << run;
+  EXPECT_NE(run.find("\"load_start\""), std::string::npos) << run;
+  const std::string text = read_text(dir_ / "history" / "bm_fake.jsonl");
+  ASSERT_EQ(count(text, "\n"), 1u) << text;
+  const Entry e = parse_entry(text.substr(0, text.size() - 1), "h", 1);
+  EXPECT_EQ(e.benchmark, "f/1");
+  EXPECT_NEAR(e.median_s, 5e-3, 1e-15);
+  EXPECT_NEAR(e.min_s, 4e-3, 1e-15);
+  EXPECT_NEAR(e.max_s, 6e-3, 1e-15);
+  EXPECT_EQ(e.repetitions, 3);
+  EXPECT_EQ(e.subset, "quick");
+  EXPECT_EQ(e.commit.size(), 7u);  // git rev-parse --short=7 of the source checkout
+  EXPECT_FALSE(e.machine.empty());
+}
+
 }  // namespace
