@@ -90,7 +90,7 @@ draw::TrendChart chart_of(const SuiteView& view, const std::string& fresh_commit
   chart.title = view.history.suite + ": CPU time per benchmark across recorded runs";
   chart.y_label = "time / the benchmark's median over the history (log2)";
   for (std::size_t c = 0; c < runs.size(); ++c)
-    chart.columns.push_back(runs[c].first + (!fresh_commit.empty() && c + 1 == runs.size() ? " (new)" : ""));
+    chart.columns.push_back(runs[c].first + (!fresh_commit.empty() && c + 1 == runs.size() ? "\n(new)" : ""));
   std::map<std::string, std::vector<const trend::Entry*>> by_name;
   for (const auto& e : view.history.entries) by_name[e.benchmark].push_back(&e);
   std::set<std::string> flagged;

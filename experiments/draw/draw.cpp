@@ -398,9 +398,30 @@ std::string render_trend_chart(const TrendChart& chart, ImageFormat format, int 
     set(cr, kText);
     text(cr, left - 8, y + 4, label, 11, 1.0);
   }
+  // Tick labels: one line per '\n'-separated part; with many runs only every step-th, counted
+  // back from the newest (always labelled), so that labels never overlap.
+  auto lines_of = [](const std::string& label) {
+    std::vector<std::string> lines;
+    std::size_t begin = 0;
+    for (std::size_t end; (end = label.find('\n', begin)) != std::string::npos; begin = end + 1) lines.push_back(label.substr(begin, end - begin));
+    lines.push_back(label.substr(begin));
+    return lines;
+  };
+  double widest = 0;
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 11);
+  for (const auto& label : chart.columns)
+    for (const auto& l : lines_of(label)) {
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, l.c_str(), &e);
+      widest = std::max(widest, e.x_advance);
+    }
+  const std::size_t step = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((widest + 8) / col_w)));
   for (std::size_t c = 0; c < n_col; ++c) {
+    if ((n_col - 1 - c) % step != 0) continue;
     set(cr, kText);
-    text(cr, left + (c + 0.5) * col_w, top_margin + plot_h + 18, chart.columns[c], 11, 0.5);
+    const auto lines = lines_of(chart.columns[c]);
+    for (std::size_t i = 0; i < lines.size(); ++i) text(cr, left + (c + 0.5) * col_w, top_margin + plot_h + 16 + 12 * i, lines[i], 11, 0.5);
   }
   auto style = [&](std::size_t s, double alpha = 1.0) {
     set(cr, kSeries[s % kSeries.size()], alpha);
