@@ -22,5 +22,6 @@ int run_report(const Args& args);      // cmd_report.cpp
 int run_sweep(const Args& args);       // cmd_sweep.cpp
 int run_merge(const Args& args);       // cmd_sweep.cpp
 int run_params(const Args& args);      // cmd_params.cpp
+int run_bench(const Args& args);       // record | trend: the benchmark history (cmd_bench.cpp)
 
 }  // namespace vigil::cli
