@@ -46,7 +46,7 @@ TEST(CliReadme, SynopsisNamesEveryCommandAndOnlyRealOptions) {
   int options_checked = 0;
   while (std::getline(in, line)) {
     std::smatch m;
-    if (!std::regex_search(line, m, std::regex(R"(^vigil ([a-z]+)( (info|filter|generate))?)"))) continue;
+    if (!std::regex_search(line, m, std::regex(R"(^vigil ([a-z]+)( (info|filter|generate|record|trend))?)"))) continue;
     const std::string command = m[1], sub = m[3];
     documented.insert(command);
     const std::string usage = line.substr(0, line.find('#'));  // the comment may name other commands' flags
