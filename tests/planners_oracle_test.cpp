@@ -283,7 +283,10 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
       for (const bool reduce : {false, true}) {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json solution;
-        const experiments::PlacementSpec spec{algorithm, {d, 24}, {{"reduce", reduce}}, 1};
+        experiments::PlacementSpec spec;
+        spec.algorithm = algorithm;
+        spec.range = {d, 24};
+        spec.overrides = {{"reduce", reduce}};
         ASSERT_NO_THROW(solution = experiments::place_guards(env, spec)) << c.file << " " << algorithm << " d=" << d;
         const auto t1 = std::chrono::steady_clock::now();
         std::vector<P> guards;
@@ -397,7 +400,9 @@ RawOutcome check_raw(const std::filesystem::path& shared, const char* file, cons
   const CoverageOracle raw_file({read_trivis_map(path)});
   EXPECT_NEAR(raw_file.area(), env.raw().area, 1e-6 * raw_file.area()) << file << ": raw W differs from the map file";
   const CoverageOracle oracle(parts_of(env.raw()));
-  experiments::PlacementSpec spec{algorithm, {d, 24}, {}, 1};
+  experiments::PlacementSpec spec;
+  spec.algorithm = algorithm;
+  spec.range = {d, 24};
   spec.repair = repair;
   nlohmann::json solution;
   EXPECT_NO_THROW(solution = experiments::place_guards(env, spec)) << file << " " << algorithm << " d=" << d;
@@ -424,7 +429,9 @@ RawOutcome check_raw(const std::filesystem::path& shared, const char* file, cons
   // The pipeline's own account agrees with the oracle's verdict.
   const auto& raw_map = solution.at("raw_map");
   EXPECT_EQ(raw_map.at("coverage").at("complete").get<bool>(), repair || out.unseen == 0) << file;
-  if (repair) EXPECT_TRUE(raw_map.at("tour").at("valid").get<bool>()) << file;
+  if (repair) {
+    EXPECT_TRUE(raw_map.at("tour").at("valid").get<bool>()) << file;
+  }
   return out;
 }
 
