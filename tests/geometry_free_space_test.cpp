@@ -108,3 +108,32 @@ TEST(Degenerate, SharedMapsVisibilityAgreesWithOracle) {
 
 }  // namespace
 }  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+// Issue 9 item 8: one large simple ring becomes W with every vertex kept (the components of W
+// are taken without Clipper's quadratic strictly-simple pass) and the area of the polygon, summed
+// here by the shoelace formula in long double on the input ring.
+TEST(FreeSpace, LargeRingKeepsItsVerticesAndArea) {
+  geometry::Map map;
+  map.name = "star";
+  constexpr int n = 20000;
+  long double twice = 0;
+  for (int i = 0; i < n; ++i) {
+    const double r = i % 2 == 0 ? 100 : 90, a = 2 * M_PI * i / n;
+    map.border.push_back({std::round(r * std::cos(a) * 1e6) / 1e6, std::round(r * std::sin(a) * 1e6) / 1e6});
+  }
+  for (int i = 0; i < n; ++i) {
+    const Point p = map.border[i], q = map.border[(i + 1) % n];
+    twice += static_cast<long double>(p.x) * q.y - static_cast<long double>(q.x) * p.y;
+  }
+  const auto w = geometry::make_workspace(map);
+  ASSERT_EQ(w.polygons.size(), 1u);
+  EXPECT_EQ(w.polygons[0].outer.size(), static_cast<std::size_t>(n));
+  EXPECT_TRUE(w.polygons[0].holes.empty());
+  EXPECT_NEAR(w.area, static_cast<double>(twice / 2), 1e-6);
+}
+
+}  // namespace
+}  // namespace vigil::test

@@ -3,6 +3,7 @@
 
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
+#include "geometry/region/strictly_simple.hpp"
 #include "geometry/visibility/coverage.hpp"
 #include "geometry_fixtures.hpp"
 
@@ -261,6 +262,114 @@ TEST(RegionRegression, DropSliversNeverFillsAHoleOfW) {
     ASSERT_LE(u.area(), before + 1e-9) << "at " << q->x << "," << q->y;
     ASSERT_LE((u - w.region).area(), 1e-6) << "at " << q->x << "," << q->y;
   }
+}
+
+}  // namespace
+}  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+// Region::union_of above 512 rings (divide and conquer over patches), against areas counted on a
+// lattice of cells that shares no code with Region: squares with corners on the 0.25 m lattice
+// cover whole cells, so the union's area is the number of covered cells times 1/16 m^2.
+TEST(RegionUnion, ManySquaresMatchTheCellCount) {
+  Rng rng(11);
+  constexpr int kCells = 160;  // a 40 m x 40 m field of 0.25 m cells
+  std::vector<char> covered(kCells * kCells, 0);
+  std::vector<Ring> squares;
+  for (int i = 0; i < 3000; ++i) {
+    const int x = static_cast<int>(rng.uniform(0, kCells - 8)), y = static_cast<int>(rng.uniform(0, kCells - 8));
+    const int w = 1 + static_cast<int>(rng.uniform(0, 7)), h = 1 + static_cast<int>(rng.uniform(0, 7));
+    squares.push_back(rect(0.25 * x, 0.25 * y, 0.25 * (x + w), 0.25 * (y + h)));
+    for (int a = x; a < x + w; ++a)
+      for (int b = y; b < y + h; ++b) covered[a * kCells + b] = 1;
+  }
+  std::size_t cells = 0;
+  for (char c : covered) cells += c;
+  const Region u = Region::union_of(squares);
+  EXPECT_NEAR(u.area(), 0.0625 * static_cast<double>(cells), 1e-9);
+  // The same union, taken as one Clipper call over the first 512 squares plus unite() for the
+  // rest one at a time, covers the same set.
+  Region stepwise = Region::union_of(std::vector<Ring>(squares.begin(), squares.begin() + 512));
+  for (std::size_t i = 512; i < squares.size(); ++i) stepwise.unite(Region::from_ring(squares[i]));
+  EXPECT_NEAR((u - stepwise).area() + (stepwise - u).area(), 0.0, 1e-9);
+}
+
+// The case of issue 9 item 8: thousands of views of one small room, all overlapping.
+TEST(RegionUnion, ThousandsOfOverlappingRingsOfOneRoom) {
+  std::vector<Ring> rings;
+  Rng rng(5);
+  for (int i = 0; i < 5000; ++i) {
+    const double s = rng.uniform(0, 0.5);
+    rings.push_back(rect(s, s, 10 - s, 10 - s));
+  }
+  rings.push_back(rect(0, 0, 10, 10));
+  const Region u = Region::union_of(rings);
+  EXPECT_DOUBLE_EQ(u.area(), 100.0);
+  EXPECT_EQ(u.components().size(), 1u);
+  EXPECT_EQ(u.vertex_count(), 4u);
+}
+
+// Region::disjoint_union keeps one piece per polygon; subtracting it is subtracting their union.
+TEST(RegionUnion, DisjointUnionSubtractsLikeTheUnion) {
+  Region a = lattice_room(), b = lattice_room();
+  std::vector<PolygonWithHoles> parts;
+  for (int i = 0; i < 40; ++i) parts.push_back({rect(0.05 + 0.7 * i, 0.05, 0.4 + 0.7 * i, 0.2 + 0.3 * (i % 5)), {}});
+  parts.push_back({rect(10, 10, 20, 20), {reversed(rect(12, 12, 18, 18))}});
+  a.subtract(Region::disjoint_union(parts));
+  b.subtract(Region::from_polygons(parts));
+  EXPECT_GT(a.tile_count(), 1u);
+  EXPECT_NEAR(lattice_room().area() - a.area(), (lattice_room() & Region::from_polygons(parts)).area(), 1e-9);
+  EXPECT_NEAR(a.area(), b.area(), 1e-9);
+  EXPECT_NEAR((a - b).area() + (b - a).area(), 0.0, 1e-9);
+  EXPECT_EQ(a.components().size(), b.components().size());
+}
+
+// Region::components (above 20,000 vertices) skips Clipper's strictly-simple mode when the plain
+// union's boundary cannot touch itself; its rings must then be Clipper's strictly-simple rings
+// (each from some vertex, in some order). The cases include rings that touch at a vertex and
+// holes that touch their outer ring, where the strict union runs.
+TEST(RegionComponents, FastPathMatchesStrictlySimple) {
+  using G = Region::GridRing;
+  auto grid = [](const Ring& r) {
+    G g;
+    for (Point p : r) g.push_back(Region::to_grid(p));
+    return g;
+  };
+  std::vector<std::vector<G>> cases;
+  cases.push_back({grid(rect(0, 0, 1, 1)), grid(rect(1, 1, 2, 2))});               // touch at a corner
+  cases.push_back({grid(rect(0, 0, 4, 4)), grid(reversed({{1, 1}, {4, 2}, {1, 3}}))});  // hole touches outer
+  cases.push_back({grid({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}})});               // a collinear vertex
+  Rng rng(7);
+  for (int c = 0; c < 40; ++c) {
+    std::vector<G> rings;
+    const int n = 2 + c;
+    for (int i = 0; i < n; ++i) {
+      // Corners on a coarse lattice, so that rings often share vertices and edges.
+      const double x = std::floor(rng.uniform(0, 10)), y = std::floor(rng.uniform(0, 10));
+      const double w = 1 + std::floor(rng.uniform(0, 4)), h = 1 + std::floor(rng.uniform(0, 4));
+      rings.push_back(grid(i % 3 == 2 ? Ring{{x, y}, {x + w, y}, {x, y + h}} : rect(x, y, x + w, y + h)));
+    }
+    cases.push_back(std::move(rings));
+  }
+  int repeated = 0;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const auto fast = geometry::detail::strictly_simple_union(cases[c]);
+    const auto strict = geometry::detail::clipper_strictly_simple_union(cases[c]);
+    // The same rings, each up to its first vertex, in any order.
+    auto canonical = [](std::vector<G> v) {
+      const auto less = [](const Region::GridPoint& a, const Region::GridPoint& b) { return a.x != b.x ? a.x < b.x : a.y < b.y; };
+      for (auto& r : v) std::rotate(r.begin(), std::min_element(r.begin(), r.end(), less), r.end());
+      std::sort(v.begin(), v.end(), [&](const G& a, const G& b) {
+        return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), less);
+      });
+      return v;
+    };
+    EXPECT_EQ(canonical(fast), canonical(strict)) << "case " << c;
+    repeated += fast.size() != cases[c].size();
+  }
+  EXPECT_GT(repeated, 0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -374,6 +375,45 @@ TEST(MapShared, RoundTripIsExact) {
 }
 
 // Validation timing on the Iron Harvest maps is measured in experiments/bench/bm_map.cpp.
+
+}  // namespace
+}  // namespace vigil::geometry
+
+namespace vigil::geometry {
+namespace {
+
+// A star ring of n vertices, alternating radii 100 and 90 (simple, no three collinear), as map text.
+std::string star_map(int n, int swap_at = -1) {
+  std::vector<Point> ring;
+  for (int i = 0; i < n; ++i) {
+    const double r = i % 2 == 0 ? 100 : 90, a = 2 * M_PI * i / n;
+    ring.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  // Swapping two vertices a few apart makes the ring cross itself there.
+  if (swap_at >= 0) std::swap(ring[swap_at], ring[swap_at + 3]);
+  std::ostringstream text;
+  text.precision(17);
+  text << "[SCALE]\n1\n[BORDER]\n";  // lines 1-3; vertex i on line 4 + i
+  for (Point p : ring) text << p.x << " " << p.y << "\n";
+  return text.str();
+}
+
+// Issue 9 item 8: loading one large ring skips Clipper's quadratic strictly-simple pass, which is
+// only sound for rings that validation has already found simple. A crossing in a 20,000-vertex
+// ring is still refused with its file and line (no timing here: that is the benchmark's job).
+TEST(MapParse, LargeNonSimpleRingIsStillRejectedWithItsLine) {
+  EXPECT_NO_THROW(parse_map(star_map(20000), "t.txt"));
+  try {
+    parse_map(star_map(20000, 12000), "t.txt");
+    ADD_FAILURE() << "accepted a self-intersecting ring";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "t.txt");
+    // The crossing edges join the swapped vertices (lines 4 + 11999 .. 4 + 12004).
+    EXPECT_GE(e.line(), 4 + 11999) << e.what();
+    EXPECT_LE(e.line(), 4 + 12004) << e.what();
+    EXPECT_NE(e.problem().find("border is self-intersecting"), std::string::npos) << e.what();
+  }
+}
 
 }  // namespace
 }  // namespace vigil::geometry

@@ -1,10 +1,13 @@
 #include "geometry/region/region.hpp"
+#include "geometry/region/strictly_simple.hpp"
 
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <unordered_map>
 
 #include "geometry/triangulation/triangle_mesh.hpp"
 
@@ -70,15 +73,152 @@ std::vector<Region::GridRing> execute(cl::ClipType type, const cl::Paths& subjec
   return rings;
 }
 
-// Connected components: outer rings (positive area) with the holes (negative area) they contain.
-// Nesting is computed here rather than taken from Clipper's PolyTree, whose strictly-simple mode
-// was seen to report a hole of W as a top-level outer (filling that hole in drop_slivers).
-std::vector<std::vector<Region::GridRing>> grid_components(const std::vector<Region::GridRing>& rings) {
+std::size_t vertex_count_of(const std::vector<Region::GridRing>& rings) {
+  std::size_t n = 0;
+  for (const auto& r : rings) n += r.size();
+  return n;
+}
+
+// Could Clipper's strictly-simple mode treat these output rings differently from the plain mode?
+// It does where the boundary touches itself: at a vertex that two rings, or one ring twice, pass
+// through (DoSimplePolygons splits rings there), and where a vertex lies on another edge at the
+// scanline, up to the rounding of that edge's x (ProcessEdgesAtTopOfScanbeam adds a vertex and a
+// join there). So: true when some vertex repeats, or lies within 2 grid units in x of an edge that
+// is not one of its own two, at its own y. Conservative: a false alarm only costs the slow path.
+bool may_touch_itself(const cl::Paths& paths) {
+  struct E {
+    cl::IntPoint a, b;
+    std::size_t ring, index;
+  };
+  std::vector<E> edges;
+  std::vector<std::tuple<cl::cInt, cl::cInt, std::size_t, std::size_t>> vertices;
+  cl::cInt x0 = 0, y0 = 0;
+  bool first = true;
+  for (std::size_t r = 0; r < paths.size(); ++r) {
+    const auto& path = paths[r];
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      edges.push_back({path[i], path[(i + 1) % path.size()], r, i});
+      vertices.emplace_back(path[i].X, path[i].Y, r, i);
+      if (first) x0 = path[i].X, y0 = path[i].Y, first = false;
+      x0 = std::min(x0, path[i].X), y0 = std::min(y0, path[i].Y);
+    }
+  }
+  if (edges.empty()) return false;
+  {
+    std::vector<std::pair<cl::cInt, cl::cInt>> points;
+    points.reserve(vertices.size());
+    for (const auto& [x, y, r, i] : vertices) points.emplace_back(x, y);
+    std::sort(points.begin(), points.end());
+    if (std::adjacent_find(points.begin(), points.end()) != points.end()) return true;
+  }
+  // Edges into square cells as large as the mean edge's box, so that a typical edge meets a few
+  // cells; an edge whose box spans more than 64 cells is checked against every vertex instead.
+  double extent = 0;
+  for (const auto& e : edges)
+    extent += static_cast<double>(std::max(std::abs(e.b.X - e.a.X), std::abs(e.b.Y - e.a.Y)));
+  const double side = std::max(4.0, extent / static_cast<double>(edges.size()));
+  auto cell = [&](cl::cInt v, cl::cInt lo) { return static_cast<std::int64_t>(std::floor(static_cast<double>(v - lo) / side)); };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
+  std::vector<std::size_t> long_edges;
+  auto key = [](std::int64_t cx, std::int64_t cy) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) | static_cast<std::uint32_t>(cy);
+  };
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const auto& e = edges[k];
+    const std::int64_t cx0 = cell(std::min(e.a.X, e.b.X) - 2, x0), cx1 = cell(std::max(e.a.X, e.b.X) + 2, x0);
+    const std::int64_t cy0 = cell(std::min(e.a.Y, e.b.Y), y0), cy1 = cell(std::max(e.a.Y, e.b.Y), y0);
+    if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > 64) {
+      long_edges.push_back(k);
+      continue;
+    }
+    for (std::int64_t cx = cx0; cx <= cx1; ++cx)
+      for (std::int64_t cy = cy0; cy <= cy1; ++cy) grid[key(cx, cy)].push_back(k);
+  }
+  auto near = [&](const E& e, cl::cInt x, cl::cInt y, std::size_t r, std::size_t i) {
+    if (e.ring == r) {
+      const std::size_t m = paths[r].size();
+      if (e.index == i || (e.index + 1) % m == i) return false;  // the vertex's own two edges
+    }
+    if (y < std::min(e.a.Y, e.b.Y) || y > std::max(e.a.Y, e.b.Y)) return false;
+    if (e.a.Y == e.b.Y) return x >= std::min(e.a.X, e.b.X) - 2 && x <= std::max(e.a.X, e.b.X) + 2;
+    const double t = static_cast<double>(y - e.a.Y) / static_cast<double>(e.b.Y - e.a.Y);
+    const double ex = static_cast<double>(e.a.X) + t * static_cast<double>(e.b.X - e.a.X);
+    return std::abs(ex - static_cast<double>(x)) <= 2.0 + 1e-6 * std::abs(ex);
+  };
+  for (const auto& [x, y, r, i] : vertices) {
+    const auto it = grid.find(key(cell(x, x0), cell(y, y0)));
+    if (it != grid.end())
+      for (std::size_t k : it->second)
+        if (near(edges[k], x, y, r, i)) return true;
+    for (std::size_t k : long_edges)
+      if (near(edges[k], x, y, r, i)) return true;
+  }
+  return false;
+}
+
+// The union of `rings` in Clipper's strictly-simple form. Clipper 6 makes a union strictly simple
+// in two ways: it keeps collinear vertices that lie between their neighbours (FixupOutPolygon,
+// "preserveCol = m_PreserveCollinear || m_StrictSimple") and then splits rings at repeated
+// vertices (DoSimplePolygons), comparing every vertex of a ring with every other one: quadratic
+// in a ring's size (issue 9 item 8: one 48k-vertex ring took 19 s to load); it also joins edges
+// that touch at a scanline. So the union runs with the first behaviour only (collinear vertices preserved for the output, not for the input,
+// as in strict mode), and the strict union runs only when the boundary may touch itself
+// (may_touch_itself); otherwise strict mode changes nothing but the order of the output
+// (RegionComponents.FastPathMatchesStrictlySimple).
+//
+// The two outputs are the same rings, but not always in the same order or from the same first
+// vertex, and the planners' samplers walk rings in order: below kFastUnionVertices vertices the
+// strict union runs as it always did, so that guard sets stay what they were for every seed.
+constexpr std::size_t kFastUnionVertices = 20000;
+
+cl::Paths strictly_simple_union(const std::vector<Region::GridRing>& rings, bool fast) {
+  const cl::Paths input = to_paths(rings);
+  if (fast) {
+    cl::Clipper clipper;
+    clipper.AddPaths(input, cl::ptSubject, true);  // input collinear vertices dropped, as in strict mode
+    clipper.PreserveCollinear(true);               // then read only by the output fix-up
+    cl::Paths solution;
+    clipper.Execute(cl::ctUnion, solution, cl::pftNonZero, cl::pftNonZero);
+    if (!may_touch_itself(solution)) return solution;
+  }
+  cl::Clipper clipper;
+  clipper.AddPaths(input, cl::ptSubject, true);
+  clipper.StrictlySimple(true);
+  cl::Paths solution;
+  clipper.Execute(cl::ctUnion, solution, cl::pftNonZero, cl::pftNonZero);
+  return solution;
+}
+
+}  // namespace
+
+namespace detail {
+
+std::vector<Region::GridRing> strictly_simple_union(const std::vector<Region::GridRing>& rings) {
+  std::vector<Region::GridRing> out;
+  for (const auto& path : vigil::geometry::strictly_simple_union(rings, true)) out.push_back(from_path(path));
+  return out;
+}
+
+std::vector<Region::GridRing> clipper_strictly_simple_union(const std::vector<Region::GridRing>& rings) {
   cl::Clipper clipper;
   clipper.AddPaths(to_paths(rings), cl::ptSubject, true);
   clipper.StrictlySimple(true);
   cl::Paths solution;
   clipper.Execute(cl::ctUnion, solution, cl::pftNonZero, cl::pftNonZero);
+  std::vector<Region::GridRing> out;
+  for (const auto& path : solution) out.push_back(from_path(path));
+  return out;
+}
+
+}  // namespace detail
+
+namespace {
+
+// Connected components: outer rings (positive area) with the holes (negative area) they contain.
+// Nesting is computed here rather than taken from Clipper's PolyTree, whose strictly-simple mode
+// was seen to report a hole of W as a top-level outer (filling that hole in drop_slivers).
+std::vector<std::vector<Region::GridRing>> grid_components(const std::vector<Region::GridRing>& rings) {
+  const cl::Paths solution = strictly_simple_union(rings, vertex_count_of(rings) > kFastUnionVertices);
   struct Outer {
     const cl::Path* path;
     double area;
@@ -130,12 +270,6 @@ std::vector<std::vector<Region::GridRing>> grid_components(const std::vector<Reg
     }
   }
   return out;
-}
-
-std::size_t vertex_count_of(const std::vector<Region::GridRing>& rings) {
-  std::size_t n = 0;
-  for (const auto& r : rings) n += r.size();
-  return n;
 }
 
 Ring to_ring(const Region::GridRing& ring) {
@@ -264,6 +398,48 @@ Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) 
   return *this;
 }
 
+namespace {
+
+// Above this many rings, union_of works by divide and conquer (below, one Clipper union as ever).
+constexpr std::size_t kUnionLeaf = 512;
+
+// The union of paths[order[lo..hi)], split at the median of the rings' box centres across the
+// wider extent, so that each half is a compact patch whose union has few vertices. One Clipper
+// union of n overlapping rings keeps every edge that crosses a scanline in its active list (all
+// of them when the rings overlap, as 20,000 guards of a 10 m room do: 52 s, issue 9 item 8);
+// merging patches keeps that list to the patches' boundaries.
+std::vector<Region::GridRing> union_by_patches(const cl::Paths& paths, std::vector<std::size_t>& order,
+                                               std::size_t lo, std::size_t hi,
+                                               const std::vector<std::pair<double, double>>& centre) {
+  if (hi - lo <= kUnionLeaf) {
+    cl::Paths leaf;
+    leaf.reserve(hi - lo);
+    for (std::size_t i = lo; i < hi; ++i) leaf.push_back(paths[order[i]]);
+    return execute(cl::ctUnion, leaf, {});
+  }
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const auto [x, y] = centre[order[i]];
+    xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+  }
+  const bool by_x = xmax - xmin >= ymax - ymin;
+  const std::size_t mid = lo + (hi - lo) / 2;
+  // Ties broken by input index: the split, and so the result, depends on the input alone.
+  std::nth_element(order.begin() + static_cast<std::ptrdiff_t>(lo), order.begin() + static_cast<std::ptrdiff_t>(mid),
+                   order.begin() + static_cast<std::ptrdiff_t>(hi), [&](std::size_t a, std::size_t b) {
+                     const double ca = by_x ? centre[a].first : centre[a].second;
+                     const double cb = by_x ? centre[b].first : centre[b].second;
+                     return ca != cb ? ca < cb : a < b;
+                   });
+  auto left = union_by_patches(paths, order, lo, mid, centre);
+  const auto right = union_by_patches(paths, order, mid, hi, centre);
+  cl::Paths both = to_paths(left);
+  for (const auto& r : right) both.push_back(to_path(r));
+  return execute(cl::ctUnion, both, {});
+}
+
+}  // namespace
+
 Region Region::union_of(const std::vector<Ring>& rings) {
   cl::Paths paths;
   for (const Ring& r : rings) {
@@ -273,11 +449,36 @@ Region Region::union_of(const std::vector<Ring>& rings) {
     paths.push_back(std::move(path));
   }
   Region region;
-  region.set_untiled(execute(cl::ctUnion, paths, {}));
+  if (paths.size() <= kUnionLeaf) {
+    region.set_untiled(execute(cl::ctUnion, paths, {}));
+    return region;
+  }
+  std::vector<std::pair<double, double>> centre;
+  centre.reserve(paths.size());
+  for (const auto& path : paths) {
+    cl::cInt x0 = path[0].X, x1 = x0, y0 = path[0].Y, y1 = y0;
+    for (const auto& q : path) x0 = std::min(x0, q.X), x1 = std::max(x1, q.X), y0 = std::min(y0, q.Y), y1 = std::max(y1, q.Y);
+    centre.emplace_back(0.5 * (static_cast<double>(x0) + static_cast<double>(x1)),
+                        0.5 * (static_cast<double>(y0) + static_cast<double>(y1)));
+  }
+  std::vector<std::size_t> order(paths.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  region.set_untiled(union_by_patches(paths, order, 0, paths.size(), centre));
   return region;
 }
 
 Region Region::from_ring(const Ring& ring) { return union_of({ring}); }
+
+Region Region::disjoint_union(const std::vector<PolygonWithHoles>& polygons) {
+  // No cuts: every piece is a whole polygon, so no edge is a tiling artefact, and merged_rings()
+  // (components, rings, unite) unites the pieces as for a tiled region.
+  Region region;
+  for (const auto& polygon : polygons) {
+    Region one = from_polygon(polygon);
+    for (auto& piece : one.pieces_) region.pieces_.push_back(std::move(piece));
+  }
+  return region;
+}
 
 Region Region::from_polygon(const PolygonWithHoles& polygon) { return from_polygons({polygon}); }
 

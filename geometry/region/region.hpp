@@ -30,8 +30,14 @@ class Region {
   static Region from_ring(const Ring& ring);  // either orientation
   static Region from_polygon(const PolygonWithHoles& polygon);
   static Region from_polygons(const std::vector<PolygonWithHoles>& polygons);
-  // A union of rings: every ring counts as filled, whatever its orientation (nonzero rule).
+  // A union of rings: every ring counts as filled, whatever its orientation (nonzero rule). Above
+  // 512 rings it is computed by divide and conquer over spatial patches of rings, each merge a
+  // Clipper union that rounds its own new intersection points to the grid (README "Numbers").
   static Region union_of(const std::vector<Ring>& rings);
+  // The union of polygons whose interiors are pairwise disjoint (components of one region), kept
+  // as one piece per polygon with its own bounding box, so that subtracting it from a tiled region
+  // clips each tile only by the polygons near it. Overlapping input is a precondition violation.
+  static Region disjoint_union(const std::vector<PolygonWithHoles>& polygons);
 
   Region& subtract(const Region& other);  // this = this \ other
   Region& intersect(const Region& other);
