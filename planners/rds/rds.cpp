@@ -1,5 +1,6 @@
 #include "planners/rds/rds.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -66,6 +67,7 @@ class RdsPlanner final : public GuardPlanner {
     };
 
     Placement placement;
+    std::size_t next_sliver_drop = 64;
     Region uncovered = input.workspace.region;  // U ← W
     drop_slivers_by_subtraction(uncovered, tolerance);
     auto stats = [&] {
@@ -212,10 +214,15 @@ class RdsPlanner final : public GuardPlanner {
       const auto start = Clock::now();
       ++work.boolean_ops;
       uncovered.subtract(best_region);  // U ← U \ visible(W, d, p*)
-      // Slivers (≤ ε_A) are dropped every 64 guards, not after each: finding them needs the
-      // components of all of U, which made every iteration cost O(|U|) on large maps. Until then
-      // a sliver only costs a wasted border draw; a run of failures also triggers the cleanup.
-      if (placement.guards.size() % 64 == 0) drop_slivers_by_subtraction(uncovered, tolerance);
+      // Slivers (≤ ε_A) are dropped at 64 guards and then each time the guard count has grown by
+      // a quarter (at least 64), not after each guard: finding them needs the components of all of
+      // U, so a fixed period made the whole run cost O(guards · |U|) (at d = 1 m on 2p04, 70 % of
+      // the time went there). Until then a sliver only costs a wasted border draw; a run of
+      // failures also triggers the cleanup.
+      if (placement.guards.size() >= next_sliver_drop) {
+        drop_slivers_by_subtraction(uncovered, tolerance);
+        next_sliver_drop = placement.guards.size() + std::max<std::size_t>(64, placement.guards.size() / 4);
+      }
       boolean_s += seconds_since(start);
     }
     placement.stats = stats();
