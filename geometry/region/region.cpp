@@ -15,6 +15,9 @@ namespace vigil::geometry {
 
 namespace cl = ClipperLib;
 
+// A tile of a tiled region that grows past this many vertices is split again (apply_piecewise).
+constexpr std::size_t kResplitVertices = 1024;
+
 namespace {
 
 cl::Path to_path(const Region::GridRing& ring) {
@@ -381,6 +384,7 @@ Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) 
   if (vertex_count() > kTilingThreshold && other.vertex_count() * 4 < vertex_count()) tile();
   std::vector<Piece> result;
   result.reserve(pieces_.size());
+  bool resplit = false;
   for (auto& piece : pieces_) {
     cl::Paths clip;
     for (const auto& o : other.pieces_)
@@ -391,9 +395,30 @@ Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) 
       continue;
     }
     auto rings = execute(op, to_paths(piece.rings), clip);
-    if (!rings.empty()) result.push_back(make_piece(std::move(rings)));
+    if (rings.empty()) continue;
+    // A tile grows with every subtraction that cuts into it (the boundary of each view a guard
+    // adds); split again past kResplitVertices, a tile of U at d = 1 m gathered thousands of
+    // vertices and every operation on it cost as much (87 % of RDS at 40,000 guards on 2p04).
+    // The new cuts avoid the piece's vertex coordinates, as tile()'s avoid the region's.
+    if (!(cuts_x_.empty() && cuts_y_.empty()) && vertex_count_of(rings) > kResplitVertices) {
+      Region part;
+      part.set_untiled(std::move(rings));
+      part.tile();
+      for (auto& p : part.pieces_) result.push_back(std::move(p));
+      cuts_x_.insert(cuts_x_.end(), part.cuts_x_.begin(), part.cuts_x_.end());
+      cuts_y_.insert(cuts_y_.end(), part.cuts_y_.begin(), part.cuts_y_.end());
+      resplit = true;
+      continue;
+    }
+    result.push_back(make_piece(std::move(rings)));
   }
   pieces_ = std::move(result);
+  if (resplit) {
+    std::sort(cuts_x_.begin(), cuts_x_.end());
+    std::sort(cuts_y_.begin(), cuts_y_.end());
+    cuts_x_.erase(std::unique(cuts_x_.begin(), cuts_x_.end()), cuts_x_.end());
+    cuts_y_.erase(std::unique(cuts_y_.begin(), cuts_y_.end()), cuts_y_.end());
+  }
   if (pieces_.empty()) cuts_x_.clear(), cuts_y_.clear();
   return *this;
 }
