@@ -199,8 +199,13 @@ class RdsPlanner final : public GuardPlanner {
         // check needs all components of U, so it runs on every 8th failure in a row only.
         if (consecutive % 8 == 0) {
           drop_slivers_by_subtraction(uncovered, tolerance);
-          bool only_slivers = true;
-          for (const auto& c : uncovered.components()) only_slivers = only_slivers && geometry::area(c) <= tolerance;
+          // A component has at least 3 vertices, so U has at most |V(U)|/3 of them: if its area
+          // exceeds that many ε_A, some component is larger than ε_A and the answer is no,
+          // without computing the components again (at d = 1 m this check took most of the time).
+          bool only_slivers =
+              uncovered.area() <= tolerance * static_cast<double>(uncovered.vertex_count() / 3 + 1);
+          if (only_slivers)
+            for (const auto& c : uncovered.components()) only_slivers = only_slivers && geometry::area(c) <= tolerance;
           if (only_slivers) {
             sub_grid_remainder = 1;
             break;
