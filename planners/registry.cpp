@@ -11,6 +11,7 @@
 #include "planners/greedy/greedy.hpp"
 #include "planners/rds/rds.hpp"
 #include "planners/reduce/reduce.hpp"
+#include "planners/tour/tour.hpp"
 
 namespace vigil::planners {
 
@@ -23,6 +24,7 @@ const std::map<std::string, PlannerFactory>& table() {
       {"cpp", make_cpp_planner},
       {"greedy", make_greedy_planner},  // not in the paper: set cover over dual samples (issue 12)
       {"rds", make_rds_planner},
+      {"tour", make_tour_planner},  // not in the paper: minimises the tour itself (issue 12 §3)
   };
   return factories;
 }

@@ -1,0 +1,313 @@
+#include "planners/tour/tour.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "distance/guard_distances.hpp"
+#include "distance/tour.hpp"
+#include "geometry/region/region.hpp"
+#include "planners/registry.hpp"
+
+namespace vigil::planners {
+
+namespace {
+
+using geometry::Point;
+using geometry::Region;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct Tour {
+  std::vector<int> order;
+  double length = 0;
+};
+
+// The inspection tour over `guards` exactly as the pipeline computes it (experiments/pipeline
+// add_tour: dense distances with tangent pruning, distance::inspection_tour), optionally from a
+// start order; `keep` receives the distances for the caller's shortest paths.
+Tour tour_of(const geometry::VisibilityIndex& index, const std::vector<Point>& guards, tsp::LkOptions lk,
+             std::unique_ptr<distance::GuardDistances>* keep = nullptr) {
+  lk.lower_bound = false;  // the order does not depend on the bound (tsp/chained_lk.cpp)
+  auto distances = std::make_unique<distance::GuardDistances>(index.mesh(), guards);
+  const auto tour = distance::inspection_tour(*distances, lk);
+  if (keep) *keep = std::move(distances);
+  return {tour.order, tour.length};
+}
+
+// The point of `polyline` nearest to p (the polyline's first point when it is a single point).
+Point nearest_on_polyline(const std::vector<Point>& polyline, Point p) {
+  Point best = polyline.front();
+  double best_d = geometry::distance(best, p);
+  for (std::size_t s = 0; s + 1 < polyline.size(); ++s) {
+    const Point a = polyline[s], b = polyline[s + 1];
+    const Point ab = b - a;
+    const double len2 = geometry::dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(geometry::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const Point q = a + t * ab;
+    const double d = geometry::distance(q, p);
+    if (d < best_d) best_d = d, best = q;
+  }
+  return best;
+}
+
+// One component of what no guard sees (no larger than ε_A while the planner runs).
+struct ResiduePart {
+  Region region;
+  geometry::BBox box;
+};
+
+class TourPlanner final : public GuardPlanner {
+ public:
+  Params default_params() const override {
+    return {{"start", "greedy"}, {"rounds", 3}, {"steps", 3}, {"tsp_seed", 1}, {"tsp_kicks", -1}};
+  }
+
+  void check_params(const Params& p) const override {
+    const std::string start = p["start"].get<std::string>();
+    if (start != "greedy" && start != "bp") throw ParamError("start must be 'greedy' or 'bp', got '" + start + "'");
+    if (p["rounds"].get<int>() < 0) throw ParamError("rounds must be non-negative");
+    if (p["steps"].get<int>() < 1) throw ParamError("steps must be at least 1");
+    if (p["tsp_seed"].get<long long>() < 0) throw ParamError("tsp_seed must be non-negative");
+    if (p["tsp_kicks"].get<long long>() < -1) throw ParamError("tsp_kicks must be at least -1 (-1: one per guard)");
+  }
+
+  Placement place(const PlannerInput& input) const override {
+    check_params(input.params);
+    const std::string start_name = input.params["start"].get<std::string>();
+    const int max_rounds = input.params["rounds"].get<int>();
+    const int steps = input.params["steps"].get<int>();
+    const double tol = input.params["area_tolerance"].get<double>();
+    tsp::LkOptions lk;
+    lk.seed = input.params["tsp_seed"].get<std::uint64_t>();
+    lk.kicks = input.params["tsp_kicks"].get<long long>();
+    const geometry::VisibilityIndex& index = input.index;
+    WorkCounters work;
+    nlohmann::json timing = nlohmann::json::object();
+    nlohmann::json round_stats = nlohmann::json::array();
+
+    // The start: a verified set of the start planner (its defaults, Part IV as it does by default).
+    auto t0 = Clock::now();
+    const PlanResult start = plan_guards(start_name, {input.workspace, index, input.range,
+                                                      {{"area_tolerance", tol}}, input.seed});
+    timing["start"] = seconds_since(t0);
+    std::vector<Point> guards = start.placement.guards;
+
+    t0 = Clock::now();
+    std::unique_ptr<distance::GuardDistances> distances;
+    Tour tour = tour_of(index, guards, lk, &distances);
+    const double start_length = tour.length;
+    timing["start_tour"] = seconds_since(t0);
+
+    // Views and the residue: what no guard sees (the start set's slivers, then each accepted
+    // change's leftover), so that U_true ⊆ residue always. A change is accepted only while every
+    // component of the residue stays within ε_A, hence the verifier's pieces (components of U_true)
+    // do too: every intermediate set is exactly covered.
+    t0 = Clock::now();
+    std::vector<geometry::Ring> rings;
+    std::vector<Region> views;
+    std::vector<geometry::BBox> boxes;
+    auto view_of = [&](Point g) {
+      ++work.visibility_queries;
+      return index.visible(g, input.range);
+    };
+    for (const Point& g : guards) {
+      rings.push_back(view_of(g));
+      views.push_back(Region::from_ring(rings.back()));
+      boxes.push_back(geometry::bbox(rings.back()));
+    }
+    std::vector<ResiduePart> residue;
+    {
+      Region unseen = input.workspace.region;
+      unseen.subtract(Region::union_of(rings));
+      work.boolean_ops += 2;
+      for (const auto& component : unseen.components()) {
+        Region part = Region::from_polygon(component);
+        const geometry::BBox box = part.bbox();
+        residue.push_back({std::move(part), box});
+      }
+    }
+    timing["views"] = seconds_since(t0);
+
+    std::vector<Point> best_guards = guards;
+    double best_length = start_length;
+    std::uint64_t moves_total = 0, removals_total = 0, rounds_done = 0;
+    double moves_s = 0, tours_s = 0, candidate_distances_s = 0, residue_s = 0;
+    for (int round = 0; round < max_rounds && guards.size() >= 3; ++round) {
+      const auto round_start = Clock::now();
+      const int n = static_cast<int>(guards.size());
+      // Candidate positions: from g toward q, the point nearest to g on the shortest path between
+      // its tour predecessor and successor (where the tour would run without the detour to g).
+      std::vector<Point> points = guards;  // guard positions, then every candidate
+      std::vector<std::vector<int>> candidates(static_cast<std::size_t>(n));
+      for (int k = 0; k < n; ++k) {
+        const int i = tour.order[k], a = tour.order[(k + n - 1) % n], b = tour.order[(k + 1) % n];
+        const auto path = distances->path(a, b);
+        if (path.empty()) continue;
+        const Point g = guards[i], q = nearest_on_polyline(path, g);
+        double t = 1.0;
+        for (int s = 0; s < steps; ++s, t *= 0.5) {
+          const Point c = g + t * (q - g);
+          if (c == g || !index.contains(c)) continue;
+          candidates[i].push_back(static_cast<int>(points.size()));
+          points.push_back(c);
+        }
+      }
+      const auto distances_start = Clock::now();
+      std::unique_ptr<distance::GuardDistances> all;
+      try {
+        all = std::make_unique<distance::GuardDistances>(index.mesh(), points, distance::RoadmapOptions{},
+                                                         distance::DistanceStorage::on_demand);
+      } catch (const std::invalid_argument&) {  // a candidate the mesh puts outside W: no moves
+        all.reset();
+      }
+      candidate_distances_s += seconds_since(distances_start);
+      std::vector<int> at(static_cast<std::size_t>(n));  // guard -> its current point in `points`
+      for (int i = 0; i < n; ++i) at[i] = i;
+      std::vector<bool> alive(static_cast<std::size_t>(n), true);
+      std::uint64_t moves = 0, removals = 0, rejected = 0;
+
+      auto private_part = [&](int i) {
+        std::vector<geometry::Ring> others;
+        for (int j = 0; j < n; ++j)
+          if (j != i && alive[j] && boxes[j].overlaps(boxes[i])) others.push_back(rings[j]);
+        work.boolean_ops += 2;
+        return views[i] - Region::union_of(others);
+      };
+      // The residue is kept as its components with their boxes: a leftover can only merge with the
+      // components whose boxes meet its own (touching shares a point), so only those are united.
+      auto accept_leftover = [&](const Region& leftover) {
+        if (leftover.empty()) return true;
+        const auto residue_start = Clock::now();
+        struct Add { double& s; Clock::time_point t; ~Add() { s += seconds_since(t); } } add{residue_s, residue_start};
+        const geometry::BBox box = leftover.bbox();
+        Region grown = leftover;
+        std::vector<std::size_t> touched;
+        for (std::size_t r = 0; r < residue.size(); ++r)
+          if (residue[r].box.overlaps(box)) touched.push_back(r), grown.unite(residue[r].region), ++work.boolean_ops;
+        std::vector<ResiduePart> parts;
+        for (const auto& component : grown.components()) {
+          if (geometry::area(component) > tol) return false;
+          Region part = Region::from_polygon(component);
+          const geometry::BBox part_box = part.bbox();
+          parts.push_back({std::move(part), part_box});
+        }
+        for (std::size_t t = touched.size(); t-- > 0;) residue.erase(residue.begin() + static_cast<std::ptrdiff_t>(touched[t]));
+        for (auto& part : parts) residue.push_back(std::move(part));
+        return true;
+      };
+
+      // In tour order: drop the guard if the others see all it sees, else move it to the first
+      // candidate (farthest first) that shortens its two tour legs and still sees its private part.
+      for (int k = 0; k < n; ++k) {
+        const int i = tour.order[k];
+        int a = -1, b = -1;
+        for (int s = 1; s < n && a < 0; ++s)
+          if (const int j = tour.order[(k + n - s) % n]; alive[j]) a = j;
+        for (int s = 1; s < n && b < 0; ++s)
+          if (const int j = tour.order[(k + s) % n]; alive[j]) b = j;
+        if (a < 0 || b < 0 || a == b) break;  // fewer than three guards left
+        const Region mine = private_part(i);
+        if (mine.area() <= tol && accept_leftover(mine)) {
+          alive[i] = false;
+          ++removals;
+          continue;
+        }
+        if (!all) continue;
+        const double now = all->distance(at[a], at[i]) + all->distance(at[i], at[b]);
+        for (const int c : candidates[i]) {
+          const double then = all->distance(at[a], c) + all->distance(c, at[b]);
+          if (!(then < now - 1e-6)) continue;
+          geometry::Ring ring = view_of(points[c]);
+          Region view = Region::from_ring(ring);
+          const Region leftover = mine - view;
+          ++work.boolean_ops;
+          if (leftover.area() > tol || !accept_leftover(leftover)) {
+            ++rejected;
+            continue;
+          }
+          guards[i] = points[c];
+          rings[i] = std::move(ring);
+          views[i] = std::move(view);
+          boxes[i] = geometry::bbox(rings[i]);
+          at[i] = c;
+          ++moves;
+          break;
+        }
+      }
+      moves_s += seconds_since(round_start);
+
+      // The survivors in tour order, and LK from that order.
+      const auto tour_start = Clock::now();
+      std::vector<int> renumber(static_cast<std::size_t>(n), -1);
+      std::vector<Point> kept;
+      std::vector<geometry::Ring> kept_rings;
+      std::vector<Region> kept_views;
+      std::vector<geometry::BBox> kept_boxes;
+      for (int i = 0; i < n; ++i)
+        if (alive[i]) {
+          renumber[i] = static_cast<int>(kept.size());
+          kept.push_back(guards[i]);
+          kept_rings.push_back(std::move(rings[i]));
+          kept_views.push_back(std::move(views[i]));
+          kept_boxes.push_back(boxes[i]);
+        }
+      tsp::LkOptions from_current = lk;
+      for (const int i : tour.order)
+        if (alive[i]) from_current.initial_tour.push_back(renumber[i]);
+      guards = std::move(kept), rings = std::move(kept_rings), views = std::move(kept_views), boxes = std::move(kept_boxes);
+      tour = tour_of(index, guards, from_current, &distances);
+      tours_s += seconds_since(tour_start);
+      ++rounds_done;
+      moves_total += moves, removals_total += removals;
+      round_stats.push_back({{"moves", moves}, {"removals", removals}, {"rejected", rejected},
+                             {"guards", guards.size()}, {"length", tour.length}});
+      const bool improved = tour.length < best_length;
+      if (improved) best_guards = guards, best_length = tour.length;
+      if (!improved || (moves == 0 && removals == 0)) break;
+    }
+    timing["moves"] = moves_s;
+    timing["tours"] = tours_s;
+    timing["candidate_distances"] = candidate_distances_s;
+    timing["residue"] = residue_s;
+
+    // The tour the pipeline will compute for the result (the same solver, budget and seed, from
+    // scratch). Never worse than the start: otherwise the start set is returned.
+    t0 = Clock::now();
+    const double final_length = best_guards.size() == start.placement.guards.size() && best_guards == start.placement.guards
+                                    ? start_length
+                                    : tour_of(index, best_guards, lk).length;
+    timing["final_tour"] = seconds_since(t0);
+    const bool fallback = final_length > start_length;
+
+    Placement placement;
+    placement.guards = fallback ? start.placement.guards : best_guards;
+    placement.stats = work.to_json();
+    placement.stats["start"] = start_name;
+    placement.stats["start_guards"] = start.placement.guards.size();
+    placement.stats["start_length"] = start_length;
+    placement.stats["internal_length"] = best_length;
+    placement.stats["final_length"] = fallback ? start_length : final_length;
+    placement.stats["fallback_to_start"] = fallback;
+    placement.stats["rounds"] = rounds_done;
+    placement.stats["moves"] = moves_total;
+    placement.stats["removals"] = removals_total;
+    placement.stats["per_round"] = round_stats;
+    placement.stats["guards"] = placement.guards.size();
+    placement.stats["start_stats"] = start.placement.stats;  // its own timing_s inside
+    placement.stats["timing_s"] = timing;
+    return placement;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<GuardPlanner> make_tour_planner() { return std::make_unique<TourPlanner>(); }
+
+}  // namespace vigil::planners
