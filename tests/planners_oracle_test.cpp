@@ -279,8 +279,9 @@ void check_map(const std::filesystem::path& shared, const MapCase& c) {
   EXPECT_NEAR(oracle.area(), env.workspace.area, 1e-6 * env.workspace.area) << c.file;
   bool control_done = false;
   for (const double d : c.ranges) {
-    for (const std::string algorithm : {"cpp", "rds", "bp", "greedy"}) {
+    for (const std::string algorithm : {"cpp", "rds", "bp", "greedy", "tour"}) {
       for (const bool reduce : {false, true}) {
+        if (algorithm == "tour" && reduce) continue;  // Part IV after a tour-aware plan: not a variant we run
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json solution;
         const experiments::PlacementSpec spec{algorithm, {d, 24}, {{"reduce", reduce}}, 1};
@@ -465,6 +466,66 @@ TEST(OracleRawMap, DenseBpD4WithoutRepairFailsInTheRawMap) {
   VIGIL_REQUIRE_SHARED(shared);
   const auto out = check_raw(shared, "dense.txt", "bp", 4.0, false);
   EXPECT_GT(out.unseen + out.outside + out.segments_outside, 0u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The tour-aware planner (issue 12 §3) on generated maps: every plan exactly covered by the
+// oracle's 8,000 samples (plan_guards has verified it with the region machinery already), the
+// same guards for the same seed, and a final tour, computed as the pipeline computes it, never
+// longer than the start set's (the same start planner and seed) toured the same way.
+
+double pipeline_tour_length(const experiments::Environment& env, const nlohmann::json& solution) {
+  nlohmann::json toured = solution;
+  experiments::add_tour(toured, env, {});
+  return toured.at("tour").at("length").get<double>();
+}
+
+TEST(OracleTourPlanner, GeneratedMapsCoveredAndNeverLongerThanItsStart) {
+  std::size_t shorter = 0, runs = 0;
+  for (const std::string spec : {"generated:office:1", "generated:maze:3", "generated:hall:2"}) {
+    const auto env = experiments::load_environment(spec, {}, {experiments::kPaperRelevance, 0});
+    const CoverageOracle oracle(parts_of(env.workspace));
+    for (const double d : {4.0, kInf}) {
+      for (const std::uint64_t seed : {1u, 2u, 3u}) {
+        for (const std::string start : {"greedy", "bp"}) {
+          const experiments::PlacementSpec spec_tour{"tour", {d, 24}, {{"start", start}}, seed};
+          const experiments::PlacementSpec spec_start{start, {d, 24}, {}, seed};
+          nlohmann::json planned, again, started;
+          ASSERT_NO_THROW(planned = experiments::place_guards(env, spec_tour)) << spec << " d=" << d << " seed " << seed;
+          again = experiments::place_guards(env, spec_tour);
+          started = experiments::place_guards(env, spec_start);
+          EXPECT_EQ(planned.at("guards"), again.at("guards")) << spec << ": not deterministic";
+          std::vector<P> guards;
+          for (const auto& g : experiments::solution_guards(planned, "solution")) guards.push_back({g.x, g.y});
+          const auto report = oracle.check(guards, {d, 24}, kSamples, 42);
+          EXPECT_TRUE(report.unseen.empty()) << spec << " d=" << d << " seed " << seed << " start " << start << ": "
+                                             << report.unseen.size() << " unseen:" << describe(report.unseen);
+          EXPECT_TRUE(report.guards_outside.empty()) << spec << ":" << describe(report.guards_outside);
+          const double final_length = pipeline_tour_length(env, planned);
+          const double start_length = pipeline_tour_length(env, started);
+          const auto& stats = planned.at("stats").at("planner");
+          // The planner's own record of its start is the start planner's plan and tour.
+          EXPECT_EQ(stats.at("start_guards").get<std::size_t>(), started.at("guards").size()) << spec;
+          EXPECT_DOUBLE_EQ(stats.at("start_length").get<double>(), start_length) << spec;
+          EXPECT_DOUBLE_EQ(stats.at("final_length").get<double>(), final_length) << spec;
+          EXPECT_LE(final_length, start_length) << spec << " d=" << d << " seed " << seed << " start " << start;
+          shorter += final_length < start_length;
+          ++runs;
+          std::printf("tour %-20s d=%-4g seed %llu start %-6s: %3zu guards (start %3zu), tour %.3f m (start %.3f m)\n",
+                      spec.c_str(), d, static_cast<unsigned long long>(seed), start.c_str(), guards.size(),
+                      started.at("guards").size(), final_length, start_length);
+        }
+      }
+    }
+  }
+  EXPECT_GT(shorter, runs / 2) << "the planner should usually shorten its start's tour";
+}
+
+TEST(OracleTourPlanner, RejectsBadParameters) {
+  const auto env = experiments::load_environment("generated:office:1", {}, {experiments::kPaperRelevance, 0});
+  for (const nlohmann::json& params : {nlohmann::json{{"start", "rds"}}, nlohmann::json{{"rounds", -1}},
+                                       nlohmann::json{{"steps", 0}}, nlohmann::json{{"tsp_kicks", -2}}})
+    EXPECT_THROW(experiments::place_guards(env, {"tour", {4.0, 24}, params, 1}), planners::ParamError) << params.dump();
 }
 
 }  // namespace
