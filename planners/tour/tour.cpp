@@ -12,6 +12,7 @@
 #include "distance/guard_distances.hpp"
 #include "distance/tour.hpp"
 #include "geometry/region/region.hpp"
+#include "geometry/visibility/coverage.hpp"
 #include "planners/registry.hpp"
 
 namespace vigil::planners {
@@ -57,16 +58,22 @@ Point nearest_on_polyline(const std::vector<Point>& polyline, Point p) {
   return best;
 }
 
-// One component of what no guard sees (no larger than ε_A while the planner runs).
-struct ResiduePart {
-  Region region;
+// What no guard sees, as clusters: components of it whose boxes meet, transitively, with their
+// joint box and their total area. A connected piece of the unseen region lies in one cluster, so
+// its area is at most the cluster's; that keeps the verifier's pieces within ε_A without relying
+// on how a Boolean operation splits touching pieces into components (the components of one union
+// were seen to touch: dense, d = 4, seed 3, steps = 5 failed verification when they were trusted).
+struct Cluster {
   geometry::BBox box;
+  double area = 0;
 };
+// The share of ε_A a cluster may reach: a margin for the grid rounding of the Boolean operations.
+constexpr double kResidueShare = 0.9;
 
 class TourPlanner final : public GuardPlanner {
  public:
   Params default_params() const override {
-    return {{"start", "greedy"}, {"rounds", 3}, {"steps", 3}, {"tsp_seed", 1}, {"tsp_kicks", -1}};
+    return {{"start", "greedy"}, {"rounds", 4}, {"steps", 5}, {"tsp_seed", 1}, {"tsp_kicks", -1}};
   }
 
   void check_params(const Params& p) const override {
@@ -107,8 +114,8 @@ class TourPlanner final : public GuardPlanner {
 
     // Views and the residue: what no guard sees (the start set's slivers, then each accepted
     // change's leftover), so that U_true ⊆ residue always. A change is accepted only while every
-    // component of the residue stays within ε_A, hence the verifier's pieces (components of U_true)
-    // do too: every intermediate set is exactly covered.
+    // cluster of the residue stays within ε_A, hence the verifier's pieces (connected parts of
+    // U_true) do too: every intermediate set is exactly covered.
     t0 = Clock::now();
     std::vector<geometry::Ring> rings;
     std::vector<Region> views;
@@ -122,15 +129,15 @@ class TourPlanner final : public GuardPlanner {
       views.push_back(Region::from_ring(rings.back()));
       boxes.push_back(geometry::bbox(rings.back()));
     }
-    std::vector<ResiduePart> residue;
+    std::vector<Cluster> residue;
     {
       Region unseen = input.workspace.region;
       unseen.subtract(Region::union_of(rings));
       work.boolean_ops += 2;
       for (const auto& component : unseen.components()) {
-        Region part = Region::from_polygon(component);
-        const geometry::BBox box = part.bbox();
-        residue.push_back({std::move(part), box});
+        Cluster part{{}, geometry::area(component)};
+        for (const Point& p : component.outer) part.box.add(p);
+        residue.push_back(part);
       }
     }
     timing["views"] = seconds_since(t0);
@@ -180,26 +187,30 @@ class TourPlanner final : public GuardPlanner {
         work.boolean_ops += 2;
         return views[i] - Region::union_of(others);
       };
-      // The residue is kept as its components with their boxes: a leftover can only merge with the
-      // components whose boxes meet its own (touching shares a point), so only those are united.
+      // A leftover joins every cluster whose box meets its own, transitively (touching shares a
+      // point, so boxes meet), and is accepted only while that cluster's area stays within ε_A.
       auto accept_leftover = [&](const Region& leftover) {
         if (leftover.empty()) return true;
         const auto residue_start = Clock::now();
         struct Add { double& s; Clock::time_point t; ~Add() { s += seconds_since(t); } } add{residue_s, residue_start};
-        const geometry::BBox box = leftover.bbox();
-        Region grown = leftover;
-        std::vector<std::size_t> touched;
-        for (std::size_t r = 0; r < residue.size(); ++r)
-          if (residue[r].box.overlaps(box)) touched.push_back(r), grown.unite(residue[r].region), ++work.boolean_ops;
-        std::vector<ResiduePart> parts;
-        for (const auto& component : grown.components()) {
-          if (geometry::area(component) > tol) return false;
-          Region part = Region::from_polygon(component);
-          const geometry::BBox part_box = part.bbox();
-          parts.push_back({std::move(part), part_box});
+        Cluster grown{leftover.bbox(), leftover.area()};
+        std::vector<bool> joined(residue.size(), false);
+        for (bool again = true; again;) {
+          again = false;
+          for (std::size_t r = 0; r < residue.size(); ++r)
+            if (!joined[r] && residue[r].box.overlaps(grown.box)) {
+              joined[r] = true, again = true;
+              grown.box.add({residue[r].box.xmin, residue[r].box.ymin});
+              grown.box.add({residue[r].box.xmax, residue[r].box.ymax});
+              grown.area += residue[r].area;
+            }
         }
-        for (std::size_t t = touched.size(); t-- > 0;) residue.erase(residue.begin() + static_cast<std::ptrdiff_t>(touched[t]));
-        for (auto& part : parts) residue.push_back(std::move(part));
+        if (grown.area > kResidueShare * tol) return false;
+        std::vector<Cluster> kept;
+        for (std::size_t r = 0; r < residue.size(); ++r)
+          if (!joined[r]) kept.push_back(residue[r]);
+        kept.push_back(grown);
+        residue = std::move(kept);
         return true;
       };
 
@@ -284,7 +295,15 @@ class TourPlanner final : public GuardPlanner {
                                     ? start_length
                                     : tour_of(index, best_guards, lk).length;
     timing["final_tour"] = seconds_since(t0);
-    const bool fallback = final_length > start_length;
+    // The residue rule keeps the set covered; the verifier has the last word (a failure here
+    // would be a bug of ours, and returns the start set rather than an error).
+    bool uncovered = false;
+    if (best_guards != start.placement.guards) {
+      t0 = Clock::now();
+      uncovered = !geometry::verify_coverage(input.workspace, index, best_guards, input.range, tol).complete();
+      timing["verify"] = seconds_since(t0);
+    }
+    const bool fallback = uncovered || final_length > start_length;
 
     Placement placement;
     placement.guards = fallback ? start.placement.guards : best_guards;
@@ -295,6 +314,7 @@ class TourPlanner final : public GuardPlanner {
     placement.stats["internal_length"] = best_length;
     placement.stats["final_length"] = fallback ? start_length : final_length;
     placement.stats["fallback_to_start"] = fallback;
+    placement.stats["fallback_uncovered"] = uncovered;
     placement.stats["rounds"] = rounds_done;
     placement.stats["moves"] = moves_total;
     placement.stats["removals"] = removals_total;

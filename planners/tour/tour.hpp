@@ -11,8 +11,8 @@
 namespace vigil::planners {
 
 // Parameters: start ("greedy" | "bp": the planner whose verified set, with its own defaults and
-// the same seed, is the start), rounds (at most this many move/remove/re-tour rounds, 3), steps
-// (candidate positions per guard and round, 3: the fractions 1, 1/2, 1/4 of the way to the
+// the same seed, is the start), rounds (at most this many move/remove/re-tour rounds, 4), steps
+// (candidate positions per guard and round, 5: the fractions 1, 1/2, ..., 1/16 of the way to the
 // shortest path between its tour neighbours), tsp_seed and tsp_kicks (the chained-LK budget of
 // every internal tour; keep them equal to the sweep's `tsp` so that the start and final tours are
 // the ones the pipeline computes: 1 and -1). Part IV is off by default (it would move guards after
