@@ -73,7 +73,8 @@ constexpr double kResidueShare = 0.9;
 class TourPlanner final : public GuardPlanner {
  public:
   Params default_params() const override {
-    return {{"start", "greedy"}, {"rounds", 4}, {"steps", 5}, {"tsp_seed", 1}, {"tsp_kicks", -1}};
+    return {{"start", "greedy"}, {"rounds", 4}, {"steps", 5}, {"tsp_seed", 1}, {"tsp_kicks", -1},
+            {"boundary", 0.0}};  // BP's b when start = "bp" (<= 0: BP's own default); the sweep fills in the map's
   }
 
   void check_params(const Params& p) const override {
@@ -101,8 +102,9 @@ class TourPlanner final : public GuardPlanner {
 
     // The start: a verified set of the start planner (its defaults, Part IV as it does by default).
     auto t0 = Clock::now();
-    const PlanResult start = plan_guards(start_name, {input.workspace, index, input.range,
-                                                      {{"area_tolerance", tol}}, input.seed});
+    Params start_params = {{"area_tolerance", tol}};
+    if (start_name == "bp" && input.params["boundary"].get<double>() > 0) start_params["boundary"] = input.params["boundary"];
+    const PlanResult start = plan_guards(start_name, {input.workspace, index, input.range, start_params, input.seed});
     timing["start"] = seconds_since(t0);
     std::vector<Point> guards = start.placement.guards;
 

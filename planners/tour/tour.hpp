@@ -15,7 +15,8 @@ namespace vigil::planners {
 // (candidate positions per guard and round, 5: the fractions 1, 1/2, ..., 1/16 of the way to the
 // shortest path between its tour neighbours), tsp_seed and tsp_kicks (the chained-LK budget of
 // every internal tour; keep them equal to the sweep's `tsp` so that the start and final tours are
-// the ones the pipeline computes: 1 and -1). Part IV is off by default (it would move guards after
+// the ones the pipeline computes: 1 and -1), boundary (BP's b for start = "bp", the sweep's
+// per-map table fills it in as for BP; <= 0: BP's default). Part IV is off by default (it would move guards after
 // the tour was optimised).
 std::unique_ptr<GuardPlanner> make_tour_planner();
 
