@@ -521,6 +521,23 @@ TEST(OracleTourPlanner, GeneratedMapsCoveredAndNeverLongerThanItsStart) {
   EXPECT_GT(shorter, runs / 2) << "the planner should usually shorten its start's tour";
 }
 
+// The case that failed exact verification while the planner trusted the components of one union
+// (touching pieces of what no guard sees were counted apart): dense, d = 4, seed 3, rounds = 8.
+TEST(OracleTourPlanner, DenseD4Seed3StaysCovered) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const auto env = experiments::load_environment((shared / "maps/dense.txt").string(), {}, {experiments::kPaperRelevance, 0});
+  const CoverageOracle oracle(parts_of(env.workspace));
+  for (const int rounds : {4, 8}) {
+    nlohmann::json solution;
+    ASSERT_NO_THROW(solution = experiments::place_guards(env, {"tour", {4.0, 24}, {{"rounds", rounds}}, 3})) << rounds;
+    EXPECT_FALSE(solution.at("stats").at("planner").at("fallback_to_start").get<bool>());
+    std::vector<P> guards;
+    for (const auto& g : experiments::solution_guards(solution, "solution")) guards.push_back({g.x, g.y});
+    const auto report = oracle.check(guards, {4.0, 24}, kSamples, 42);
+    EXPECT_TRUE(report.unseen.empty()) << report.unseen.size() << " unseen:" << describe(report.unseen);
+  }
+}
+
 TEST(OracleTourPlanner, RejectsBadParameters) {
   const auto env = experiments::load_environment("generated:office:1", {}, {experiments::kPaperRelevance, 0});
   for (const nlohmann::json& params : {nlohmann::json{{"start", "rds"}}, nlohmann::json{{"rounds", -1}},
