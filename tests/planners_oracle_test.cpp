@@ -13,7 +13,9 @@
 
 #include "experiments/pipeline/pipeline.hpp"
 #include "geometry/visibility/coverage.hpp"
+#include "planners/registry.hpp"
 #include "tests/coverage_oracle.hpp"
+#include "tests/geometry_fixtures.hpp"
 #include "tests/test_support.hpp"
 
 namespace vigil::oracle {
@@ -536,6 +538,18 @@ TEST(OracleTourPlanner, DenseD4Seed3StaysCovered) {
     const auto report = oracle.check(guards, {4.0, 24}, kSamples, 42);
     EXPECT_TRUE(report.unseen.empty()) << report.unseen.size() << " unseen:" << describe(report.unseen);
   }
+}
+
+// A workspace of two parts has no closed tour: the planner returns its start set, as it is.
+TEST(OracleTourPlanner, TwoPartsReturnTheStartSet) {
+  const auto w = test::workspace_of(test::rect(0, 0, 10, 4), {test::rect(4, 0, 6, 4)});
+  ASSERT_EQ(w.polygons.size(), 2u);  // the wall across the room cuts W in two
+  const geometry::VisibilityIndex index(w.polygons);
+  const auto start = planners::plan_guards("greedy", {w, index, {4.0, 24}, {}, 1});
+  const auto result = planners::plan_guards("tour", {w, index, {4.0, 24}, {}, 1});
+  EXPECT_EQ(result.placement.guards, start.placement.guards);
+  EXPECT_TRUE(result.placement.stats.at("planner").at("fallback_to_start").get<bool>());
+  EXPECT_TRUE(result.placement.stats.at("planner").contains("no_tour"));
 }
 
 TEST(OracleTourPlanner, RejectsBadParameters) {

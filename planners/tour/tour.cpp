@@ -110,7 +110,25 @@ class TourPlanner final : public GuardPlanner {
 
     t0 = Clock::now();
     std::unique_ptr<distance::GuardDistances> distances;
-    Tour tour = tour_of(index, guards, lk, &distances);
+    Tour tour;
+    try {
+      tour = tour_of(index, guards, lk, &distances);
+    } catch (const std::invalid_argument& e) {
+      // Guards in different connected parts of W: there is no closed tour to shorten (the
+      // pipeline's tour fails the same way), so the start set is the result.
+      Placement placement;
+      placement.guards = std::move(guards);
+      placement.stats = work.to_json();
+      placement.stats["start"] = start_name;
+      placement.stats["start_guards"] = start.placement.guards.size();
+      placement.stats["no_tour"] = e.what();
+      placement.stats["fallback_to_start"] = true;
+      placement.stats["start_stats"] = start.placement.stats;
+      placement.stats["guards"] = placement.guards.size();
+      timing["start_tour"] = seconds_since(t0);
+      placement.stats["timing_s"] = timing;
+      return placement;
+    }
     const double start_length = tour.length;
     timing["start_tour"] = seconds_since(t0);
 
