@@ -2,6 +2,11 @@
 // exact coverage. From a start set (greedy or BP) and its tour, rounds move each guard toward its
 // tour neighbours within the region where it still sees its private part, drop guards the others
 // now cover, and re-optimise the tour by chained LK from the current order.
+//
+// The paper names the gap it leaves (Abstract): "However the decoupled approach provides a
+// feasible solution, its overall quality can be poor, because the sub-problems are solved
+// independently." Its BP only guides sampling toward short paths; this planner optimises the
+// quantity the paper measures, "the length of the inspection path", with the tour in the loop.
 #pragma once
 
 #include <memory>
