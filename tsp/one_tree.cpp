@@ -19,6 +19,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct TreeValue {
   double w = -kInf;  // L(T) - 2 sum(pi)
   bool complete = false;
+  double largest = 0;  // the largest edge of the tree on nodes 1..n-1 (under c + pi)
 };
 
 // Exact minimum 1-tree under c(i,j) + pi_i + pi_j: Prim on nodes 1..n-1, then the two cheapest
@@ -87,7 +88,7 @@ TreeValue sparse_one_tree(const SparseGraph& g, const std::vector<double>& pi, s
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   key[1] = 0;
   heap.push({0.0, 1});
-  double total = 0;
+  double total = 0, largest = 0;
   int count = 0;
   while (!heap.empty()) {
     const auto [k, u] = heap.top();
@@ -97,6 +98,7 @@ TreeValue sparse_one_tree(const SparseGraph& g, const std::vector<double>& pi, s
     ++count;
     if (parent[u] >= 0) {
       total += k;
+      largest = std::max(largest, k);
       ++degree[u];
       ++degree[parent[u]];
     }
@@ -130,7 +132,7 @@ TreeValue sparse_one_tree(const SparseGraph& g, const std::vector<double>& pi, s
   ++degree[j2];
   double sum_pi = 0;
   for (double p : pi) sum_pi += p;
-  return {total - 2 * sum_pi, true};
+  return {total - 2 * sum_pi, true, largest};
 }
 
 // The largest Euclidean distance between two points whose cost is at most c (planar metrics are
@@ -144,43 +146,16 @@ double euclidean_radius(Metric metric, double c) {
 
 // The exact minimum 1-tree under c(i,j) + pi_i + pi_j for planar costs, without all n^2 pairs.
 // The minimum spanning tree of the sparse graph on nodes 1..n-1 (candidates and tour edges, so
-// connected) has a largest edge B. Every edge of the complete graph's minimum spanning tree is a
+// connected) has a largest edge B (`largest`, from sparse_one_tree). Every edge of the complete graph's minimum spanning tree is a
 // cheapest edge across some cut, which the sparse tree also crosses with an edge of at most B, so
 // it weighs at most B; hence the spanning tree of the edges of weight <= B alone is a minimum one
 // of the complete graph. Such an edge has c(u,v) <= B - pi_u - min(pi), so a grid search around
 // u within that Euclidean radius finds them all. Returns false (and leaves `w` alone) when that
 // edge set would exceed `max_edges`, e.g. for tight clusters far apart; the caller then runs Prim
 // over all pairs.
-bool planar_one_tree(const CostFunction& cost, const SparseGraph& g, const std::vector<double>& pi,
-                     std::size_t max_edges, double& w) {
+bool planar_one_tree(const CostFunction& cost, double largest, const std::vector<double>& pi, std::size_t max_edges,
+                     double& w) {
   const int n = cost.size();
-  // B: Prim over the sparse graph, nodes 1..n-1, keeping the largest edge taken.
-  std::vector<double> key(static_cast<std::size_t>(n), kInf);
-  std::vector<char> in_tree(static_cast<std::size_t>(n), 0);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  key[1] = 0;
-  heap.push({0.0, 1});
-  double largest = 0;
-  int count = 0;
-  while (!heap.empty()) {
-    const auto [k, u] = heap.top();
-    heap.pop();
-    if (in_tree[u] || k > key[u]) continue;
-    in_tree[u] = 1;
-    ++count;
-    largest = std::max(largest, k);
-    for (const Neighbour& nb : g.adj[u]) {
-      const int v = nb.node;
-      if (v == 0 || in_tree[v]) continue;
-      const double c = nb.cost + pi[u] + pi[v];
-      if (c < key[v]) {
-        key[v] = c;
-        heap.push({c, v});
-      }
-    }
-  }
-  if (count < n - 1) return false;
   double pi_min = kInf;
   for (int v = 1; v < n; ++v) pi_min = std::min(pi_min, pi[v]);
 
@@ -345,7 +320,10 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
   // the sparse graph, whose 1-tree may weigh more than the complete graph's).
   if (!dense) {
     const std::size_t max_edges = 64 * static_cast<std::size_t>(n);
-    result.planar_final = cost.has_coordinates() && planar_one_tree(cost, graph, best_pi, max_edges, w);
+    if (cost.has_coordinates()) {
+      const TreeValue sparse = sparse_one_tree(graph, best_pi, degree);
+      result.planar_final = sparse.complete && planar_one_tree(cost, sparse.largest, best_pi, max_edges, w);
+    }
     if (!result.planar_final) w = dense_one_tree(cost, best_pi, degree).w;
   }
   result.bound = round_bound(cost, w);
