@@ -51,10 +51,12 @@ nlohmann::json range_to_json(double range) {
   return range;
 }
 
-void add_workspace_options(po::options_description& options, po::positional_options_description& positional) {
+void add_workspace_options(po::options_description& options, po::positional_options_description& positional,
+                           const std::string& relevance_default) {
   options.add_options()("map", po::value<std::string>()->required(), "map file or generated:KIND:SEED")(
       "maps-dir", po::value<std::string>()->default_value(""), "directory that relative map paths are in")(
-      "relevance", po::value<double>()->default_value(0.0), "polygon filter threshold r in metres (0: off)")(
+      "relevance", po::value<double>()->default_value(0.0, relevance_default),
+      "polygon filter threshold r in metres (0: off)")(
       "robot-radius", po::value<double>()->default_value(0.0), "shrink the free space by this radius (m)")(
       "filter", po::value<std::string>()->default_value("paper"),
       "polygon filter variant: paper (Algorithm 1) or inside (only removals that cut free space off, each "

@@ -42,8 +42,10 @@ double parse_range(const std::string& text, const std::string& option_name);
 nlohmann::json range_to_json(double range);
 
 // The options every command that works on a workspace shares: positional MAP, --maps-dir,
-// --relevance (polygon filter, off by default) and --robot-radius.
-void add_workspace_options(po::options_description& options, po::positional_options_description& positional);
+// --relevance (polygon filter) and --robot-radius. `relevance_default` is what the command uses
+// when --relevance is not given (free_space_options' default_relevance), shown in --help as is.
+void add_workspace_options(po::options_description& options, po::positional_options_description& positional,
+                           const std::string& relevance_default = "0: off");
 geometry::Workspace load_workspace(const po::variables_map& vm, const geometry::FreeSpaceOptions& options);
 geometry::Workspace load_workspace(const po::variables_map& vm);
 // The free-space options of those flags; `default_relevance` applies when --relevance is not given.

@@ -14,7 +14,7 @@ int run_coverage(const Args& args) {
   return guarded("coverage", [&] {
     po::options_description options("vigil coverage");
     po::positional_options_description positional;
-    add_workspace_options(options, positional);
+    add_workspace_options(options, positional, "the solution's, else 0: off");
     add_range_options(options);
     options.add_options()("guards", po::value<std::string>()->required(),
                           "JSON file {\"guards\": [[x, y], ...]}; a solution file (with \"range\") is checked with "

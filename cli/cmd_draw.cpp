@@ -27,7 +27,7 @@ int run_draw(const Args& args) {
   return guarded("draw", [&] {
     po::options_description options("vigil draw");
     po::positional_options_description positional;
-    add_workspace_options(options, positional);
+    add_workspace_options(options, positional, "the solution's, else 0.05");
     options.add_options()("solution", po::value<std::string>(), "solution JSON (vigil place / plan / sweep): guards, tour, range")(
         "visibility", po::bool_switch(), "shade each guard's range-limited visibility region")(
         "coverage", po::bool_switch(), "shade the pieces of W that no guard sees (exact verification)")(

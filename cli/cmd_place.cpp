@@ -11,7 +11,7 @@ int run_place(const Args& args) {
   return guarded("place", [&] {
     po::options_description options("vigil place");
     po::positional_options_description positional;
-    add_workspace_options(options, positional);
+    add_workspace_options(options, positional, "0.05, the paper's r = 5 cm");
     add_range_options(options);
     add_placement_options(options);
     options.add_options()("output,o", po::value<std::string>(), "write the solution JSON here (default: standard output)");

@@ -11,7 +11,7 @@ int run_plan(const Args& args) {
   return guarded("plan", [&] {
     po::options_description options("vigil plan");
     po::positional_options_description positional;
-    add_workspace_options(options, positional);
+    add_workspace_options(options, positional, "0.05, the paper's r = 5 cm");
     add_range_options(options);
     add_placement_options(options);
     add_tour_options(options, "tsp-seed");

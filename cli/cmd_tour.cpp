@@ -69,7 +69,7 @@ int run_tour(const Args& args) {
   return guarded("tour", [&] {
     po::options_description options("vigil tour");
     po::positional_options_description positional;
-    add_workspace_options(options, positional);
+    add_workspace_options(options, positional, "the solution's, else 0: off");
     options.add_options()("solution", po::value<std::string>()->required(),
                           "JSON file with \"guards\": [[x, y], ...]; every other key is copied to the output");
     add_tour_options(options, "seed");
