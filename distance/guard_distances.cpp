@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/clock.hpp"
+
 namespace vigil::distance {
 
 using geometry::orientation;
@@ -15,10 +17,6 @@ using geometry::orientation;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 
@@ -69,7 +67,6 @@ bool GuardDistances::tangent(int node, Point from) const {
 GuardDistances::GuardDistances(const TriangleMesh& mesh, std::vector<Point> guards, const RoadmapOptions& options,
                                DistanceStorage storage)
     : walker_(mesh), options_(options), storage_(storage), guards_(std::move(guards)) {
-  using Clock = std::chrono::steady_clock;
   auto start = Clock::now();
   const int G = size();
   std::vector<TriangleMesh::Location>& where = where_;

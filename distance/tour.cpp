@@ -10,15 +10,12 @@
 #include <string>
 #include <tuple>
 
+#include "common/clock.hpp"
 #include "tsp/one_tree.hpp"
 
 namespace vigil::distance {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::invalid_argument disconnected(int i, int j) {
   return std::invalid_argument("guards[" + std::to_string(i) + "] and guards[" + std::to_string(j) +

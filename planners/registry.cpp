@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/clock.hpp"
 #include "planners/bp/bp.hpp"
 #include "planners/cpp/cpp.hpp"
 #include "planners/greedy/greedy.hpp"
@@ -27,10 +28,6 @@ const std::map<std::string, PlannerFactory>& table() {
       {"tour", make_tour_planner},  // not in the paper: minimises the tour itself (issue 12 §3)
   };
   return factories;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // `value` may stand for `default_value`: same JSON type, except that an integer may be given

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/clock.hpp"
 #include "common/random.hpp"
 #include "tsp/held_karp.hpp"
 #include "tsp/neighbours.hpp"
@@ -15,10 +16,6 @@
 namespace vigil::tsp {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // The tour as an array `order` (position -> node) with its inverse `pos`. A 2-opt flip reverses
 // the shorter of the two paths it could reverse, so it costs at most n/2 swaps; every flip is

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/clock.hpp"
 #include "common/input_error.hpp"
 #include "distance/guard_distances.hpp"
 #include "experiments/external/child_process.hpp"
@@ -16,10 +17,6 @@
 namespace vigil::experiments {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 nlohmann::json range_json(double range) { return std::isinf(range) ? nlohmann::json("inf") : nlohmann::json(range); }
 

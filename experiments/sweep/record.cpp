@@ -6,6 +6,7 @@
 #include <fstream>
 #include <new>
 
+#include "common/clock.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
 #include "experiments/disturbance/disturbance.hpp"
@@ -17,9 +18,6 @@ namespace vigil::sweep {
 namespace {
 
 using json = nlohmann::json;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 json map_properties(const geometry::Map& map, const geometry::LoadReport& report, const geometry::Workspace& w) {
   const auto info = geometry::map_info(map, report);
@@ -42,7 +40,6 @@ json map_properties(const geometry::Map& map, const geometry::LoadReport& report
           {"workspace_parts", w.polygons.size()},
           {"workspace_area", w.area}};
 }
-
 
 void write_solution(const std::filesystem::path& out_dir, const std::string& name, const json& solution) {
   const auto dir = out_dir / "solutions";

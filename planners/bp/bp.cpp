@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "common/clock.hpp"
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
 
@@ -16,9 +17,6 @@ namespace {
 using geometry::Point;
 using geometry::Region;
 using geometry::Ring;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Which edges of an uncovered region run along ∂W (ALGORITHMS.md §6.2, §6.4): a bucket grid of
 // W's edges. Region vertices on walls are rounded to the 1 nm grid, so "on the wall" allows a

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <queue>
 
+#include "common/clock.hpp"
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
 #include "planners/region_tools.hpp"
@@ -14,9 +15,6 @@ namespace {
 
 using geometry::Point;
 using geometry::Region;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 struct Candidate {
   Point at;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "common/clock.hpp"
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
 #include "planners/region_tools.hpp"
@@ -13,9 +14,6 @@ namespace vigil::planners {
 namespace {
 
 using geometry::Region;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 class RdsPlanner final : public GuardPlanner {
  public:

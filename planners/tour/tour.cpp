@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/clock.hpp"
 #include "distance/guard_distances.hpp"
 #include "distance/tour.hpp"
 #include "geometry/region/region.hpp"
@@ -21,9 +22,6 @@ namespace {
 
 using geometry::Point;
 using geometry::Region;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 struct Tour {
   std::vector<int> order;
