@@ -20,13 +20,14 @@ struct ParamError : ParameterError {
 };
 
 struct ParamSpec {
-  std::string name;
-  nlohmann::json default_value;  // bool, integer, number or string: the parameter's type
-  std::optional<double> min;     // numbers: lower bound (inclusive unless min_exclusive)
+  // Every member has a default, so a declaration names only what it sets (designated initializers).
+  std::string name{};
+  nlohmann::json default_value{};  // bool, integer, number or string: the parameter's type
+  std::optional<double> min{};     // numbers: lower bound (inclusive unless min_exclusive)
   bool min_exclusive = false;
-  std::optional<double> max;     // numbers: upper bound (inclusive)
-  std::vector<std::string> choices;  // strings: the allowed values (empty: any)
-  std::string doc;               // one line, in the paper's vocabulary, citing its section
+  std::optional<double> max{};     // numbers: upper bound (inclusive)
+  std::vector<std::string> choices{};  // strings: the allowed values (empty: any)
+  std::string doc{};               // one line, in the paper's vocabulary, citing its section
 };
 
 using ParamSpecs = std::vector<ParamSpec>;
