@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/input_error.hpp"
+#include "common/range_json.hpp"
 #include "common/parameter_error.hpp"
 #include "geometry/map/map_source.hpp"
 
@@ -32,23 +33,12 @@ bool parse_args(const Args& args, const std::string& usage, const po::options_de
 }
 
 double parse_range(const std::string& text, const std::string& option_name) {
-  if (text == "inf") return std::numeric_limits<double>::infinity();
-  std::size_t used = 0;
+  if (const auto range = range_from_text(text)) return *range;
   double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value))
-    throw UsageError("--" + option_name + ": expected a number of metres or 'inf', got '" + text + "'");
-  if (value <= 0) throw UsageError("--" + option_name + ": the range must be positive, got " + text);
-  return value;
-}
-
-nlohmann::json range_to_json(double range) {
-  if (std::isinf(range)) return "inf";
-  return range;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(value))
+    throw UsageError("--" + option_name + ": the range must be positive, got " + text);
+  throw UsageError("--" + option_name + ": expected a number of metres or 'inf', got '" + text + "'");
 }
 
 void add_workspace_options(po::options_description& options, po::positional_options_description& positional,

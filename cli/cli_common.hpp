@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/range_json.hpp"
 #include "cli/commands.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "geometry/visibility/range_model.hpp"
@@ -36,10 +37,9 @@ bool parse_args(const Args& args, const std::string& usage, const po::options_de
                 const po::positional_options_description& positional, po::variables_map& vm,
                 const std::string& epilog = "");
 
-// A visibility range: a non-negative number of metres, or "inf". Throws UsageError otherwise.
+// A visibility range on the command line: a positive number of metres, or "inf"
+// (common/range_json.hpp). Throws UsageError otherwise.
 double parse_range(const std::string& text, const std::string& option_name);
-// JSON form of a range: the number, or the string "inf".
-nlohmann::json range_to_json(double range);
 
 // The options every command that works on a workspace shares: positional MAP, --maps-dir,
 // --relevance (polygon filter) and --robot-radius. `relevance_default` is what the command uses

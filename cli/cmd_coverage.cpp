@@ -79,7 +79,7 @@ int run_coverage(const Args& args) {
                   {"pieces", pieces}});
     } else {
       std::cout << std::setprecision(10) << "guards:           " << guards.size() << "\n"
-                << "range:            " << (std::isinf(range.range) ? std::string("inf") : std::to_string(range.range))
+                << "range:            " << range_to_text(range.range)
                 << (solution && vm["range"].defaulted() ? " (the solution's)" : "") << ", k = " << range.disk_vertices
                 << ", filter r = " << free_space.relevance << " m\n"
                 << "covered fraction: " << report.covered_fraction << "\n"

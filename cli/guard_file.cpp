@@ -8,6 +8,7 @@
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
 #include "common/json_input.hpp"
+#include "common/range_json.hpp"
 #include "experiments/pipeline/pipeline.hpp"
 
 namespace vigil::cli {
@@ -31,10 +32,9 @@ std::vector<geometry::Point> load_guards(const std::filesystem::path& path) {
 geometry::RangeModel solution_range_model(const nlohmann::json& s, const std::string& path) {
   geometry::RangeModel range;
   if (!s.contains("range")) throw InputError(path, 0, "no \"range\" (needed for --visibility and --coverage)");
-  const auto& d = s["range"];
-  if (d.is_string() && d.get<std::string>() == "inf") range.range = std::numeric_limits<double>::infinity();
-  else if (d.is_number() && d.get<double>() > 0) range.range = d.get<double>();
-  else throw InputError(path, 0, "\"range\" must be a positive number or \"inf\", got " + d.dump());
+  const auto d = range_from_json(s["range"]);
+  if (!d) throw InputError(path, 0, "\"range\" must be a positive number or \"inf\", got " + s["range"].dump());
+  range.range = *d;
   if (s.contains("disk_vertices")) {
     if (!s["disk_vertices"].is_number_integer() || s["disk_vertices"].get<int>() < 3)
       throw InputError(path, 0, "\"disk_vertices\" must be an integer >= 3");

@@ -6,6 +6,7 @@
 
 #include "common/clock.hpp"
 #include "common/input_error.hpp"
+#include "common/range_json.hpp"
 #include "distance/guard_distances.hpp"
 #include "experiments/external/child_process.hpp"
 #include "distance/tour.hpp"
@@ -15,12 +16,6 @@
 #include "planners/repair/repair.hpp"
 
 namespace vigil::experiments {
-
-namespace {
-
-nlohmann::json range_json(double range) { return std::isinf(range) ? nlohmann::json("inf") : nlohmann::json(range); }
-
-}  // namespace
 
 const char* version() { return VIGIL_VERSION; }
 
@@ -126,7 +121,7 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
             {"robot_radius", env.free_space.robot_radius},
             {"area", env.workspace.area},
             {"repair", spec.repair && env.filtered()}}},
-          {"range", range_json(spec.range.range)},
+          {"range", range_to_json(spec.range.range)},
           {"disk_vertices", spec.range.disk_vertices},
           {"algorithm", spec.algorithm},
           {"params", result.params},

@@ -12,6 +12,7 @@
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
 #include "common/json_input.hpp"
+#include "common/range_json.hpp"
 #include "geometry/map/map_source.hpp"
 #include "planners/registry.hpp"
 
@@ -83,9 +84,9 @@ class Node {
   }
   // A visibility range: a positive number of metres or "inf".
   double range() const {
-    if (v_.is_string() && v_.get<std::string>() == "inf") return kInf;
+    if (const auto d = range_from_json(v_)) return *d;
     if (!v_.is_number()) fail("expected a positive number of metres or \"inf\", got " + v_.dump());
-    return number(0, true, "a range in metres");
+    return number(0, true, "a range in metres");  // fails with the bound
   }
   std::string type() const { return v_.type_name(); }
 
@@ -159,8 +160,8 @@ json boundary_json(const std::vector<BoundaryRule>& rules) {
   json out = json::array();
   for (const auto& r : rules) {
     json j = {{"b", r.b}};
-    if (r.range) j["range"] = range_json(*r.range);
-    if (r.up_to) j["up_to"] = range_json(*r.up_to);
+    if (r.range) j["range"] = range_to_json(*r.range);
+    if (r.up_to) j["up_to"] = range_to_json(*r.up_to);
     out.push_back(j);
   }
   return out;
@@ -237,14 +238,7 @@ const std::set<std::string> kPlannerNames = [] {
 
 }  // namespace
 
-std::string format_range(double range) {
-  if (std::isinf(range)) return "inf";
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, range);
-  return std::string(buf, res.ptr);
-}
-
-json range_json(double range) { return std::isinf(range) ? json("inf") : json(range); }
+std::string format_range(double range) { return range_to_text(range); }
 
 tsp::LkOptions TspConfig::lk() const {
   tsp::LkOptions o;
@@ -311,7 +305,7 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
     c.ranges.push_back(d);
   }
   resolved["ranges"] = json::array();
-  for (const double d : c.ranges) resolved["ranges"].push_back(range_json(d));
+  for (const double d : c.ranges) resolved["ranges"].push_back(range_to_json(d));
 
   if (root.has("disk_vertices")) c.disk_vertices = static_cast<int>(root.at("disk_vertices").integer(3, 100000));
   resolved["disk_vertices"] = c.disk_vertices;
@@ -377,7 +371,7 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
       }
     }
     json map_ranges = json::array();
-    for (const double d : entry.ranges) map_ranges.push_back(range_json(d));
+    for (const double d : entry.ranges) map_ranges.push_back(range_to_json(d));
     try {  // parse it now: a missing or broken map must stop the sweep before it starts
       geometry::resolve_map(entry.spec, maps_dir);
     } catch (const InputError& e) {
@@ -495,7 +489,7 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
         for (std::size_t i = 0, n = r.nonempty_array(); i < n; ++i) {
           const double d = known_range(r.at(i));
           c.disturbance.position_ranges.push_back(d);
-          resolved_ranges.push_back(range_json(d));
+          resolved_ranges.push_back(range_to_json(d));
         }
       }
       resolved_disturbance["position"] = {{"sigmas", resolved_sigmas},

@@ -9,6 +9,7 @@
 #include "common/clock.hpp"
 #include "common/input_error.hpp"
 #include "common/output_file.hpp"
+#include "common/range_json.hpp"
 #include "experiments/disturbance/disturbance.hpp"
 #include "geometry/map/map_source.hpp"
 #include "planners/registry.hpp"
@@ -85,7 +86,7 @@ json record_header(const SweepConfig& config, const Job& job) {
   json header = {{"job", job.id},
           {"map", m.spec},
           {"map_label", m.label},
-          {"range", range_json(job.range)},
+          {"range", range_to_json(job.range)},
           {"disk_vertices", config.disk_vertices},
           {"algorithm", a.label},
           {"planner", a.planner},

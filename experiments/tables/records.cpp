@@ -7,6 +7,7 @@
 #include <map>
 
 #include "common/input_error.hpp"
+#include "common/range_json.hpp"
 
 namespace vigil::experiments::tables {
 
@@ -49,11 +50,9 @@ struct Fields {
   std::int64_t integer(const std::string& key, std::int64_t min) const { return integer(need(key), key, min); }
   double range(const std::string& key) const {
     const auto& v = need(key);
-    if (v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
-    if (!v.is_number()) fail(key, "expected a number or \"inf\", got " + v.dump());
-    const double d = number(v, key);
-    if (d <= 0) fail(key, "must be positive, got " + v.dump());
-    return d;
+    if (const auto d = range_from_json(v)) return *d;
+    if (v.is_number()) fail(key, "must be positive, got " + v.dump());
+    fail(key, "expected a number or \"inf\", got " + v.dump());
   }
 };
 
