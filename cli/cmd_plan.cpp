@@ -14,7 +14,7 @@ int run_plan(const Args& args) {
     add_workspace_options(options, positional, "0.05, the paper's r = 5 cm");
     add_range_options(options);
     add_placement_options(options);
-    add_tour_options(options, "tsp-seed");
+    add_tour_options(options);
     options.add_options()("output,o", po::value<std::string>(), "write the solution JSON here (default: standard output)");
     po::variables_map vm;
     if (!parse_args(args,
@@ -24,7 +24,7 @@ int run_plan(const Args& args) {
                     options, positional, vm, planners::params_help()))
       return 0;
     const auto placement = placement_spec(vm);
-    const auto tour = tour_spec(vm, "tsp-seed");
+    const auto tour = tour_spec(vm);
     const auto env = load_environment(vm, free_space_options(vm, experiments::kPaperRelevance));
     auto solution = place_or_explain(env, placement);
     try {

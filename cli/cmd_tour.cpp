@@ -1,4 +1,4 @@
-// vigil tour MAP --solution SOLUTION.json [--seed S] [--time-limit T] [-o OUT.json]
+// vigil tour MAP --solution SOLUTION.json [--tsp-seed S] [--time-limit T] [-o OUT.json]
 // The inspection tour of ALGORITHMS.md §7 over the guards of a solution file: shortest paths in W
 // (distance/), the TSP over them (tsp/chained_lk, Held-Karp for tiny n), the closed path in W.
 // A "coverage" in the input is recomputed, never copied.
@@ -6,6 +6,7 @@
 #include "cli/job_options.hpp"
 #include "common/input_error.hpp"
 #include "common/parameter_error.hpp"
+#include "common/range_json.hpp"
 #include "geometry/visibility/coverage.hpp"
 
 #include <limits>
@@ -19,13 +20,9 @@ namespace {
 nlohmann::json recomputed_coverage(const nlohmann::json& solution, const experiments::Environment& env,
                                    const std::string& file) {
   geometry::RangeModel model;
-  const auto& range = solution.contains("range") ? solution["range"] : nlohmann::json();
-  if (range.is_string() && range.get<std::string>() == "inf")
-    model.range = std::numeric_limits<double>::infinity();
-  else if (range.is_number() && range.get<double>() > 0)
-    model.range = range.get<double>();
-  else
-    throw InputError(file, 0, "\"coverage\" needs \"range\" (a positive number or \"inf\") to be verified");
+  const auto range = range_from_json(solution.contains("range") ? solution["range"] : nlohmann::json());
+  if (!range) throw InputError(file, 0, "\"coverage\" needs \"range\" (a positive number or \"inf\") to be verified");
+  model.range = *range;
   if (solution.contains("disk_vertices")) {
     const auto& k = solution["disk_vertices"];
     if (!k.is_number_integer() || k.get<long long>() < 3 || k.get<long long>() > 100000)
@@ -72,15 +69,19 @@ int run_tour(const Args& args) {
     add_workspace_options(options, positional, "the solution's, else 0: off");
     options.add_options()("solution", po::value<std::string>()->required(),
                           "JSON file with \"guards\": [[x, y], ...]; every other key is copied to the output");
-    add_tour_options(options, "seed");
+    add_tour_options(options);
     options.add_options()("output,o", po::value<std::string>(), "write the JSON here (default: standard output)");
+    // The TSP seed was `--seed` here before it got plan's name: say so instead of "unrecognised".
+    for (const auto& a : args)
+      if (a == "--seed" || a.rfind("--seed=", 0) == 0)
+        throw UsageError("--seed: the TSP seed of `vigil tour` is --tsp-seed, as in `vigil plan`");
     po::variables_map vm;
     if (!parse_args(args,
-                    "vigil tour MAP --solution SOLUTION.json [--seed S] [--time-limit T] [-o OUT.json]\n"
+                    "vigil tour MAP --solution SOLUTION.json [--tsp-seed S] [--time-limit T] [-o OUT.json]\n"
                     "The workspace (polygon filter r, robot radius) is the solution's own unless given here.",
                     options, positional, vm))
       return 0;
-    const auto spec = tour_spec(vm, "seed");
+    const auto spec = tour_spec(vm);
     const std::string file = vm["solution"].as<std::string>();
     auto solution = read_json_file(file);
     experiments::solution_guards(solution, file);  // validate before loading the map

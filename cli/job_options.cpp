@@ -107,8 +107,8 @@ experiments::PlacementSpec placement_spec(const po::variables_map& vm) {
   return spec;
 }
 
-void add_tour_options(po::options_description& options, const std::string& seed_option) {
-  options.add_options()(seed_option.c_str(), seed_value(), "random seed of the TSP solver")(
+void add_tour_options(po::options_description& options) {
+  options.add_options()("tsp-seed", seed_value(), "random seed of the TSP solver")(
       "time-limit", po::value<double>()->default_value(0),
       "seconds for the TSP search (0: none; a limit makes the tour depend on the machine)")(
       "kicks", po::value<long long>()->default_value(-1), "chained-LK kicks (< 0: one per guard, linkern's default)")(
@@ -121,9 +121,9 @@ void add_tour_options(po::options_description& options, const std::string& seed_
           .c_str());
 }
 
-experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& seed_option) {
+experiments::TourSpec tour_spec(const po::variables_map& vm) {
   experiments::TourSpec spec;
-  spec.lk.seed = vm[seed_option].as<Seed>().value;
+  spec.lk.seed = vm["tsp-seed"].as<Seed>().value;
   spec.lk.time_limit = vm["time-limit"].as<double>();
   spec.lk.kicks = vm["kicks"].as<long long>();
   if (!(spec.lk.time_limit >= 0)) throw UsageError("--time-limit: must be >= 0 seconds");

@@ -14,9 +14,10 @@ void add_placement_options(po::options_description& options);
 // Validates the flags and the planner parameters (UsageError) before any map is loaded.
 experiments::PlacementSpec placement_spec(const po::variables_map& vm);
 
-// --tsp-seed (or `seed_option`), --time-limit, --kicks, --no-pruning.
-void add_tour_options(po::options_description& options, const std::string& seed_option);
-experiments::TourSpec tour_spec(const po::variables_map& vm, const std::string& seed_option);
+// --tsp-seed, --time-limit, --kicks, --no-pruning, --sparse: the same names in `vigil tour` and
+// `vigil plan` (where --seed is the placement's).
+void add_tour_options(po::options_description& options);
+experiments::TourSpec tour_spec(const po::variables_map& vm);
 
 // Loads MAP (and --maps-dir) into the workspace `free_space` describes; prints loader warnings.
 experiments::Environment load_environment(const po::variables_map& vm, const geometry::FreeSpaceOptions& free_space);

@@ -59,9 +59,19 @@ TEST_F(PlanCli, TourVisitsEachGuardOnceAlongTheReportedLength) {
 TEST_F(PlanCli, PlaceThenTourEqualsPlan) {
   const auto plan = run("plan generated:maze:2 --algorithm cpp --range 4 --reduce --tsp-seed 3", "plan.json");
   run("place generated:maze:2 --algorithm cpp --range 4 --reduce", "place.json");
-  const auto toured = run("tour generated:maze:2 --seed 3 --solution " + (dir / "place.json").string(), "tour.json");
+  const auto toured = run("tour generated:maze:2 --tsp-seed 3 --solution " + (dir / "place.json").string(), "tour.json");
   EXPECT_EQ(experiments::without_timings(plan).dump(), experiments::without_timings(toured).dump());
   EXPECT_EQ(plan["workspace"]["relevance"], 0.05);  // the paper's filter, also used by the tour
+}
+
+TEST_F(PlanCli, TheTspSeedHasOneNameAndTourSaysSo) {
+  run("place generated:maze:2 --algorithm cpp --range 4", "place.json");
+  const auto r = run_vigil("tour generated:maze:2 --seed 3 --solution " + (dir / "place.json").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--tsp-seed"), std::string::npos) << r.output;
+  const auto help = run_vigil("tour --help");
+  EXPECT_NE(help.output.find("--tsp-seed"), std::string::npos) << help.output;
+  EXPECT_EQ(help.output.find("--seed "), std::string::npos) << help.output;
 }
 
 TEST_F(PlanCli, BoundaryPlacementFlagsAreResolvedIntoParams) {

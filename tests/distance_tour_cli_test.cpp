@@ -58,7 +58,7 @@ TEST(TourCli, WritesTourAndKeepsOtherKeys) {
     in["guards"] = nlohmann::json::array();
     for (const Point& g : guards) in["guards"].push_back({g.x, g.y});
     write(dir.path / "sol.json", in.dump());
-    const auto run = run_vigil(std::string("tour ") + kMap + " --solution " + (dir.path / "sol.json").string() + " --seed 2 -o " +
+    const auto run = run_vigil(std::string("tour ") + kMap + " --solution " + (dir.path / "sol.json").string() + " --tsp-seed 2 -o " +
                                (dir.path / "out.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const auto out = read_json(dir.path / "out.json");
