@@ -72,24 +72,14 @@ geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, doubl
   return options;
 }
 
-geometry::FreeSpaceOptions solution_free_space(const po::variables_map& vm, const nlohmann::json& solution,
-                                               const std::string& file, double default_relevance) {
+geometry::FreeSpaceOptions solution_free_space(const po::variables_map& vm, const experiments::Solution& solution,
+                                               double default_relevance) {
   auto free_space = free_space_options(vm, default_relevance);
-  const auto w = solution.is_object() ? solution.find("workspace") : solution.end();
-  if (solution.is_object() && w != solution.end() && w->is_object()) {
-    if (vm["relevance"].defaulted() && w->contains("relevance") && (*w)["relevance"].is_number())
-      free_space.relevance = (*w)["relevance"].get<double>();
-    if (vm["robot-radius"].defaulted() && w->contains("robot_radius") && (*w)["robot_radius"].is_number())
-      free_space.robot_radius = (*w)["robot_radius"].get<double>();
-    if (vm["filter"].defaulted() && w->contains("filter")) {
-      const auto& f = (*w)["filter"];
-      if (!f.is_string() || (f != "paper" && f != "inside"))
-        throw InputError(file, 0, "\"workspace.filter\" must be \"paper\" or \"inside\"");
-      free_space.inside_filter = f == "inside";
-    }
-  }
-  if (!(free_space.relevance >= 0) || !(free_space.robot_radius >= 0))
-    throw InputError(file, 0, "\"workspace\": relevance and robot_radius must be >= 0");
+  if (!solution.workspace) return free_space;
+  const auto& own = solution.workspace->free_space;  // validated by solution_from_json
+  if (vm["relevance"].defaulted()) free_space.relevance = own.relevance;
+  if (vm["robot-radius"].defaulted()) free_space.robot_radius = own.robot_radius;
+  if (vm["filter"].defaulted()) free_space.inside_filter = own.inside_filter;
   return free_space;
 }
 

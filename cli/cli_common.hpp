@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/range_json.hpp"
+#include "experiments/pipeline/solution.hpp"
 #include "cli/commands.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "geometry/visibility/range_model.hpp"
@@ -54,9 +55,9 @@ bool inside_filter(const po::variables_map& vm);
 geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, double default_relevance);
 // The workspace a solution's guards were placed in: its "workspace" (relevance, filter, robot
 // radius) where the command line left the flag at its default, else free_space_options(vm,
-// default_relevance). Used by tour, coverage and draw. Throws InputError naming `file`.
-geometry::FreeSpaceOptions solution_free_space(const po::variables_map& vm, const nlohmann::json& solution,
-                                               const std::string& file, double default_relevance);
+// default_relevance). Used by tour, coverage and draw.
+geometry::FreeSpaceOptions solution_free_space(const po::variables_map& vm, const experiments::Solution& solution,
+                                               double default_relevance);
 
 // --range D|inf and --disk-vertices K.
 void add_range_options(po::options_description& options);

@@ -32,16 +32,15 @@ int run_coverage(const Args& args) {
     const double tolerance = vm["tolerance"].as<double>();
     if (!(tolerance >= 0)) throw UsageError("--tolerance must be non-negative");
     const std::string file = vm["guards"].as<std::string>();
-    const auto document = read_json_file(file);
-    auto guards = experiments::solution_guards(document, file);
+    const auto document = experiments::solution_from_json(read_json_file(file), file);
+    auto guards = document.guards;
     // A solution claims coverage for its own range and workspace: check that claim, not d = inf
     // on the unfiltered map (issue 10 §2). Flags given here still win.
-    const bool solution = document.is_object() && document.contains("range");
-    auto free_space = solution ? solution_free_space(vm, document, file, 0.0) : free_space_options(vm, 0.0);
+    const bool solution = document.range.has_value();
+    auto free_space = solution ? solution_free_space(vm, document, 0.0) : free_space_options(vm, 0.0);
     if (solution) {
-      const auto own = solution_range_model(document, file);
-      if (vm["range"].defaulted()) range.range = own.range;
-      if (vm["disk-vertices"].defaulted()) range.disk_vertices = own.disk_vertices;
+      if (vm["range"].defaulted()) range.range = document.range->range;
+      if (vm["disk-vertices"].defaulted()) range.disk_vertices = document.range->disk_vertices;
       // A repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
       if (vm["relevance"].defaulted() && experiments::repaired(document)) free_space.relevance = 0;
     }

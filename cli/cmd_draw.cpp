@@ -50,18 +50,19 @@ int run_draw(const Args& args) {
     const bool visibility = vm["visibility"].as<bool>(), coverage = vm["coverage"].as<bool>();
     if ((visibility || coverage) && !vm.count("solution")) throw UsageError("--visibility and --coverage need --solution");
 
-    nlohmann::json solution;
+    experiments::Solution solution;
     std::string solution_path;
     auto free_space = free_space_options(vm, experiments::kPaperRelevance);
     if (vm.count("solution")) {
       solution_path = vm["solution"].as<std::string>();
-      solution = read_json_file(solution_path);
-      if (!solution.is_object()) throw InputError(solution_path, 0, "expected a JSON object");
-      // Guards were placed in the workspace the solution names; draw in that one unless told.
-      free_space = solution_free_space(vm, solution, solution_path, experiments::kPaperRelevance);
-      if (solution.contains("map") && solution["map"].is_string() &&
-          std::filesystem::path(solution["map"].get<std::string>()).stem() != std::filesystem::path(vm["map"].as<std::string>()).stem())
-        std::cerr << "warning: the solution was made for " << solution["map"].get<std::string>() << ", drawn on " << vm["map"].as<std::string>() << "\n";
+      solution = experiments::solution_from_json(read_json_file(solution_path), solution_path);
+      // Guards were placed in the workspace the solution names; draw in that one unless told. A
+      // repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
+      free_space = solution_free_space(vm, solution, experiments::kPaperRelevance);
+      if (vm["relevance"].defaulted() && experiments::repaired(solution)) free_space.relevance = 0;
+      if (!solution.map.empty() &&
+          std::filesystem::path(solution.map).stem() != std::filesystem::path(vm["map"].as<std::string>()).stem())
+        std::cerr << "warning: the solution was made for " << solution.map << ", drawn on " << vm["map"].as<std::string>() << "\n";
     }
     const auto env = load_environment(vm, free_space);
 
@@ -69,22 +70,26 @@ int run_draw(const Args& args) {
     scene.workspace = env.workspace.polygons;
     std::string caption = vm["map"].as<std::string>();
     if (!solution_path.empty()) {
-      scene.guards = experiments::solution_guards(solution, solution_path);
+      scene.guards = solution.guards;
       for (std::size_t g = 0; g < scene.guards.size(); ++g)
         if (!env.index->contains(scene.guards[g]))
           throw InputError(solution_path, 0, "guards[" + std::to_string(g) + "] lies outside the workspace of " + vm["map"].as<std::string>());
-      scene.tour = solution_tour_path(solution, solution_path);
-      if (solution.contains("algorithm") && solution["algorithm"].is_string()) caption += ", " + solution["algorithm"].get<std::string>();
+      scene.tour = solution.tour_path(solution_path);
+      if (!solution.algorithm.empty()) caption += ", " + solution.algorithm;
       caption += ": " + std::to_string(scene.guards.size()) + " guards";
-      if (solution.contains("range")) caption += ", d = " + (solution["range"].is_string() ? solution["range"].get<std::string>() : metres(solution["range"].get<double>())) + " m";
-      if (solution.contains("tour") && solution["tour"].is_object() && solution["tour"].contains("length") && solution["tour"]["length"].is_number())
-        caption += ", tour " + metres(solution["tour"]["length"].get<double>()) + " m";
+      if (solution.range)
+        caption += ", d = " + (solution.range->unlimited() ? std::string("inf") : metres(solution.range->range)) + " m";
+      const auto tour = solution.rest.find("tour");
+      if (tour != solution.rest.end() && tour->is_object() && tour->contains("length") && (*tour)["length"].is_number())
+        caption += ", tour " + metres((*tour)["length"].get<double>()) + " m";
       if (visibility || coverage) {
-        const auto range = solution_range_model(solution, solution_path);
+        if (!solution.range) throw InputError(solution_path, 0, "no \"range\" (needed for --visibility and --coverage)");
+        const auto range = *solution.range;
         if (visibility)
           for (const auto& g : scene.guards) scene.visibility.push_back(env.index->visible(g, range));
         if (coverage) {
-          const auto report = geometry::verify_coverage(env.workspace, *env.index, scene.guards, range);
+          const auto report =
+              geometry::verify_coverage(env.workspace, *env.index, scene.guards, range, solution.area_tolerance());
           scene.uncovered = report.uncovered_pieces;
           caption += ", uncovered " + metres(report.uncovered_area) + " m²";
         }

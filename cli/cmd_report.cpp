@@ -51,14 +51,12 @@ nlohmann::json optional_json(const fs::path& file) {
   return read_json_file(file);
 }
 
-// The workspace a kept solution was planned in (its "workspace" object, else the paper's r).
-geometry::FreeSpaceOptions solution_free_space(const nlohmann::json& solution) {
+// The W a kept solution's guards hold in: its "workspace" (relevance, filter, robot radius; else
+// the paper's r), unfiltered after a repair (the raw W).
+geometry::FreeSpaceOptions solution_free_space(const experiments::Solution& solution) {
   geometry::FreeSpaceOptions options{experiments::kPaperRelevance, 0.0};
-  if (solution.contains("workspace") && solution["workspace"].is_object()) {
-    const auto& w = solution["workspace"];
-    if (w.contains("relevance") && w["relevance"].is_number()) options.relevance = w["relevance"].get<double>();
-    if (w.contains("robot_radius") && w["robot_radius"].is_number()) options.robot_radius = w["robot_radius"].get<double>();
-  }
+  if (solution.workspace) options = solution.workspace->free_space;
+  if (experiments::repaired(solution)) options.relevance = 0;
   return options;
 }
 
@@ -75,7 +73,7 @@ std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vect
     return {};
   }
   const auto order = tables::algorithm_order(records);
-  std::map<std::tuple<std::string, double, double>, std::shared_ptr<experiments::Environment>> environments;
+  std::map<std::tuple<std::string, double, double, bool>, std::shared_ptr<experiments::Environment>> environments;
   std::vector<report::MapFigures> out;
   for (const auto& [label, list] : kept) {
     double range = list.front()->range;
@@ -98,10 +96,10 @@ std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vect
         std::cerr << "warning: " << file.string() << ": missing (named by job " << chosen->job << ")\n";
         continue;
       }
-      const auto solution = read_json_file(file);
-      if (!solution.is_object()) throw InputError(file.string(), 0, "expected a JSON object");
+      const auto solution = experiments::solution_from_json(read_json_file(file), file.string());
+      if (!solution.range) throw InputError(file.string(), 0, "no \"range\" (needed to draw its coverage)");
       const auto free_space = solution_free_space(solution);
-      auto& env = environments[{chosen->map, free_space.relevance, free_space.robot_radius}];
+      auto& env = environments[{chosen->map, free_space.relevance, free_space.robot_radius, free_space.inside_filter}];
       try {
         if (!env) env = std::make_shared<experiments::Environment>(experiments::load_environment(chosen->map, maps_dir, free_space));
       } catch (const InputError& e) {
@@ -112,12 +110,13 @@ std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vect
       }
       draw::MapScene scene;
       scene.workspace = env->workspace.polygons;
-      scene.guards = experiments::solution_guards(solution, file.string());
+      scene.guards = solution.guards;
       for (std::size_t g = 0; g < scene.guards.size(); ++g)
         if (!env->index->contains(scene.guards[g]))
           throw InputError(file.string(), 0, "guards[" + std::to_string(g) + "] lies outside the workspace of " + chosen->map);
-      scene.tour = solution_tour_path(solution, file.string());
-      const auto coverage = geometry::verify_coverage(env->workspace, *env->index, scene.guards, solution_range_model(solution, file.string()));
+      scene.tour = solution.tour_path(file.string());
+      const auto coverage =
+          geometry::verify_coverage(env->workspace, *env->index, scene.guards, *solution.range, solution.area_tolerance());
       scene.uncovered = coverage.uncovered_pieces;
       std::string caption = label + ", " + algorithm + " (seed " + std::to_string(chosen->seed) + "): " +
                             std::to_string(scene.guards.size()) + " guards, d = " + tables::range_text(range) + " m";

@@ -19,22 +19,10 @@ namespace {
 // been): it is verified again, exactly, with the solution's own range, k and sliver tolerance.
 nlohmann::json recomputed_coverage(const nlohmann::json& solution, const experiments::Environment& env,
                                    const std::string& file) {
-  geometry::RangeModel model;
-  const auto range = range_from_json(solution.contains("range") ? solution["range"] : nlohmann::json());
-  if (!range) throw InputError(file, 0, "\"coverage\" needs \"range\" (a positive number or \"inf\") to be verified");
-  model.range = *range;
-  if (solution.contains("disk_vertices")) {
-    const auto& k = solution["disk_vertices"];
-    if (!k.is_number_integer() || k.get<long long>() < 3 || k.get<long long>() > 100000)
-      throw InputError(file, 0, "\"disk_vertices\" must be an integer between 3 and 100000");
-    model.disk_vertices = k.get<int>();
-  }
-  double tolerance = geometry::kDefaultAreaTolerance;
-  if (solution.contains("params") && solution["params"].is_object() && solution["params"].contains("area_tolerance")) {
-    const auto& t = solution["params"]["area_tolerance"];
-    if (!t.is_number()) throw InputError(file, 0, "\"params.area_tolerance\" must be a number");
-    tolerance = t.get<double>();
-  }
+  const auto typed = experiments::solution_from_json(solution, file);
+  if (!typed.range) throw InputError(file, 0, "\"coverage\" needs \"range\" (a positive number or \"inf\") to be verified");
+  const geometry::RangeModel model = *typed.range;
+  const double tolerance = typed.area_tolerance();
   try {
     geometry::check_area_tolerance("params.area_tolerance", tolerance, env.workspace.area);
     geometry::check_range("range", model.range, env.workspace.diagonal, false);
@@ -42,10 +30,10 @@ nlohmann::json recomputed_coverage(const nlohmann::json& solution, const experim
     throw InputError(file, 0, e.what());
   }
   // A repaired solution's guards cover, and tour, the raw W (experiments::repaired).
-  const bool raw = experiments::repaired(solution) && env.filtered();
+  const bool raw = experiments::repaired(typed) && env.filtered();
   const auto& workspace = raw ? env.raw() : env.workspace;
   const auto& index = raw ? env.raw_visibility() : *env.index;
-  auto guards = experiments::solution_guards(solution, file);
+  auto guards = typed.guards;
   for (std::size_t g = 0; g < guards.size(); ++g) {
     const auto snapped = index.snap_into(guards[g]);
     if (!snapped) throw InputError(file, 0, "guards[" + std::to_string(g) + "] lies outside the workspace");
@@ -88,7 +76,7 @@ int run_tour(const Args& args) {
 
     // The tour must run in the W the guards were placed in, so a solution's filter and radius win
     // over this command's defaults.
-    const auto free_space = solution_free_space(vm, solution, file, 0.0);
+    const auto free_space = solution_free_space(vm, experiments::solution_from_json(solution, file), 0.0);
     const auto env = load_environment(vm, free_space);
     try {
       experiments::add_tour(solution, env, spec);

@@ -22,10 +22,4 @@ std::vector<geometry::Point> load_guards(const std::filesystem::path& path);
 // parse_json_text + experiments::solution_guards (tests, the fuzzer).
 std::vector<geometry::Point> parse_guards(std::string_view text, const std::string& source);
 
-// A solution's "range" ("inf" or metres) and "disk_vertices": the range model its guards were
-// placed for (needed to redraw visibility or coverage). Throws InputError naming `path`.
-geometry::RangeModel solution_range_model(const nlohmann::json& solution, const std::string& path);
-// The closed path of a solution's "tour.path" ([[x, y], ...]); empty when it has no tour.
-std::vector<geometry::Point> solution_tour_path(const nlohmann::json& solution, const std::string& path);
-
 }  // namespace vigil::cli

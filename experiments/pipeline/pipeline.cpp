@@ -112,65 +112,39 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
                   {"workspace", "raw"}};
     raw_s = seconds_since(raw_start);
   }
-  nlohmann::json guards = nlohmann::json::array();
-  for (const auto& g : final_guards) guards.push_back({g.x, g.y});
-  nlohmann::json solution = {{"map", env.map_spec},
-          {"workspace",
-           {{"relevance", env.free_space.relevance},
-            {"filter", env.free_space.inside_filter ? "inside" : "paper"},
-            {"robot_radius", env.free_space.robot_radius},
-            {"area", env.workspace.area},
-            {"repair", spec.repair && env.filtered()}}},
-          {"range", range_to_json(spec.range.range)},
-          {"disk_vertices", spec.range.disk_vertices},
-          {"algorithm", spec.algorithm},
-          {"params", result.params},
-          {"seed", spec.seed},
-          {"guards", guards},
-          {"coverage", coverage},
-          {"stats", result.placement.stats},
-          {"timing_s", {{"load", env.load_s}, {"visibility_index", env.index_s}, {"plan", plan_s}}},
-          {"version", version()}};
+  Solution solution;
+  solution.map = env.map_spec;
+  solution.workspace = SolutionWorkspace{env.free_space, env.workspace.area, spec.repair && env.filtered()};
+  solution.range = spec.range;
+  solution.algorithm = spec.algorithm;
+  solution.params = result.params;
+  solution.seed = spec.seed;
+  solution.guards = final_guards;
+  solution.rest = {{"coverage", coverage},
+                   {"stats", result.placement.stats},
+                   {"timing_s", {{"load", env.load_s}, {"visibility_index", env.index_s}, {"plan", plan_s}}},
+                   {"version", version()}};
   if (env.filtered()) {
-    solution["raw_map"] = raw_map;
-    solution["timing_s"]["raw_map"] = raw_s;
+    solution.rest["raw_map"] = raw_map;
+    solution.rest["timing_s"]["raw_map"] = raw_s;
   }
   if (spec.command) {
-    solution["command"] = spec.command->argv;
-    solution["log"] = log;
+    solution.rest["command"] = spec.command->argv;
+    solution.rest["log"] = log;
   }
-  return solution;
+  return to_json(solution);
 }
 
 std::vector<geometry::Point> solution_guards(const nlohmann::json& solution, const std::string& source) {
-  if (!solution.is_object() || !solution.contains("guards"))
-    throw InputError(source, 0, "expected an object with key \"guards\"");
-  const auto& guards = solution["guards"];
-  if (!guards.is_array()) throw InputError(source, 0, "\"guards\" must be an array of [x, y] pairs");
-  std::vector<geometry::Point> points;
-  points.reserve(guards.size());
-  for (std::size_t i = 0; i < guards.size(); ++i) {
-    const auto& g = guards[i];
-    if (!g.is_array() || g.size() != 2 || !g[0].is_number() || !g[1].is_number())
-      throw InputError(source, 0, "guards[" + std::to_string(i) + "] must be a pair of numbers [x, y]");
-    const geometry::Point p{g[0].get<double>(), g[1].get<double>()};
-    if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      throw InputError(source, 0, "guards[" + std::to_string(i) + "] is not finite");
-    points.push_back(p);
-  }
-  return points;
+  return solution_from_json(solution, source).guards;
 }
 
-bool repaired(const nlohmann::json& solution) {
-  const auto w = solution.find("workspace");
-  if (w == solution.end() || !w->is_object()) return false;
-  const auto r = w->find("repair");
-  return r != w->end() && r->is_boolean() && r->get<bool>();
-}
+bool repaired(const Solution& solution) { return solution.workspace && solution.workspace->repair; }
 
 void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec) {
-  auto guards = solution_guards(solution, "solution");
-  const bool raw = repaired(solution) && env.filtered();
+  const auto typed = solution_from_json(solution, "solution");
+  auto guards = typed.guards;
+  const bool raw = repaired(typed) && env.filtered();
   const geometry::VisibilityIndex& index = raw ? env.raw_visibility() : *env.index;
   for (std::size_t g = 0; g < guards.size(); ++g)
     if (const auto snapped = index.snap_into(guards[g]))

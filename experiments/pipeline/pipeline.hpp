@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "experiments/external/external_planner.hpp"
+#include "experiments/pipeline/solution.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "geometry/visibility/range_model.hpp"
 #include "geometry/visibility/visibility.hpp"
@@ -64,7 +65,7 @@ struct PlacementSpec {
 nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec);
 // True when the solution was repaired in the raw W ("workspace": {"repair": true}): its tour and
 // coverage belong there.
-bool repaired(const nlohmann::json& solution);
+bool repaired(const Solution& solution);
 
 // Whether the tour runs over the dense n x n distance matrix or over sparse candidate lists with
 // distances on demand (distance/tour.hpp). auto: sparse above kSparseTourThreshold guards.
@@ -91,8 +92,8 @@ bool sparse_tour(SparseMode mode, std::size_t guards);
 // outside W or guards in different parts of W.
 void add_tour(nlohmann::json& solution, const Environment& env, const TourSpec& spec);
 
-// The guards of a solution document, validated ([[x, y], ...] of finite numbers); `source` names
-// the document in InputError messages.
+// The guards of a solution document, validated with the rest of it (solution_from_json);
+// `source` names the document in InputError messages.
 std::vector<geometry::Point> solution_guards(const nlohmann::json& solution, const std::string& source);
 
 // The solution with every wall-clock field ("timing_s" objects at any depth) removed: the part

@@ -140,9 +140,10 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
 
     stage = "disturbance";
     t = Clock::now();
-    const auto guards = experiments::solution_guards(solution, job.id);
+    const auto typed = experiments::solution_from_json(solution, job.id);
+    const auto& guards = typed.guards;
     // Position noise and range cuts act on the W the plan holds in: the raw one after a repair.
-    const bool raw = experiments::repaired(solution);
+    const bool raw = experiments::repaired(typed);
     const auto& workspace = raw ? env.raw() : env.workspace;
     const auto& index = raw ? env.raw_visibility() : *env.index;
     json position = json::array(), range = json::array();
