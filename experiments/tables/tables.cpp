@@ -256,7 +256,18 @@ Table map_properties_table(const std::vector<JobRecord>& records) {
 }
 
 // Table 3 -------------------------------------------------------------------------------------
-std::optional<Table> rds_samples_table(const std::vector<JobRecord>& records, std::vector<std::string>& skipped) {
+// One row of Table 3 as values; the Markdown table and the comparison both format from it.
+struct RdsSamplesRow {
+  std::string algorithm;
+  int m = 0;
+  Summary gr, lr;
+};
+struct RdsSamples {
+  std::vector<RdsSamplesRow> rows;
+  int unreferenced = 0;  // RDS records without an m = 1 run on their map and range
+};
+
+std::optional<RdsSamples> rds_samples_rows(const std::vector<JobRecord>& records, std::vector<std::string>& skipped) {
   // Reference: the mean of the m = 1 runs on the same instance (ALGORITHMS.md §5, "reference
   // for m = 1"); RDS is random, so pairing single runs would compare noise with noise.
   std::map<InstanceKey, std::pair<std::vector<double>, std::vector<double>>> reference;
@@ -278,15 +289,14 @@ std::optional<Table> rds_samples_table(const std::vector<JobRecord>& records, st
     skipped.push_back("table3_rds_samples: no RDS run with samples m = 1 (the reference)");
     return std::nullopt;
   }
-  Table t{"table3_rds_samples", "Table 3: RDS guards and length ratio against m = 1", {"algorithm", "m", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}, {}};
+  RdsSamples out;
   std::map<std::pair<int, std::string>, std::pair<std::vector<double>, std::vector<double>>> groups;
-  int unreferenced = 0;
   for (const auto& r : records) {
     const auto m = rds_samples(r);
     if (!m || !r.ok) continue;
     const auto it = reference.find(instance_of(r));
     if (it == reference.end()) {
-      ++unreferenced;
+      ++out.unreferenced;
       continue;
     }
     auto& g = groups[{*m, r.algorithm}];
@@ -294,14 +304,18 @@ std::optional<Table> rds_samples_table(const std::vector<JobRecord>& records, st
     const double ref_length = summarize(it->second.second).mean;
     if (r.tour_length && !it->second.second.empty() && ref_length > 0) g.second.push_back(*r.tour_length / ref_length);
   }
-  for (const auto& [key, values] : groups) {
-    const auto gr = summarize(values.first), lr = summarize(values.second);
-    t.rows.push_back({key.second, std::to_string(key.first), std::to_string(gr.n), fixed(gr.mean, kRatioDecimals),
-                      fixed(gr.sd, kRatioDecimals), lr.n ? fixed(lr.mean, kRatioDecimals) : "n/a", fixed(lr.sd, kRatioDecimals)});
-  }
+  for (const auto& [key, values] : groups) out.rows.push_back({key.second, key.first, summarize(values.first), summarize(values.second)});
+  return out;
+}
+
+Table rds_samples_table(const RdsSamples& samples) {
+  Table t{"table3_rds_samples", "Table 3: RDS guards and length ratio against m = 1", {"algorithm", "m", "n", "GR", "σ_GR", "LR", "σ_LR"}, {}, {}, {}};
+  for (const auto& row : samples.rows)
+    t.rows.push_back({row.algorithm, std::to_string(row.m), std::to_string(row.gr.n), fixed(row.gr.mean, kRatioDecimals),
+                      fixed(row.gr.sd, kRatioDecimals), row.lr.n ? fixed(row.lr.mean, kRatioDecimals) : "n/a", fixed(row.lr.sd, kRatioDecimals)});
   t.notes.push_back("Plain RDS records (reduce off) by their samples parameter m. Per-instance ratio = value / mean of the m = 1 runs on the same map and range; mean and sample SD over instances.");
-  if (unreferenced > 0)
-    t.notes.push_back(std::to_string(unreferenced) + " RDS record(s) left out: no m = 1 run on their map and range.");
+  if (samples.unreferenced > 0)
+    t.notes.push_back(std::to_string(samples.unreferenced) + " RDS record(s) left out: no m = 1 run on their map and range.");
   return t;
 }
 
@@ -387,7 +401,19 @@ std::vector<Table> per_map_tables(const std::vector<JobRecord>& records) {
 }
 
 // Table 7 -------------------------------------------------------------------------------------
-std::optional<Table> position_table(const std::vector<JobRecord>& records, const Ratios& ratios, std::vector<std::string>& skipped) {
+// One cell group of Table 7 as values: one σ pair, draw mode, outside-W policy, algorithm and d.
+struct PositionRow {
+  double sigma_a = 0, sigma_r = 0;  // metres
+  std::string mode, outside, algorithm;
+  double range = 0;
+  Summary coverage;          // over solutions, of each solution's mean %coverage over its repetitions
+  double within_sd = 0;      // mean over solutions of the SD within a solution
+  std::set<int> repetitions;
+  long moved = 0, dropped = 0;
+  std::optional<double> gr, lr;  // means over the unperturbed solutions, when they have a CPP reference
+};
+
+std::vector<PositionRow> position_rows(const std::vector<JobRecord>& records, const Ratios& ratios) {
   const auto order = algorithm_order(records);
   std::map<const JobRecord*, const RatioSample*> sample_of;
   for (const auto& s : ratios.samples) sample_of[s.record] = &s;
@@ -413,21 +439,31 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
       }
     }
   }
-  if (cells.empty()) {
+  std::vector<PositionRow> rows;
+  for (const auto& [key, c] : cells) {
+    PositionRow row{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key), order[std::get<4>(key)],
+                    -std::get<5>(key), summarize(c.coverage), summarize(c.within_sd).mean, c.repetitions, c.moved, c.dropped,
+                    std::nullopt, std::nullopt};
+    if (!c.gr.empty()) row.gr = summarize(c.gr).mean;
+    if (!c.lr.empty()) row.lr = summarize(c.lr).mean;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::optional<Table> position_table(const std::vector<PositionRow>& rows, std::vector<std::string>& skipped) {
+  if (rows.empty()) {
     skipped.push_back("table7_position_disturbance: no record has disturbance.position results");
     return std::nullopt;
   }
   Table t{"table7_position_disturbance", "Table 7: coverage under position disturbance",
           {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "dropped", "GR", "LR"}, {}, {}, {}};
-  for (const auto& [key, c] : cells) {
-    const auto cov = summarize(c.coverage);
-    t.rows.push_back({fixed(std::get<0>(key) * 100, 1), fixed(std::get<1>(key) * 100, 1), std::get<2>(key), std::get<3>(key),
-                      order[std::get<4>(key)], range_text(-std::get<5>(key)), std::to_string(cov.n), count_range(c.repetitions),
-                      fixed(cov.mean, kCoverageDecimals), fixed(cov.sd, kCoverageDecimals),
-                      fixed(summarize(c.within_sd).mean, kCoverageDecimals), std::to_string(c.moved), std::to_string(c.dropped),
-                      c.gr.empty() ? "n/a" : fixed(summarize(c.gr).mean, kRatioDecimals),
-                      c.lr.empty() ? "n/a" : fixed(summarize(c.lr).mean, kRatioDecimals)});
-  }
+  for (const auto& row : rows)
+    t.rows.push_back({fixed(row.sigma_a * 100, 1), fixed(row.sigma_r * 100, 1), row.mode, row.outside, row.algorithm,
+                      range_text(row.range), std::to_string(row.coverage.n), count_range(row.repetitions),
+                      fixed(row.coverage.mean, kCoverageDecimals), fixed(row.coverage.sd, kCoverageDecimals),
+                      fixed(row.within_sd, kCoverageDecimals), std::to_string(row.moved), std::to_string(row.dropped),
+                      row.gr ? fixed(*row.gr, kRatioDecimals) : "n/a", row.lr ? fixed(*row.lr, kRatioDecimals) : "n/a"});
   t.notes.push_back("coverage = mean over solutions of each solution's mean %coverage over its repetitions (ALGORITHMS.md §8.1).");
   t.notes.push_back("moved into W / dropped: perturbed guards that fell outside W and were moved to the nearest free point (outside W = nearest) or see nothing (sees_nothing), summed over solutions and repetitions.");
   t.notes.push_back("GR and LR are those of the unperturbed solutions (the paper's Table 7 LR column is not reproduced, ALGORITHMS.md §8.1).");
@@ -435,7 +471,13 @@ std::optional<Table> position_table(const std::vector<JobRecord>& records, const
 }
 
 // Table 8 -------------------------------------------------------------------------------------
-std::optional<Table> range_reduction_table(const std::vector<JobRecord>& records, std::vector<std::string>& skipped) {
+struct RangeReductionRow {
+  std::string algorithm;
+  double range = 0, fraction = 0, reduced_range = 0;
+  Summary coverage;  // over solutions
+};
+
+std::vector<RangeReductionRow> range_reduction_rows(const std::vector<JobRecord>& records) {
   const auto order = algorithm_order(records);
   std::map<std::tuple<std::size_t, double, double>, std::pair<std::vector<double>, double>> cells;
   for (const auto& r : records) {
@@ -446,17 +488,22 @@ std::optional<Table> range_reduction_table(const std::vector<JobRecord>& records
       c.second = x.range > 0 ? x.range : x.fraction * r.range;
     }
   }
-  if (cells.empty()) {
+  std::vector<RangeReductionRow> rows;
+  for (const auto& [key, c] : cells)
+    rows.push_back({order[std::get<0>(key)], -std::get<1>(key), -std::get<2>(key), c.second, summarize(c.first)});
+  return rows;
+}
+
+std::optional<Table> range_reduction_table(const std::vector<RangeReductionRow>& rows, std::vector<std::string>& skipped) {
+  if (rows.empty()) {
     skipped.push_back("table8_range_disturbance: no record has disturbance.range results");
     return std::nullopt;
   }
   Table t{"table8_range_disturbance", "Table 8: coverage with the visibility range reduced to f·d",
           {"algorithm", "d [m]", "reduced", "d' [m]", "solutions", "coverage [%]", "σ"}, {}, {}, {}};
-  for (const auto& [key, c] : cells) {
-    const auto cov = summarize(c.first);
-    t.rows.push_back({order[std::get<0>(key)], range_text(-std::get<1>(key)), percent_label(-std::get<2>(key)),
-                      range_text(c.second), std::to_string(cov.n), fixed(cov.mean, kCoverageDecimals), fixed(cov.sd, kCoverageDecimals)});
-  }
+  for (const auto& row : rows)
+    t.rows.push_back({row.algorithm, range_text(row.range), percent_label(row.fraction), range_text(row.reduced_range),
+                      std::to_string(row.coverage.n), fixed(row.coverage.mean, kCoverageDecimals), fixed(row.coverage.sd, kCoverageDecimals)});
   t.notes.push_back("dX% = range reduced to X % of d with the guards unchanged (ALGORITHMS.md §8.2); mean and sample SD over solutions.");
   return t;
 }
@@ -572,8 +619,11 @@ Table compare_values(const std::string& id, const std::string& title, const CsvT
   return t;
 }
 
+// Built from the typed rows of Tables 3, 5, 7 and 8 (never from their formatted cells), so that
+// the layout of those tables can change without touching this sheet (issue 10 §2).
 std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, const Ratios& ratios, const std::vector<RatioRow>& by_range,
-                                     const std::optional<Table>& table3, const PaperTables* paper) {
+                                     const std::optional<RdsSamples>& table3, const std::vector<PositionRow>& position,
+                                     const std::vector<RangeReductionRow>& range_reduction, const PaperTables* paper) {
   std::vector<Table> out;
   const auto means = value_means(records);
   auto find = [&](const char* stem) { return paper ? paper->find(stem) : nullptr; };
@@ -613,17 +663,19 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     if (csv) t.columns.insert(t.columns.end(), {"GR (paper)", "GR (ours)", "LR (paper)", "LR (ours)"});
     else t.columns.insert(t.columns.end(), {"GR (ours)", "LR (ours)"});
     for (const auto& row : table3->rows) {
-      const double m = std::stod(row[1]);
-      const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("m")], m); });
+      const std::string m = std::to_string(row.m), gr = fixed(row.gr.mean, kRatioDecimals);
+      const std::string lr = row.lr.n ? fixed(row.lr.mean, kRatioDecimals) : "n/a";
+      const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("m")], row.m); });
       if (csv) {
-        // Table 3 of the paper prints no σ: ours (σ_GR, σ_LR of the m-runs) is the row's spread.
+        // Table 3 of the paper prints no σ: ours (σ_GR, σ_LR of the m-runs) is the row's spread,
+        // as printed (two decimals), like the value itself (PaperDelta).
         const auto pg = paper_cell(csv, p, "guards_ratio"), pl = paper_cell(csv, p, "length_ratio");
-        const auto sg = paper_number(row[4]), sl = paper_number(row[6]);
-        add_delta(t, 3, 2, paper_number(row[3]), pg, sg.value_or(kRatioThreshold), sg ? "our σ_GR (the paper prints none)" : "stated threshold");
-        add_delta(t, 5, 4, paper_number(row[5]), pl, sl.value_or(kRatioThreshold), sl ? "our σ_LR (the paper prints none)" : "stated threshold");
-        t.rows.push_back({row[0], row[1], pg, row[3], pl, row[5]});
+        const auto sg = paper_number(fixed(row.gr.sd, kRatioDecimals)), sl = paper_number(fixed(row.lr.sd, kRatioDecimals));
+        add_delta(t, 3, 2, paper_number(gr), pg, sg.value_or(kRatioThreshold), sg ? "our σ_GR (the paper prints none)" : "stated threshold");
+        add_delta(t, 5, 4, paper_number(lr), pl, sl.value_or(kRatioThreshold), sl ? "our σ_LR (the paper prints none)" : "stated threshold");
+        t.rows.push_back({row.algorithm, m, pg, gr, pl, lr});
       }
-      else t.rows.push_back({row[0], row[1], row[3], row[5]});
+      else t.rows.push_back({row.algorithm, m, gr, lr});
     }
     t.notes.push_back("The paper's m = 5, m = 10 and the GR at m = 100 are garbled in print (NOTES.md, Table 3).");
     out.push_back(std::move(t));
@@ -708,66 +760,60 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
   }
 
   // Table 7 (per-guard and per-solution modes are separate rows).
-  {
+  if (!position.empty()) {
     const CsvTable* csv = find("table7_position_disturbance");
-    std::vector<std::string> ignored;
-    const auto ours = position_table(records, ratios, ignored);
-    if (ours) {
-      Table t{"comparison_table7", "Table 7: %coverage under position disturbance", {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions"}, {}, {}, {}};
-      if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
-      else t.columns.push_back("coverage [%] (ours)");
-      for (const auto& row : ours->rows) {
-        if (!is_paper_label(row[4])) continue;
-        const double sa = std::stod(row[0]), sr = std::stod(row[1]);
-        const double d = paper_number(row[5]).value_or(NAN);
-        const auto* p = paper_row(csv, [&](const auto& r) {
-          return same_number(r[csv->column("sigma_a_cm")], sa) && same_number(r[csv->column("sigma_r_cm")], sr) &&
-                 r[csv->column("method")] == row[4] && same_number(r[csv->column("d")], d);
-        });
-        std::vector<std::string> cells = {row[0], row[1], row[2], row[3], row[4], row[5], row[6]};
-        if (csv) {
-          const auto pc = paper_cell(csv, p, "coverage_pct");
-          const auto [tol, basis] = coverage_tolerance(paper_number(row[9]));
-          add_delta(t, 8, 7, paper_number(row[8]), pc, tol, basis);
-          cells.insert(cells.end(), {pc, row[8], delta(row[8], pc, kCoverageDecimals)});
-        } else {
-          cells.push_back(row[8]);
-        }
-        t.rows.push_back(std::move(cells));
+    Table t{"comparison_table7", "Table 7: %coverage under position disturbance", {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions"}, {}, {}, {}};
+    if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
+    else t.columns.push_back("coverage [%] (ours)");
+    for (const auto& row : position) {
+      if (!is_paper_label(row.algorithm)) continue;
+      const std::string sa = fixed(row.sigma_a * 100, 1), sr = fixed(row.sigma_r * 100, 1), d = range_text(row.range);
+      const std::string coverage = fixed(row.coverage.mean, kCoverageDecimals);
+      // The paper prints σ in cm with at most one decimal: match at that precision.
+      const double sa_cm = paper_number(sa).value_or(NAN), sr_cm = paper_number(sr).value_or(NAN);
+      const auto* p = paper_row(csv, [&](const auto& r) {
+        return same_number(r[csv->column("sigma_a_cm")], sa_cm) && same_number(r[csv->column("sigma_r_cm")], sr_cm) &&
+               r[csv->column("method")] == row.algorithm && same_number(r[csv->column("d")], row.range);
+      });
+      std::vector<std::string> cells = {sa, sr, row.mode, row.outside, row.algorithm, d, std::to_string(row.coverage.n)};
+      if (csv) {
+        const auto pc = paper_cell(csv, p, "coverage_pct");
+        const auto [tol, basis] = coverage_tolerance(paper_number(fixed(row.coverage.sd, kCoverageDecimals)));
+        add_delta(t, 8, 7, paper_number(coverage), pc, tol, basis);
+        cells.insert(cells.end(), {pc, coverage, delta(coverage, pc, kCoverageDecimals)});
+      } else {
+        cells.push_back(coverage);
       }
-      t.notes.push_back("The paper says neither whether the accuracy error is drawn per guard or per solution nor what happens to a guard pushed outside W (ALGORITHMS.md §8.1); every variant is compared with the same paper column.");
-      out.push_back(std::move(t));
+      t.rows.push_back(std::move(cells));
     }
+    t.notes.push_back("The paper says neither whether the accuracy error is drawn per guard or per solution nor what happens to a guard pushed outside W (ALGORITHMS.md §8.1); every variant is compared with the same paper column.");
+    out.push_back(std::move(t));
   }
 
   // Table 8.
-  {
+  if (!range_reduction.empty()) {
     const CsvTable* csv = find("table8_range_disturbance");
-    std::vector<std::string> ignored;
-    const auto ours = range_reduction_table(records, ignored);
-    if (ours) {
-      Table t{"comparison_table8", "Table 8: %coverage with a reduced range", {"algorithm", "d [m]", "reduced", "solutions"}, {}, {}, {}};
-      if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
-      else t.columns.push_back("coverage [%] (ours)");
-      for (const auto& row : ours->rows) {
-        if (!is_paper_label(row[0])) continue;
-        const double d = paper_number(row[1]).value_or(NAN);
-        const auto* p = paper_row(csv, [&](const auto& r) {
-          return r[csv->column("method")] == row[0] && same_number(r[csv->column("d")], d) && r[csv->column("reduced_d_label")] == row[2];
-        });
-        std::vector<std::string> cells = {row[0], row[1], row[2], row[4]};
-        if (csv) {
-          const auto pc = paper_cell(csv, p, "coverage_pct");
-          const auto [tol, basis] = coverage_tolerance(paper_number(row[6]));
-          add_delta(t, 5, 4, paper_number(row[5]), pc, tol, basis);
-          cells.insert(cells.end(), {pc, row[5], delta(row[5], pc, kCoverageDecimals)});
-        } else {
-          cells.push_back(row[5]);
-        }
-        t.rows.push_back(std::move(cells));
+    Table t{"comparison_table8", "Table 8: %coverage with a reduced range", {"algorithm", "d [m]", "reduced", "solutions"}, {}, {}, {}};
+    if (csv) t.columns.insert(t.columns.end(), {"coverage [%] (paper)", "coverage [%] (ours)", "Δ"});
+    else t.columns.push_back("coverage [%] (ours)");
+    for (const auto& row : range_reduction) {
+      if (!is_paper_label(row.algorithm)) continue;
+      const std::string reduced = percent_label(row.fraction), coverage = fixed(row.coverage.mean, kCoverageDecimals);
+      const auto* p = paper_row(csv, [&](const auto& r) {
+        return r[csv->column("method")] == row.algorithm && same_number(r[csv->column("d")], row.range) && r[csv->column("reduced_d_label")] == reduced;
+      });
+      std::vector<std::string> cells = {row.algorithm, range_text(row.range), reduced, std::to_string(row.coverage.n)};
+      if (csv) {
+        const auto pc = paper_cell(csv, p, "coverage_pct");
+        const auto [tol, basis] = coverage_tolerance(paper_number(fixed(row.coverage.sd, kCoverageDecimals)));
+        add_delta(t, 5, 4, paper_number(coverage), pc, tol, basis);
+        cells.insert(cells.end(), {pc, coverage, delta(coverage, pc, kCoverageDecimals)});
+      } else {
+        cells.push_back(coverage);
       }
-      out.push_back(std::move(t));
+      t.rows.push_back(std::move(cells));
     }
+    out.push_back(std::move(t));
   }
 
   // Tables 9-11, only when the sweep ran maps labelled jh, ta or pb.
@@ -810,17 +856,19 @@ TableSet build_tables(const std::vector<JobRecord>& records, const PaperTables* 
   const auto ratios = compute_ratios(records);
   const auto by_range = ratios_by_range(records, ratios);
   set.tables.push_back(map_properties_table(records));
-  const auto table3 = rds_samples_table(records, set.skipped);
-  if (table3) set.tables.push_back(*table3);
+  const auto table3 = rds_samples_rows(records, set.skipped);
+  if (table3) set.tables.push_back(rds_samples_table(*table3));
   set.tables.push_back(ratios_by_range_table(by_range, ratios));
   set.tables.push_back(overall_ratios_table(records, ratios));
-  if (auto t = position_table(records, ratios, set.skipped)) set.tables.push_back(std::move(*t));
-  if (auto t = range_reduction_table(records, set.skipped)) set.tables.push_back(std::move(*t));
+  const auto position = position_rows(records, ratios);
+  if (auto t = position_table(position, set.skipped)) set.tables.push_back(std::move(*t));
+  const auto range_reduction = range_reduction_rows(records);
+  if (auto t = range_reduction_table(range_reduction, set.skipped)) set.tables.push_back(std::move(*t));
   for (auto& t : per_map_tables(records)) set.tables.push_back(std::move(t));
   set.tables.push_back(failures_table(records));
   set.tables.push_back(missing_references_table(ratios));
   set.timing.push_back(timing_table(records));
-  set.comparison = comparison_tables(records, ratios, by_range, table3, paper);
+  set.comparison = comparison_tables(records, ratios, by_range, table3, position, range_reduction, paper);
   if (paper == nullptr) {
     set.comparison_notes.push_back("Paper columns skipped: " + (paper_note.empty() ? std::string("no paper tables given") : paper_note) + ".");
   } else {
