@@ -79,6 +79,19 @@ ParamSpecs common_param_specs() {
        .min = 0,
        .doc = "epsilon_A in m^2: uncovered pieces below it count as covered, in the planners and the verification; at "
               "most max(1e-6 m^2, 1e-4 of the area of W)"},
+      {.name = "robust_sigma",
+       .default_value = 0.0,
+       .min = 0,
+       .max = 10,
+       .doc = "robust placement, not in the paper (issue 12 §4): per-axis SD in m of the guard position error to plan "
+              "against, 0 = off; plan and verify at d' = d - robust_k sigma / cos(pi/k); Table 7's sigma_a = 14, "
+              "sigma_r = 8 cm give sigma = sqrt(0.14^2 + 0.08^2) = 0.1612"},
+      {.name = "robust_k",
+       .default_value = kRobustK,
+       .min = 0,
+       .max = 10,
+       .doc = "robust placement: the margin in units of robust_sigma, measured so that Table 7's procedure keeps >= "
+              "99.99 % coverage (README 'Robust placement')"},
   };
 }
 
@@ -183,6 +196,24 @@ std::string params_help() {
   return out.str();
 }
 
+double robust_range(const geometry::RangeModel& range, double sigma, double k) {
+  if (!(sigma >= 0) || !(k >= 0)) throw ParamError("robust_sigma and robust_k must be >= 0");
+  if (sigma == 0 || range.unlimited()) return range.range;
+  // The k-gon of radius d' moved by delta lies inside the k-gon of radius d around the old centre
+  // when |delta| <= (d - d') cos(pi / k), the inradius of the difference: the paper's remark on
+  // Table 8, "the accuracy can be considered in the requested visibility range and a solution of
+  // the sensor placement problem can be found for such reduced visibility range" (Sect. 5.1).
+  const double planned = range.range - k * sigma / std::cos(M_PI / range.disk_vertices);
+  if (!(planned > 0)) {
+    std::ostringstream message;
+    message.precision(6);
+    message << "robust_sigma " << sigma << " m with robust_k " << k << " shrinks the range " << range.range
+            << " m to " << planned << " m, which is not positive";
+    throw ParamError(message.str());
+  }
+  return planned;
+}
+
 PlanResult plan_guards(const std::string& name, const PlannerInput& input) {
   return plan_guards(*make_planner(name), name, input);
 }
@@ -201,7 +232,6 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     planner.check_params(result.params);
     harness = result.params;
   }
-  PlannerInput resolved{input.workspace, input.index, input.range, result.params, input.seed};
   const double tolerance = harness["area_tolerance"].get<double>();
   // Length and area bounds relative to the map (geometry/free_space/workspace.hpp, README).
   double diagonal = input.workspace.diagonal;
@@ -212,6 +242,13 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     diagonal = box.empty() ? 0.0 : std::hypot(box.width(), box.height());
   }
   geometry::check_range("--range", input.range.range, diagonal, true);
+  // Robust placement: everything below (planner, Part IV, verification) sees the shrunk range.
+  const double sigma = harness.value("robust_sigma", 0.0), k = harness.value("robust_k", kRobustK);
+  geometry::RangeModel range = input.range;
+  range.range = robust_range(input.range, sigma, k);
+  result.planned_range = range;
+  PlannerInput resolved{input.workspace, input.index, range, result.params, input.seed};
+  if (sigma > 0) geometry::check_range("--param robust_sigma (the shrunk range)", range.range, diagonal, true);
   geometry::check_area_tolerance("--param area_tolerance", tolerance, input.workspace.area);
 
   nlohmann::json timing = nlohmann::json::object();
@@ -233,7 +270,7 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
       throw ParamError(e.what());
     }
     start = std::chrono::steady_clock::now();
-    auto reduced = reduce_guards(input.workspace, input.index, input.range, result.placement.guards, options);
+    auto reduced = reduce_guards(input.workspace, input.index, range, result.placement.guards, options);
     timing["reduce"] = seconds_since(start);
     result.placement.guards = std::move(reduced.guards);
     result.placement.stats["reduce"] = std::move(reduced.stats);
@@ -242,9 +279,17 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
   // The source of truth (ALGORITHMS.md §1, "check coverage independently at the end").
   start = std::chrono::steady_clock::now();
   result.coverage =
-      geometry::verify_coverage(input.workspace, input.index, result.placement.guards, input.range, tolerance);
+      geometry::verify_coverage(input.workspace, input.index, result.placement.guards, range, tolerance);
   timing["verify"] = seconds_since(start);
   result.placement.stats["guards"] = result.placement.guards.size();
+  if (sigma > 0) {
+    const auto range_json = [](double d) { return std::isinf(d) ? nlohmann::json("inf") : nlohmann::json(d); };
+    // Coverage is verified at d' <= d, so it is complete at d too (visibility within d' implies within d).
+    result.placement.stats["robust"] = {{"sigma", sigma},
+                                        {"k", k},
+                                        {"range", range_json(input.range.range)},
+                                        {"planned_range", range_json(range.range)}};
+  }
   result.placement.stats["timing_s"] = timing;
   if (!result.coverage.complete()) {
     std::ostringstream message;

@@ -20,7 +20,8 @@ std::vector<std::string> planner_names();  // sorted
 std::unique_ptr<GuardPlanner> make_planner(const std::string& name);
 
 // Parameters every run accepts on top of the planner's own, handled by plan_guards: Part IV
-// (reduce, reduce_rule0, reduce_passes, reduce_uncovered) and the area tolerance ε_A.
+// (reduce, reduce_rule0, reduce_passes, reduce_uncovered), the area tolerance ε_A and robust
+// placement (robust_sigma, robust_k: plan at a shrunk range, below).
 ParamSpecs common_param_specs();
 Params common_params();
 // What a planner accepts: its own declarations, then the common ones it does not redeclare (a
@@ -37,15 +38,32 @@ Params resolve_params(const std::string& name, const Params& overrides);
 std::string params_markdown();
 std::string params_help();
 
+// Robust placement (issue 12 §4; README "Robust placement"): the range a plan is made and
+// verified at so that it keeps its coverage when every guard is displaced by a 2-D Gaussian of
+// per-axis standard deviation sigma (Table 7's two steps combine to sqrt(sigma_a^2 + sigma_r^2)).
+// d' = d - k sigma / cos(pi / disk_vertices): a point within the k-gon of radius d' around g stays
+// within the k-gon of radius d around g + delta whenever |delta| <= k sigma. d = inf stays inf
+// (a displacement still loses coverage behind corners there, which no range can buy back).
+// sigma = 0 returns d. Throws ParamError when d' would not be positive.
+double robust_range(const geometry::RangeModel& range, double sigma, double k);
+// The measured default of robust_k (README "Robust placement", configs/robust-k.json): the smallest
+// integer k at which every BP and greedy run on potholes d = 2 m (3 seeds each) kept >= 99.99 %
+// under Table 7's sigma = (14, 8) cm; k = 2 left greedy and RDS at 99.978-99.995 %.
+inline constexpr double kRobustK = 3.0;
+
 struct PlanResult {
   Placement placement;
   Params params;  // resolved
+  // The range the guards were planned and verified at: input.range, or with robust_sigma > 0
+  // the shrunk one (robust_range); coverage at input.range is then complete too.
+  geometry::RangeModel planned_range;
   geometry::CoverageReport coverage;
 };
 
 // Resolves input.params, runs the planner and the optional reduction, then verifies coverage
 // with geometry::verify_coverage and throws PlannerError (naming the uncovered area) unless it
-// is complete. stats = {"planner": ..., "reduce": ..., "timing_s": {...}}.
+// is complete. stats = {"planner": ..., "reduce": ..., "timing_s": {...}}, and with
+// robust_sigma > 0 "robust": {sigma, k, range (nominal d), planned_range (d')}.
 PlanResult plan_guards(const std::string& name, const PlannerInput& input);
 // The same with a planner object that need not be registered (tests, experiments); `name` is
 // used in messages and params are resolved against planner.default_params() (or passed as given

@@ -89,6 +89,9 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   nlohmann::json coverage = {{"covered_fraction", result.coverage.covered_fraction},
                              {"uncovered_area", result.coverage.uncovered_area},
                              {"workspace", "planned"}};
+  // Robust placement (planners/registry.hpp robust_range): verified at the shrunk range d' (and
+  // so complete at the solution's "range" d too); the record says both.
+  if (result.planned_range.range != spec.range.range) coverage["range"] = range_json(result.planned_range.range);
   nlohmann::json raw_map = nullptr;
   double raw_s = 0;
   if (env.filtered()) {
