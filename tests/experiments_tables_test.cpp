@@ -305,12 +305,96 @@ TEST(Tables, DisturbanceTables) {
   const auto& t7 = table(set, "table7_position_disturbance");
   ASSERT_EQ(t7.rows.size(), 2u);
   EXPECT_EQ(t7.rows[1][2], "per_solution");
-  EXPECT_EQ(t7.rows[1][8], "90.00");
+  EXPECT_EQ(cell(t7, {"14.0", "8.0", "per_solution"}, "coverage [%]"), "90.00");
   // mean(99, 98) = 98.50, SD .71; within-solution SDs .2, .4 -> .30; moved 3 + 1; GR (5/10 + 6/10) / 2.
-  EXPECT_EQ(t7.rows[0], (std::vector<std::string>{"14.0", "8.0", "per_guard", "nearest", "RDS", "5", "2", "20", "98.50", "0.71", "0.30", "4", "0", "0.55", "0.85"}));
+  EXPECT_EQ(t7.rows[0], (std::vector<std::string>{"14.0", "8.0", "per_guard", "nearest", "RDS", "5", "-", "2", "20", "98.50", "0.71", "0.30", "4", "0", "0.55", "0.85"}));
   const auto& t8 = table(set, "table8_range_disturbance");
   ASSERT_EQ(t8.rows.size(), 1u);
   EXPECT_EQ(t8.rows[0], (std::vector<std::string>{"RDS", "5", "d90%", "4.5", "2", "96.50", "0.71"}));
+}
+
+// comparison.md is built from the typed rows, not from Table 7's cells by position (issue 10 §2):
+// Table 7 gained its "planned d'" column in front of "coverage [%]", and the comparison still
+// shows each coverage (the positional code read row[8], now the repetitions).
+TEST(Tables, ComparisonTable7ReadsTypedRowsNotColumnPositions) {
+  auto lines = fixture();
+  const auto position = [](double coverage, double sd) {
+    return json{{"position", {{{"sigma_a", 0.14}, {"sigma_r", 0.08}, {"mode", "per_guard"}, {"repetitions", 20},
+                               {"coverage_pct_mean", coverage}, {"coverage_pct_sd", sd}, {"moved_into_w", 0}}}}};
+  };
+  auto bp = record("alpha", "5", "BP", 1, 7, 70, "bp");
+  bp["disturbance"] = position(99.25, 0.1);
+  auto robust = record("alpha", "5", "BP-robust", 1, 9, 80, "bp", {{"robust_sigma", 0.16125}});
+  robust["coverage"]["range"] = 4.5;
+  robust["disturbance"] = position(99.995, 0.01);
+  lines.push_back(bp);
+  lines.push_back(robust);
+  const auto set = build(lines, "t7_columns");
+  const auto& t7 = table(set, "table7_position_disturbance");
+  EXPECT_EQ(cell(t7, {"14.0", "8.0", "per_guard", "nearest", "BP-robust"}, "planned d' [m]"), "4.500");
+  EXPECT_EQ(cell(t7, {"14.0", "8.0", "per_guard", "nearest", "BP"}, "planned d' [m]"), "-");
+  const Table* c7 = nullptr;
+  for (const auto& t : set.comparison)
+    if (t.id == "comparison_table7") c7 = &t;
+  ASSERT_NE(c7, nullptr);
+  ASSERT_EQ(c7->rows.size(), 1u);  // BP only: BP-robust is not one of the paper's labels
+  EXPECT_EQ(cell(*c7, {"14.0", "8.0", "per_guard", "nearest", "BP"}, "coverage [%] (ours)"), "99.25");
+  EXPECT_EQ(cell(*c7, {"14.0", "8.0", "per_guard", "nearest", "BP"}, "solutions"), "1");
+}
+
+// comparison.md's section on issue 12's targets, on hand-made records with known answers.
+TEST(Tables, Issue12TargetsMetAndNotMet) {
+  std::vector<json> lines;
+  const auto add = [&](const std::string& map, const std::string& label, int seed, int guards, double length, double plan_s,
+                       const std::string& planner, json params = json::object()) {
+    auto r = record(map, "5", label, seed, guards, length, planner, params);
+    r["timing_s"]["plan"] = plan_s;
+    lines.push_back(r);
+    return lines.size() - 1;
+  };
+  // m1: RDS 10, 12 guards; BP 11, 13 guards (mean 12), tours 100 and 110 m (105), 1 s each.
+  add("m1", "RDS", 1, 10, 100, 0.5, "rds");
+  add("m1", "RDS", 2, 12, 100, 0.5, "rds");
+  add("m1", "BP", 1, 11, 100, 1.0, "bp");
+  add("m1", "BP", 2, 13, 110, 1.0, "bp");
+  // greedy 9 guards at 2 s (2x BP): met; tour 90 m (-14.3 %): met.
+  add("m1", "GREEDY", 1, 9, 95, 2.0, "greedy");
+  add("m1", "TOUR", 1, 9, 90, 4.0, "tour");
+  // m2: the same references; greedy 9 guards but at 4 s (4x): not met; tour 102 m (-2.9 %): not met.
+  add("m2", "RDS", 1, 10, 100, 0.5, "rds");
+  add("m2", "BP", 1, 11, 105, 1.0, "bp");
+  add("m2", "GREEDY", 1, 9, 95, 4.0, "greedy");
+  add("m2", "TOUR", 1, 9, 102, 4.0, "tour");
+  // Robust BP: 99.995 % on m1 (met), 99.985 % on m2 (not met); 15 and 14 guards against BP's.
+  const auto disturbed = [&](std::size_t i, double coverage) {
+    lines[i]["disturbance"] = {{"position", {{{"sigma_a", 0.14}, {"sigma_r", 0.08}, {"mode", "per_guard"}, {"outside", "nearest"},
+                                              {"repetitions", 20}, {"coverage_pct_mean", coverage}, {"coverage_pct_sd", 0.0}}}}};
+  };
+  disturbed(add("m1", "BP-robust", 1, 15, 126, 1.5, "bp", {{"robust_sigma", 0.16125}}), 99.995);
+  disturbed(add("m2", "BP-robust", 1, 14, 105, 1.5, "bp", {{"robust_sigma", 0.16125}}), 99.985);
+  disturbed(2, 99.9), disturbed(3, 99.8), disturbed(7, 99.7);
+  const auto set = build(lines, "issue12");
+  const Table* t = nullptr;
+  for (const auto& c : set.comparison)
+    if (c.id == "comparison_issue12") t = &c;
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(cell(*t, {"§2 greedy", "GREEDY", "m1"}, "met"), "met");
+  EXPECT_EQ(cell(*t, {"§2 greedy", "GREEDY", "m1"}, "ours"), "9.0 guards, 2.0× BP's time");
+  EXPECT_EQ(cell(*t, {"§2 greedy", "GREEDY", "m1"}, "against"), "RDS 11.0, BP 12.0 guards");
+  EXPECT_EQ(cell(*t, {"§2 greedy", "GREEDY", "m2"}, "met"), "not met");
+  EXPECT_EQ(cell(*t, {"§3 tour-aware", "TOUR", "m1"}, "ours"), "90.0 m (-14.3 %)");
+  EXPECT_EQ(cell(*t, {"§3 tour-aware", "TOUR", "m1"}, "met"), "met");
+  EXPECT_EQ(cell(*t, {"§3 tour-aware", "TOUR", "m2"}, "met"), "not met");
+  EXPECT_EQ(cell(*t, {"§4 robust", "BP-robust", "m1"}, "ours"), "99.995 %");
+  EXPECT_EQ(cell(*t, {"§4 robust", "BP-robust", "m1"}, "met"), "met");
+  // Cost against BP (the same planner and parameters without robust_sigma): 15 / 12 guards, 126 / 105 m.
+  EXPECT_EQ(cell(*t, {"§4 robust", "BP-robust", "m1"}, "against"), "BP 12.0 guards, 99.850 %; cost 25.0 % guards, 20.0 % length");
+  EXPECT_EQ(cell(*t, {"§4 robust", "BP-robust", "m2"}, "met"), "not met");
+  std::vector<std::string> notes(t->notes.begin(), t->notes.end());
+  EXPECT_NE(std::find(notes.begin(), notes.end(), "§2 greedy: met on 1 of 2 (map, d) cells."), notes.end());
+  EXPECT_NE(std::find(notes.begin(), notes.end(), "§4 robust: met on 1 of 2 (map, d) cells."), notes.end());
+  // Without greedy, tour or robust records there is no such section.
+  for (const auto& c : build(fixture(), "issue12_none").comparison) EXPECT_NE(c.id, "comparison_issue12");
 }
 
 TEST(Tables, TimingsOnlyInTheTimingTable) {

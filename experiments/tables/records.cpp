@@ -47,8 +47,8 @@ struct Fields {
     return x;
   }
   std::int64_t integer(const std::string& key, std::int64_t min) const { return integer(need(key), key, min); }
-  double range(const std::string& key) const {
-    const auto& v = need(key);
+  double range(const std::string& key) const { return range_value(need(key), key); }
+  double range_value(const json& v, const std::string& key) const {
     if (v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
     if (!v.is_number()) fail(key, "expected a number or \"inf\", got " + v.dump());
     const double d = number(v, key);
@@ -137,6 +137,8 @@ JobRecord parse_record(const json& j, const std::string& file, int line) {
       if (length < 0) f.fail("tour.length", "must not be negative");
       r.tour_length = length;
     }
+    if (j.contains("coverage") && j["coverage"].is_object() && j["coverage"].contains("range"))
+      r.planned_range = f.range_value(j["coverage"]["range"], "coverage.range");
     if (j.contains("solution_file") && !j["solution_file"].is_null()) {
       if (!j["solution_file"].is_string()) f.fail("solution_file", "expected a string or null");
       const std::filesystem::path file = j["solution_file"].get<std::string>();

@@ -40,6 +40,9 @@ struct JobRecord {
   std::string error_kind, error_stage; // failed records, when the sweep says (experiments/sweep/README.md)
   int guards = 0;                      // ok records only
   std::optional<double> tour_length;   // absent when the job planned no tour
+  // Robust placement (robust_sigma > 0, issue 12 §4): the shrunk range d' the guards were planned
+  // and verified at ("coverage.range"); absent for a plan at the nominal range.
+  std::optional<double> planned_range;
   std::string solution_file;           // kept solution, relative to the sweep folder; "" when none
   nlohmann::json map_properties;       // object or null
   nlohmann::json timing;               // "timing_s": object or null; the only nondeterministic field

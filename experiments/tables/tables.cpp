@@ -406,6 +406,7 @@ struct PositionRow {
   double sigma_a = 0, sigma_r = 0;  // metres
   std::string mode, outside, algorithm;
   double range = 0;
+  std::optional<double> planned_range;  // robust placement: the mean shrunk range d' (issue 12 §4)
   Summary coverage;          // over solutions, of each solution's mean %coverage over its repetitions
   double within_sd = 0;      // mean over solutions of the SD within a solution
   std::set<int> repetitions;
@@ -418,7 +419,7 @@ std::vector<PositionRow> position_rows(const std::vector<JobRecord>& records, co
   std::map<const JobRecord*, const RatioSample*> sample_of;
   for (const auto& s : ratios.samples) sample_of[s.record] = &s;
   struct Cell {
-    std::vector<double> coverage, within_sd, gr, lr;
+    std::vector<double> coverage, within_sd, gr, lr, planned;
     std::set<int> repetitions;
     long moved = 0, dropped = 0;
   };
@@ -433,6 +434,7 @@ std::vector<PositionRow> position_rows(const std::vector<JobRecord>& records, co
       c.repetitions.insert(p.repetitions);
       c.moved += p.moved_into_w;
       c.dropped += p.dropped;
+      if (r.planned_range) c.planned.push_back(*r.planned_range);
       if (const auto it = sample_of.find(&r); it != sample_of.end()) {
         c.gr.push_back(it->second->gr);
         if (it->second->lr) c.lr.push_back(*it->second->lr);
@@ -442,8 +444,9 @@ std::vector<PositionRow> position_rows(const std::vector<JobRecord>& records, co
   std::vector<PositionRow> rows;
   for (const auto& [key, c] : cells) {
     PositionRow row{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key), order[std::get<4>(key)],
-                    -std::get<5>(key), summarize(c.coverage), summarize(c.within_sd).mean, c.repetitions, c.moved, c.dropped,
+                    -std::get<5>(key), std::nullopt, summarize(c.coverage), summarize(c.within_sd).mean, c.repetitions, c.moved, c.dropped,
                     std::nullopt, std::nullopt};
+    if (!c.planned.empty()) row.planned_range = summarize(c.planned).mean;
     if (!c.gr.empty()) row.gr = summarize(c.gr).mean;
     if (!c.lr.empty()) row.lr = summarize(c.lr).mean;
     rows.push_back(std::move(row));
@@ -457,13 +460,18 @@ std::optional<Table> position_table(const std::vector<PositionRow>& rows, std::v
     return std::nullopt;
   }
   Table t{"table7_position_disturbance", "Table 7: coverage under position disturbance",
-          {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "dropped", "GR", "LR"}, {}, {}, {}};
-  for (const auto& row : rows)
+          {"σ_a [cm]", "σ_r [cm]", "mode", "outside W", "algorithm", "d [m]", "planned d' [m]", "solutions", "repetitions", "coverage [%]", "σ between solutions", "mean σ within solution", "moved into W", "dropped", "GR", "LR"}, {}, {}, {}};
+  bool robust = false;
+  for (const auto& row : rows) {
+    robust |= row.planned_range.has_value();
     t.rows.push_back({fixed(row.sigma_a * 100, 1), fixed(row.sigma_r * 100, 1), row.mode, row.outside, row.algorithm,
-                      range_text(row.range), std::to_string(row.coverage.n), count_range(row.repetitions),
+                      range_text(row.range), row.planned_range ? fixed(*row.planned_range, 3) : "-", std::to_string(row.coverage.n), count_range(row.repetitions),
                       fixed(row.coverage.mean, kCoverageDecimals), fixed(row.coverage.sd, kCoverageDecimals),
                       fixed(row.within_sd, kCoverageDecimals), std::to_string(row.moved), std::to_string(row.dropped),
                       row.gr ? fixed(*row.gr, kRatioDecimals) : "n/a", row.lr ? fixed(*row.lr, kRatioDecimals) : "n/a"});
+  }
+  if (robust)
+    t.notes.push_back("planned d' = the shrunk range a robust plan (robust_sigma > 0) was made and verified at; its coverage is measured at the nominal d like every other row's.");
   t.notes.push_back("coverage = mean over solutions of each solution's mean %coverage over its repetitions (ALGORITHMS.md §8.1).");
   t.notes.push_back("moved into W / dropped: perturbed guards that fell outside W and were moved to the nearest free point (outside W = nearest) or see nothing (sees_nothing), summed over solutions and repetitions.");
   t.notes.push_back("GR and LR are those of the unperturbed solutions (the paper's Table 7 LR column is not reproduced, ALGORITHMS.md §8.1).");
@@ -616,6 +624,117 @@ Table compare_values(const std::string& id, const std::string& title, const CsvT
     }
     t.rows.push_back(std::move(cells));
   }
+  return t;
+}
+
+// Issue 12's targets ---------------------------------------------------------------------------
+// Which of issue 12's targets the records meet, per (map, d), with the numbers: greedy (§2) fewer
+// mean guards than RDS and BP at <= 3x BP's mean placement time; the tour-aware planner (§3) a
+// mean tour >= 5 % shorter than BP's; robust placement (§4) >= 99.99 % mean coverage under Table
+// 7's first disturbance (sigma_a = 14 cm, sigma_r = 8 cm, per guard, nearest), with its cost in
+// guards and length against the same planner and parameters without robust_sigma. Methods are
+// recognised by planner and params (greedy, tour, robust_sigma > 0), references by label (RDS, BP).
+constexpr double kGreedyTimeFactor = 3.0, kTourShorter = 0.05, kRobustCoverage = 99.99;
+
+double robust_sigma_of(const JobRecord& r) {
+  const auto it = r.params.find("robust_sigma");
+  return it != r.params.end() && it->is_number() ? it->get<double>() : 0.0;
+}
+nlohmann::json without_robust(nlohmann::json params) {
+  params.erase("robust_sigma");
+  params.erase("robust_k");
+  return params;
+}
+bool table7_first_setting(const PositionDisturbance& p) {
+  return std::fabs(p.sigma_a - 0.14) < 1e-9 && std::fabs(p.sigma_r - 0.08) < 1e-9 && p.mode == "per_guard" && p.outside == "nearest";
+}
+
+std::optional<Table> issue12_targets(const std::vector<JobRecord>& records) {
+  struct Group {
+    std::vector<double> guards, length, time, coverage;
+    std::string planner;
+    nlohmann::json params;
+    bool robust = false;
+  };
+  std::map<std::tuple<std::string, double, std::string>, Group> groups;  // (map, d, label)
+  std::set<std::string> greedy, tour, robust;
+  for (const auto& r : records) {
+    if (!r.ok) continue;
+    auto& g = groups[{r.map_label, r.range, r.algorithm}];
+    g.planner = r.planner;
+    g.params = r.params;
+    g.robust = robust_sigma_of(r) > 0;
+    g.guards.push_back(r.guards);
+    if (r.tour_length) g.length.push_back(*r.tour_length);
+    if (const auto t = seconds(r.timing, "plan")) g.time.push_back(*t);
+    for (const auto& p : r.position)
+      if (table7_first_setting(p)) g.coverage.push_back(p.coverage_pct_mean);
+    if (g.robust) robust.insert(r.algorithm);
+    else if (r.planner == "greedy") greedy.insert(r.algorithm);
+    else if (r.planner == "tour") tour.insert(r.algorithm);
+  }
+  if (greedy.empty() && tour.empty() && robust.empty()) return std::nullopt;
+  Table t{"comparison_issue12", "Issue 12's targets: met or not, per map and range", {"target", "method", "map", "d [m]", "runs", "ours", "against", "criterion", "met"}, {}, {}, {}};
+  std::map<std::string, std::pair<int, int>> tally;  // target -> (met, cells)
+  const auto mean = [](const std::vector<double>& v) { return summarize(v).mean; };
+  const auto find = [&](const std::string& map, double d, const std::string& label) -> const Group* {
+    const auto it = groups.find({map, d, label});
+    return it == groups.end() ? nullptr : &it->second;
+  };
+  const auto add = [&](const std::string& target, const std::string& method, const std::string& map, double d, std::size_t runs,
+                       const std::string& ours, const std::string& against, const std::string& criterion, std::optional<bool> met) {
+    auto& [yes, cells] = tally[target];
+    ++cells;
+    if (met && *met) ++yes;
+    t.rows.push_back({target, method, map, range_text(d), std::to_string(runs), ours, against, criterion, met ? (*met ? "met" : "not met") : "n/a"});
+  };
+  for (const auto& [key, g] : groups) {
+    const auto& [map, d, label] = key;
+    const Group* bp = find(map, d, "BP");
+    if (greedy.count(label)) {
+      const Group* rds = find(map, d, "RDS");
+      if (!bp || !rds) continue;
+      const double guards = mean(g.guards);
+      const bool fewer = guards < mean(rds->guards) && guards < mean(bp->guards);
+      std::optional<double> factor;
+      if (!g.time.empty() && !bp->time.empty() && mean(bp->time) > 0) factor = mean(g.time) / mean(bp->time);
+      add("§2 greedy", label, map, d, g.guards.size(),
+          fixed(guards, kValueDecimals) + " guards, " + (factor ? fixed(*factor, 1) + "× BP's time" : "time n/a"),
+          "RDS " + fixed(mean(rds->guards), kValueDecimals) + ", BP " + fixed(mean(bp->guards), kValueDecimals) + " guards",
+          "fewer guards than RDS and BP at ≤ 3× BP's placement time", factor ? std::optional<bool>(fewer && *factor <= kGreedyTimeFactor) : std::nullopt);
+    } else if (tour.count(label)) {
+      if (!bp || g.length.empty() || bp->length.empty()) continue;
+      const double change = mean(g.length) / mean(bp->length) - 1;
+      add("§3 tour-aware", label, map, d, g.length.size(), fixed(mean(g.length), kValueDecimals) + " m (" + (change > 0 ? "+" : "") + fixed(100 * change, 1) + " %)",
+          "BP " + fixed(mean(bp->length), kValueDecimals) + " m", "mean tour ≥ 5 % shorter than BP's", change <= -kTourShorter);
+    } else if (robust.count(label)) {
+      // The same planner and parameters without robust_sigma: the unshrunk plan it costs against.
+      const Group* base = nullptr;
+      std::string base_label;
+      for (const auto& [other, h] : groups)
+        if (std::get<0>(other) == map && std::get<1>(other) == d && !h.robust && h.planner == g.planner &&
+            without_robust(h.params) == without_robust(g.params))
+          base = &h, base_label = std::get<2>(other);
+      std::string against = "no unshrunk plan of the same planner and parameters";
+      if (base) {
+        against = base_label + " " + fixed(mean(base->guards), kValueDecimals) + " guards";
+        if (!base->coverage.empty()) against += ", " + fixed(mean(base->coverage), 3) + " %";
+        against += "; cost " + fixed(100 * (mean(g.guards) / mean(base->guards) - 1), 1) + " % guards";
+        if (!g.length.empty() && !base->length.empty())
+          against += ", " + fixed(100 * (mean(g.length) / mean(base->length) - 1), 1) + " % length";
+      }
+      if (g.coverage.empty()) {
+        add("§4 robust", label, map, d, g.guards.size(), "no Table 7 disturbance (σ = 14, 8 cm) recorded", against, "≥ 99.99 % under σ = (14, 8) cm", std::nullopt);
+        continue;
+      }
+      const double coverage = mean(g.coverage);
+      add("§4 robust", label, map, d, g.coverage.size(), fixed(coverage, 3) + " %" + (std::isinf(d) ? " (d = inf: nothing to shrink)" : ""), against,
+          "≥ 99.99 % under σ = (14, 8) cm", coverage >= kRobustCoverage);
+    }
+  }
+  for (const auto& [target, counts] : tally)
+    t.notes.push_back(target + ": met on " + std::to_string(counts.first) + " of " + std::to_string(counts.second) + " (map, d) cells.");
+  t.notes.push_back("Means over the runs of each (map, d, method). Placement time: the records' timing_s.plan (wall clock, so this section alone depends on the machine's load). Coverage: the mean over solutions of Table 7's mean over 20 repetitions, printed to 3 decimals; a robust plan is verified exactly at its shrunk d' and disturbed at the nominal d.");
   return t;
 }
 
@@ -846,6 +965,8 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     }
     if (!merged.rows.empty()) out.push_back(std::move(merged));
   }
+
+  if (auto t = issue12_targets(records)) out.push_back(std::move(*t));
   return out;
 }
 
