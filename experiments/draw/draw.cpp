@@ -114,8 +114,12 @@ const Rgb kVisibility{0.2, 0.55, 1.0};
 const Rgb kUncovered{1.0, 0.55, 0.0};
 const Rgb kTour{0.05, 0.3, 0.75};
 const Rgb kText{0.0, 0.0, 0.0};
+// The paper's six variants take the first six; the next six (greedy, the tour-aware planner, a
+// robust variant, an external planner, ...) get colours of their own before any repeats.
 const std::vector<Rgb> kSeries = {{0.35, 0.35, 0.35}, {0.12, 0.47, 0.71}, {0.17, 0.63, 0.17},
-                                  {1.0, 0.5, 0.05},   {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.09, 0.75, 0.81}};
+                                  {1.0, 0.5, 0.05},   {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.09, 0.75, 0.81},
+                                  {0.84, 0.15, 0.16}, {0.89, 0.47, 0.76}, {0.74, 0.74, 0.13}, {0.1, 0.1, 0.45},
+                                  {0.0, 0.45, 0.35}};
 
 // The plot area of a chart, in device units.
 struct PlotArea {

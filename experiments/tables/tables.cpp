@@ -732,6 +732,8 @@ std::optional<Table> issue12_targets(const std::vector<JobRecord>& records) {
           "≥ 99.99 % under σ = (14, 8) cm", coverage >= kRobustCoverage);
     }
   }
+  // By target (§2, §3, §4), then map and range as above.
+  std::stable_sort(t.rows.begin(), t.rows.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
   for (const auto& [target, counts] : tally)
     t.notes.push_back(target + ": met on " + std::to_string(counts.first) + " of " + std::to_string(counts.second) + " (map, d) cells.");
   t.notes.push_back("Means over the runs of each (map, d, method). Placement time: the records' timing_s.plan (wall clock, so this section alone depends on the machine's load). Coverage: the mean over solutions of Table 7's mean over 20 repetitions, printed to 3 decimals; a robust plan is verified exactly at its shrunk d' and disturbed at the nominal d.");
