@@ -12,6 +12,7 @@
 #include "experiments/pipeline/pipeline.hpp"
 #include "planners/registry.hpp"
 #include "tests/coverage_oracle.hpp"
+#include "tests/oracle_parts.hpp"
 
 namespace vigil {
 namespace {
@@ -21,20 +22,6 @@ const double kSigma = std::hypot(kSigmaA, kSigmaR);        // both steps combine
 constexpr int kRepetitions = 20;                           // Table 7's procedure
 constexpr std::uint64_t kSeed = 1;                         // the job seed of the draws
 constexpr std::size_t kOracleSamples = 4000;               // per repetition
-
-std::vector<oracle::Part> parts_of(const geometry::Workspace& w) {
-  std::vector<oracle::Part> parts;
-  for (const auto& poly : w.polygons) {
-    oracle::Part part;
-    for (const auto& v : poly.outer) part.outer.push_back({v.x, v.y});
-    for (const auto& hole : poly.holes) {
-      part.holes.emplace_back();
-      for (const auto& v : hole) part.holes.back().push_back({v.x, v.y});
-    }
-    parts.push_back(std::move(part));
-  }
-  return parts;
-}
 
 struct Measured {
   std::size_t guards = 0;
@@ -93,7 +80,7 @@ TEST(RobustPlacement, ShrunkRangeIsRecordedAndVerifiedExactly) {
   EXPECT_NEAR(robust.at("planned_range").get<double>(), planned, 1e-12);
   EXPECT_EQ(robust.at("k"), planners::kRobustK);
   // Complete at d' by the oracle too (so at d as well).
-  const oracle::CoverageOracle o(parts_of(env.workspace));
+  const oracle::CoverageOracle o(oracle::parts_of(env.workspace));
   std::vector<oracle::P> guards;
   for (const auto& g : experiments::solution_guards(solution, "solution")) guards.push_back({g.x, g.y});
   const auto report = o.check(guards, {planned, 24}, 8000, 42);
@@ -104,7 +91,7 @@ TEST(RobustPlacement, ShrunkRangeIsRecordedAndVerifiedExactly) {
 TEST(RobustPlacement, KeepsTable7CoverageOnAGeneratedHall) {
   const double d = 3.0;
   const auto env = experiments::load_environment("generated:hall:2", {}, {experiments::kPaperRelevance, 0});
-  const oracle::CoverageOracle o(parts_of(env.workspace));
+  const oracle::CoverageOracle o(oracle::parts_of(env.workspace));
   const auto plain = disturbed(env, o, d, nlohmann::json::object());
   const auto robust = disturbed(env, o, d, {{"robust_sigma", kSigma}});
   std::printf("generated:hall:2 d=%g: plain BP %zu guards, %.4f %% exact, %.4f %% oracle; robust %zu guards, %.4f %% exact, %.4f %% oracle\n",

@@ -15,6 +15,7 @@
 #include "geometry/visibility/coverage.hpp"
 #include "planners/registry.hpp"
 #include "tests/coverage_oracle.hpp"
+#include "tests/oracle_parts.hpp"
 #include "tests/geometry_fixtures.hpp"
 #include "tests/test_support.hpp"
 
@@ -234,20 +235,6 @@ TEST(Oracle, ReaderAgreesWithTheSharedMapsTable) {
 // Every planner on the shared maps, through the pipeline that `vigil place` / `vigil plan` run.
 
 constexpr std::size_t kSamples = 8000;
-
-std::vector<Part> parts_of(const geometry::Workspace& w) {
-  std::vector<Part> parts;
-  for (const auto& poly : w.polygons) {
-    Part part;
-    for (const auto& v : poly.outer) part.outer.push_back({v.x, v.y});
-    for (const auto& hole : poly.holes) {
-      part.holes.emplace_back();
-      for (const auto& v : hole) part.holes.back().push_back({v.x, v.y});
-    }
-    parts.push_back(std::move(part));
-  }
-  return parts;
-}
 
 std::string describe(const std::vector<P>& points, std::size_t max = 10) {
   std::string s;
