@@ -12,6 +12,8 @@
 #include "tsp/held_karp.hpp"
 #include "tsp/neighbours.hpp"
 #include "tsp/one_tree.hpp"
+#include "tsp/or_opt.hpp"
+#include "tsp/two_level_tour.hpp"
 
 namespace vigil::tsp {
 
@@ -25,6 +27,7 @@ class ArrayTour {
   explicit ArrayTour(const std::vector<int>& order) : order_(order), pos_(order.size()), n_(static_cast<int>(order.size())) {
     for (int i = 0; i < n_; ++i) pos_[order_[i]] = i;
   }
+  int size() const { return n_; }
   int next(int v) const {
     const int p = pos_[v] + 1;
     return order_[p == n_ ? 0 : p];
@@ -33,8 +36,14 @@ class ArrayTour {
     const int p = pos_[v];
     return order_[p == 0 ? n_ - 1 : p - 1];
   }
-  int pos(int v) const { return pos_[v]; }
-  int at(int p) const { return order_[p]; }
+  // True when b lies on the forward path from a to c (ends included).
+  bool between(int a, int b, int c) const {
+    const int pa = pos_[a], pb = pos_[b], pc = pos_[c];
+    if (pa <= pc) return pa <= pb && pb <= pc;
+    return pb >= pa || pb <= pc;
+  }
+  // A linear order of the nodes along the tour (array position): for sorting.
+  bool precedes(int u, int v) const { return pos_[u] < pos_[v]; }
   const std::vector<int>& order() const { return order_; }
 
   // Reverses the array-forward path a..b (a and b included). As a cycle this equals reversing
@@ -67,6 +76,9 @@ class ArrayTour {
   int n_;
 };
 
+// The search, over either tour representation: ArrayTour or TwoLevelTour (tsp/two_level_tour.hpp),
+// which share next, prev, between, precedes, reverse_path and order.
+template <class Tour>
 class ChainedLk {
  public:
   ChainedLk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand, const std::vector<int>& start,
@@ -77,6 +89,7 @@ class ChainedLk {
         n_(cost.size()),
         max_depth_(std::max(1, options.max_depth)),
         mak_morton_(options.mak_morton),
+        or_opt_(options.or_opt),
         rng_(options.seed),
         queued_(static_cast<std::size_t>(n_), 0) {
     length_ = tour_length(cost, start);
@@ -118,18 +131,24 @@ class ChainedLk {
 
  private:
   struct Flip {
-    int a, b;         // reverse_path(a, b) was applied
-    bool complement;  // ... by reversing the complement, which leaves a..b in place
+    int a, b;  // reverse_path(a, b) was applied
+    int p;     // prev(a) before it: the flip replaced edges (p, a), (b, q) by (p, b), (a, q)
   };
 
-  void flip(int a, int b) { log_.push_back({a, b, tour_.reverse_path(a, b)}); }
-  // The undo must remove the two new edges: after a direct reversal the segment reads b..a,
-  // after a complement reversal it still reads a..b.
+  void flip(int a, int b) {
+    log_.push_back({a, b, tour_.prev(a)});
+    tour_.reverse_path(a, b);
+  }
+  // The undo removes the two new edges by reversing the path b..a that has p outside it. Which
+  // way that path reads is asked of the tour, not remembered: the undo of a later flip may have
+  // reversed the complement (the two-level list chooses by its segments, not by length), which
+  // turns the whole orientation around. (The array's choice is symmetric, so there an undo
+  // restores the orientation too.)
   void undo_last() {
     const Flip f = log_.back();
     log_.pop_back();
-    if (f.complement) tour_.reverse_path(f.a, f.b);
-    else tour_.reverse_path(f.b, f.a);
+    if (tour_.prev(f.b) == f.p) tour_.reverse_path(f.b, f.a);
+    else tour_.reverse_path(f.a, f.b);
   }
 
   void push(int v) {
@@ -164,6 +183,17 @@ class ChainedLk {
         return;
       }
     }
+    if (or_opt_ && or_opt(t1)) push(t1);
+  }
+
+  // An Or-opt move of a segment ending at t1 (tsp/or_opt.hpp), when LK found nothing.
+  bool or_opt(int t1) {
+    const double gain = or_opt_move(tour_, d_, cand_, t1, 3, eps_, [&](int a, int b) { flip(a, b); }, ends_);
+    if (gain <= 0) return false;
+    length_ -= gain;
+    for (int v : ends_) push(v);
+    if (!keep_log_) log_.clear();
+    return true;
   }
 
   // One LK move (variable depth): a chain of sequential 2-opt flips t1 t2 -> t3 t4, each keeping
@@ -222,9 +252,14 @@ class ChainedLk {
     const int breadth = level <= 3 ? kBreadth[level - 1] : 1;
     // Johnson-McGeoch order: largest g - d(t2,t3) + d(t3,t4) first. The tabu test (an edge
     // added in this move may not be removed again) is done lazily, only on the ones tried.
-    std::sort(alts, alts + count, [](const Alt& a, const Alt& b) { return a.g > b.g; });
+    // Only the first `breadth` untried ones are needed, so they are selected one at a time (a
+    // step of selection sort: the largest of alts[k..count) moves to k) instead of sorting all.
     int tried = 0;
     for (int k = 0; k < count && tried < breadth; ++k) {
+      int top = k;
+      for (int j = k + 1; j < count; ++j)
+        if (alts[j].g > alts[top].g) top = j;
+      std::swap(alts[k], alts[top]);
       const Alt& a = alts[k];
       if (was_added(a.t3, a.t4)) continue;
       ++tried;
@@ -258,10 +293,8 @@ class ChainedLk {
     const bool fwd = tour_.next(t1) == t2;
     const auto succ = [&](int v) { return fwd ? tour_.next(v) : tour_.prev(v); };
     const auto pred = [&](int v) { return fwd ? tour_.prev(v) : tour_.next(v); };
-    const auto steps = [&](int x, int y) {  // tour steps from x forward to y
-      int s = fwd ? tour_.pos(y) - tour_.pos(x) : tour_.pos(x) - tour_.pos(y);
-      return s < 0 ? s + n_ : s;
-    };
+    // x lies on the path from t2 to t3 in the direction t1 -> t2.
+    const auto on_t2_t3 = [&](int t3, int x) { return fwd ? tour_.between(t2, x, t3) : tour_.between(t3, x, t2); };
     double best_g = -1;
     int b3 = -1, b4 = -1, b5 = -1, b6 = -1;
     bool b_exchange = false;
@@ -275,12 +308,11 @@ class ChainedLk {
       if (t4 == t1) continue;
       if (++tried3 > kAlternateBreadth) break;
       const double g1b = g1 + d_(t3, t4);
-      const int s23 = steps(t2, t3);
       for (const Neighbour& nb5 : cand_[t4]) {
         const double g2 = g1b - nb5.cost;
         if (g2 <= eps_) break;
         const int t5 = nb5.node;
-        if (t5 == t3 || steps(t2, t5) > s23) continue;  // t5 must lie on t2..t3
+        if (t5 == t3 || !on_t2_t3(t3, t5)) continue;  // t5 must lie on t2..t3
         // t6 = succ(t5): segments t2..t5 and t6..t3 swap places (no reversal).
         const int e6 = succ(t5);
         const double ge = g2 + d_(t5, e6);
@@ -346,12 +378,10 @@ class ChainedLk {
       const int v = static_cast<int>(rng_.below(static_cast<std::uint64_t>(n_)));
       if (std::find(nodes, nodes + found, v) == nodes + found) nodes[found++] = v;
     }
-    int p[4];
-    for (int k = 0; k < 4; ++k) p[k] = tour_.pos(nodes[k]);
-    std::sort(p, p + 4);
-    const int a1 = tour_.at(p[0]), b1 = tour_.at((p[0] + 1) % n_), b2 = tour_.at(p[1]);
-    const int c1 = tour_.at((p[1] + 1) % n_), c2 = tour_.at(p[2]), d1 = tour_.at((p[2] + 1) % n_);
-    const int d2 = tour_.at(p[3]), a0 = tour_.at((p[3] + 1) % n_);
+    std::sort(nodes, nodes + 4, [&](int u, int v) { return tour_.precedes(u, v); });
+    const int a1 = nodes[0], b1 = tour_.next(a1), b2 = nodes[1];
+    const int c1 = tour_.next(b2), c2 = nodes[2], d1 = tour_.next(c2);
+    const int d2 = nodes[3], a0 = tour_.next(d2);
     const double delta = d_(a1, d1) + d_(d2, c1) + d_(c2, b1) + d_(b2, a0) - d_(a1, b1) - d_(b2, c1) - d_(c2, d1) -
                          d_(d2, a0);
     flip(b1, d2);  // A B C D -> A D^r C^r B^r
@@ -367,10 +397,12 @@ class ChainedLk {
 
   const CostFunction& d_;
   const std::vector<std::vector<Neighbour>>& cand_;
-  ArrayTour tour_;
+  Tour tour_;
   int n_;
   int max_depth_;
   bool mak_morton_;
+  bool or_opt_;
+  std::vector<int> ends_;
   Rng rng_;
   double length_ = 0;
   double eps_ = 0;
@@ -438,25 +470,36 @@ TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neig
 
 namespace {
 
+// The kicks loop over one tour representation; returns the final order and counts the kicks.
+template <class Tour>
+std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
+                           const std::vector<int>& initial, const LkOptions& options, Clock::time_point start,
+                           long long& kicks_done) {
+  ChainedLk<Tour> lk(cost, cand, initial, options);
+  // The time limit counts from the solve's start, so it covers the candidate lists and the start
+  // tour as well as the search.
+  if (options.time_limit > 0)
+    lk.set_deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit)));
+  lk.optimise_all();
+  const long long kicks = options.kicks < 0 ? cost.size() : options.kicks;
+  for (long long k = 0; k < kicks; ++k) {
+    if (options.time_limit > 0 && seconds_since(start) > options.time_limit) break;
+    lk.kick();
+    ++kicks_done;
+  }
+  return lk.order();
+}
+
 // Chained LK from the greedy tour (or the caller's) over candidate lists `cand`, then the bound.
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                      const LkOptions& options, Clock::time_point start) {
   const int n = cost.size();
   TspResult result;
   std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
-  ChainedLk lk(cost, cand, initial, options);
-  // The time limit counts from the solve's start, so it covers the candidate lists and the start
-  // tour as well as the search.
-  if (options.time_limit > 0)
-    lk.set_deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit)));
-  lk.optimise_all();
-  const long long kicks = options.kicks < 0 ? n : options.kicks;
-  for (long long k = 0; k < kicks; ++k) {
-    if (options.time_limit > 0 && seconds_since(start) > options.time_limit) break;
-    lk.kick();
-    ++result.kicks;
-  }
-  result.order = rotate_to_zero(lk.order());
+  const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;
+  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, start, result.kicks)
+                                           : run_chain<ArrayTour>(cost, cand, initial, options, start, result.kicks);
+  result.order = rotate_to_zero(order);
   if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);
   result.seconds = seconds_since(start);

@@ -21,10 +21,22 @@ struct LkOptions {
   // Also grow LK chains from the t1 end (Mak-Morton moves). Better tours (e.g. rat195 hits the
   // optimum 7/10 seeds instead of 3/10) at about twice the time, hence off by default.
   bool mak_morton = false;
+  // Also try Or-opt moves (segments of 1-3 nodes moved elsewhere, tsp/or_opt.hpp) from a node
+  // where LK found no improving move.
+  bool or_opt = false;
   bool lower_bound = true;    // also compute the 1-tree bound (not part of `seconds`)
   double bound_time_limit = 0;  // <= 0: the bound's deterministic iteration budget only
   std::vector<int> initial_tour;  // optional start tour (a permutation); greedy otherwise
+  // The tour is an array below this many nodes and a two-level list (tsp/two_level_tour.hpp) from
+  // it on; <= 0 means kTwoLevelFrom, the measured crossing point.
+  int two_level_from = 0;
 };
+
+// Where the two-level list starts to pay, measured in CPU seconds of the search (seed 1, n kicks,
+// one pair of runs each at load 10 on the 2 shared cores; array / list): rat783 0.24 / 0.35,
+// rw1621 1.15 / 1.54, u2000 1.04 / 1.35, fnl4461 2.12-2.71 / 2.53-3.08, u5000 3.14-3.46 /
+// 3.34-3.91, c5000 3.42-3.63 / 3.67-4.24, u10000 7.25 / 6.40, c10000 6.94-7.54 / 7.83-10.6.
+inline constexpr int kTwoLevelFrom = 10000;
 
 struct TspResult {
   std::vector<int> order;    // closed tour as a permutation of 0..n-1, starting at node 0
