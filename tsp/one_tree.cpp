@@ -278,11 +278,20 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
   std::vector<double> last_g(static_cast<std::size_t>(n), 0.0);
   double best_w = -kInf;
   double lambda = 2.0;
-  const int period = std::clamp(n / 20, 10, 40);
+  // The step halves after `period` iterations without a better bound. A period of at most 15 and
+  // 300 iterations on the sparse graph (n > 150) are measured (at 7c06433, 40 and
+  // 3e6 / n, the bound cost 1-3x the tour search at n ~ 1,000): on lu980, rw1621 and 2,000-node
+  // uniform and clustered instances 300 iterations end within 0.03-0.25 points of the gap that
+  // running until the step vanishes reaches (1,000-2,400 iterations), at 0.25-0.45x the search
+  // time. Stopping early cannot make the bound invalid: every penalty vector pi gives one, as
+  // every tour is a 1-tree whose weight under c + pi exceeds its length by exactly 2 sum(pi), and
+  // the value returned is re-evaluated exactly over the complete graph below.
+  const int period = std::clamp(n / 20, 10, 15);
   int since_improvement = 0;
   bool first = true;
-  const int max_iterations =
-      options.max_iterations > 0 ? options.max_iterations : std::clamp(3'000'000 / std::max(n, 1), 100, 3000);
+  const int max_iterations = options.max_iterations > 0 ? options.max_iterations
+                             : dense                    ? std::clamp(3'000'000 / std::max(n, 1), 100, 3000)
+                                                        : 300;
   for (int iter = 0; iter < max_iterations; ++iter) {
     const TreeValue tv = dense ? dense_one_tree(cost, pi, degree) : sparse_one_tree(graph, pi, degree);
     ++result.iterations;

@@ -14,8 +14,9 @@ struct OneTreeOptions {
   double upper_bound = 0;
   // A known tour (optional): its edges join the sparse graph used for large n (keeps it connected).
   std::vector<int> tour;
-  // Subgradient iterations; <= 0 picks clamp(3e6 / n, 100, 3000), which bounds the work by the
-  // instance size rather than by the clock, so the same input always gives the same bound.
+  // Subgradient iterations; <= 0 picks clamp(3e6 / n, 100, 3000) for n <= 150 and 300 above (a
+  // measured cap, one_tree.cpp), which bounds the work by the instance size rather than by the
+  // clock, so the same input always gives the same bound.
   int max_iterations = 0;
   double time_limit = 0;  // optional wall-clock cap in seconds (<= 0: none); makes the bound machine-dependent
 };
