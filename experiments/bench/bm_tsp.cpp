@@ -1,7 +1,8 @@
 // Benchmarks of the tsp/ stage on the TSPLIB set in $VIGIL_SHARED_DIR/tsplib (default
 // ../shared): one Google Benchmark per instance with length, gap and bound as counters, and a
 // `--quality-table [SEEDS [INSTANCE|all [mm]]]` mode that prints the README's markdown table (median over seeds),
-// and `--seed-spread [SEEDS [INSTANCE|all]]`: the tour length of every seed and how many reach the optimum.
+// `--seed-spread [SEEDS [INSTANCE|all]]`: the tour length of every seed and how many reach the optimum,
+// and `--variants SEEDS FILE...`: array tour against two-level list, with and without Or-opt.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -204,6 +205,46 @@ int seed_spread(int seeds, const std::string& only) {
   return 0;
 }
 
+// bm_tsp --variants SEEDS FILE...: each TSPLIB file solved (n kicks, no bound) as the array tour,
+// the two-level list, and each with Or-opt, seeds 1..SEEDS in turn, printing the process CPU
+// seconds of each solve and the length: the measurements behind kTwoLevelFrom and or_opt's default.
+int variants(int seeds, const std::vector<std::string>& files) {
+  std::printf("| instance | n | variant | median CPU s | median length | lengths per seed |\n|---|---:|---|---:|---:|---|\n");
+  for (const std::string& file : files) {
+    const TsplibInstance inst = read_tsplib(file);
+    struct Variant {
+      const char* name;
+      int two_level_from;
+      bool or_opt;
+    };
+    const Variant list[] = {{"array", 1 << 30, false}, {"two-level", 13, false}, {"array + Or-opt", 1 << 30, true},
+                            {"two-level + Or-opt", 13, true}};
+    std::vector<std::vector<double>> cpu(4), len(4);
+    for (int seed = 1; seed <= seeds; ++seed)
+      for (int v = 0; v < 4; ++v) {
+        LkOptions o;
+        o.seed = static_cast<std::uint64_t>(seed);
+        o.lower_bound = false;
+        o.two_level_from = list[v].two_level_from;
+        o.or_opt = list[v].or_opt;
+        const std::clock_t c0 = std::clock();
+        const TspResult r = solve_tsp(inst.cost, o);
+        cpu[v].push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+        len[v].push_back(r.length);
+      }
+    for (int v = 0; v < 4; ++v) {
+      std::string per;
+      for (double l : len[v]) {
+        if (!per.empty()) per += ' ';
+        per += std::to_string(static_cast<long long>(l));
+      }
+      std::printf("| %s | %d | %s | %.2f | %.0f | %s |\n", inst.name.c_str(), inst.cost.size(), list[v].name, median(cpu[v]),
+                  median(len[v]), per.c_str());
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -218,6 +259,10 @@ int main(int argc, char** argv) {
     const int seeds = argc >= 3 ? std::atoi(argv[2]) : 5;
     const std::string only = argc >= 4 && std::strcmp(argv[3], "all") != 0 ? argv[3] : "";
     return seed_spread(seeds > 0 ? seeds : 5, only);
+  }
+  if (argc >= 4 && std::strcmp(argv[1], "--variants") == 0) {
+    const int seeds = std::atoi(argv[2]);
+    return variants(seeds > 0 ? seeds : 1, std::vector<std::string>(argv + 3, argv + argc));
   }
   for (const Known& k : read_optima()) {
     benchmark::RegisterBenchmark(("chained_lk/" + k.name).c_str(), bm_chained_lk, k)->Unit(benchmark::kMillisecond)->Iterations(3);
