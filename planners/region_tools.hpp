@@ -1,7 +1,8 @@
 // Region helpers the planners share. drop_slivers_by_subtraction removes the components of U no
 // larger than ε_A (ALGORITHMS.md §1 sliver tolerance) by subtracting them, so that the result is
-// always a subset of the input; Region::drop_slivers rebuilds the region from component rings and
-// was seen to turn a hole of W into filled area (dense.txt, r = 5 cm, first RDS guard at d = 4).
+// a subset of the input by construction. Region::drop_slivers, which rebuilds U from the kept
+// components, gives the same set (its hole-filling bug was fixed in ad211d7) but other rings, in
+// another order, and the border and interior samplers walk U's rings in order.
 #pragma once
 
 #include <vector>

@@ -156,6 +156,27 @@ TEST(Visibility, WallSamplesAreNudgedIntoTheWorkspace) {
   EXPECT_FALSE(index.nudge_into({20, 20}).has_value());
 }
 
+TEST(Visibility, GridRoundedPointsAreNudgedByAxisSteps) {
+  // A point 0.5 nm outside the wall x = 10 (as a Region vertex on the 1 nm grid can lie) is far
+  // beyond 16 ulps; with axis_step = 10 nm the first axis step that lands in W is taken, in the
+  // order +x, -x, +y, -y. Expected points computed by hand.
+  const auto w = workspace_of(rect(0, 0, 10, 10));
+  const VisibilityIndex index(w.polygons);
+  const Point right{10 + 0.5e-9, 5};
+  EXPECT_FALSE(index.nudge_into(right).has_value());
+  const auto q = index.nudge_into(right, 0, 1e-8);
+  ASSERT_TRUE(q.has_value());
+  EXPECT_EQ(q->x, right.x - 1e-8);  // +x stays outside, -x is the first step inside
+  EXPECT_EQ(q->y, 5.0);
+  const Point below{5, -0.5e-9};
+  const auto r = index.nudge_into(below, 0, 1e-8);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->x, 5.0);  // ±x stay below the wall y = 0, +y is inside
+  EXPECT_EQ(r->y, below.y + 1e-8);
+  EXPECT_EQ(*index.nudge_into({3, 4}, 0, 1e-8), (Point{3, 4}));  // inside: unchanged
+  EXPECT_FALSE(index.nudge_into({10 + 1e-6, 5}, 16, 1e-8).has_value());  // 1 µm out: too far
+}
+
 TEST(Visibility, PointOutsideIsRejected) {
   const auto w = workspace_of(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)});
   const VisibilityIndex index(w.polygons);

@@ -94,7 +94,7 @@ bool VisibilityIndex::contains(Point p) const {
   return mesh_.locate(p).kind != TriangleMesh::Location::Kind::outside;
 }
 
-std::optional<Point> VisibilityIndex::nudge_into(Point p, int max_ulps) const {
+std::optional<Point> VisibilityIndex::nudge_into(Point p, int max_ulps, double axis_step) const {
   if (contains(p)) return p;
   const double inf = std::numeric_limits<double>::infinity();
   for (int k = 1; k <= max_ulps; ++k) {
@@ -111,6 +111,9 @@ std::optional<Point> VisibilityIndex::nudge_into(Point p, int max_ulps) const {
         if (contains(q)) return q;
       }
   }
+  if (axis_step > 0)
+    for (const Point step : {Point{axis_step, 0}, Point{-axis_step, 0}, Point{0, axis_step}, Point{0, -axis_step}})
+      if (contains(p + step)) return p + step;
   return std::nullopt;
 }
 

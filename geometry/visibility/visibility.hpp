@@ -24,8 +24,11 @@ class VisibilityIndex {
 
   // A point sampled on a wall (a + t (b - a) in double) can land a few ulps outside W, which the
   // exact location test then rejects. This returns p itself when it lies in W, otherwise the
-  // nearest point (in a spiral of up to `max_ulps` ulps per axis) that does, or nullopt.
-  std::optional<Point> nudge_into(Point p, int max_ulps = 16) const;
+  // nearest point (in a spiral of up to `max_ulps` ulps per axis) that does, or nullopt. With
+  // `axis_step` > 0 the points `axis_step` metres away along the axes (+x, -x, +y, -y, in that
+  // order) are tried after the ulps: a point on the border of a Region lies on the 1 nm grid, up
+  // to 0.71 nm outside W's walls, which is far beyond a few ulps (RDS's border points, 10 nm).
+  std::optional<Point> nudge_into(Point p, int max_ulps = 16, double axis_step = 0) const;
 
   // W is snapped to the 1 nm grid when it is built, which can move a map vertex (or a point on a
   // wall) just outside it. Points within `tolerance` of W belong to W: this returns p when it

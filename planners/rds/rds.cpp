@@ -1,7 +1,7 @@
 #include "planners/rds/rds.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <optional>
 #include <stdexcept>
 
 #include "common/clock.hpp"
@@ -14,6 +14,230 @@ namespace vigil::planners {
 namespace {
 
 using geometry::Region;
+
+// One run of Algorithm 2 (ALGORITHMS.md §5), one member function per step of its pseudo-code:
+//   U ← W; while |U| > 0: p_b ← random point at border of U; V ← visible(W, d, p_b);
+//   {p_1..p_m} ← random points in V; p* ← argmax |U ∩ visible(W, d, p_i)|; G ← G ∪ {p*};
+//   U ← U \ visible(W, d, p*).
+// The state is U, G, the one generator (consumed in a fixed order, §5 random streams) and the
+// counters reported in stats.
+class RdsRun {
+ public:
+  explicit RdsRun(const PlannerInput& input)
+      : in_(input),
+        m_(input.params["samples"].get<int>()),
+        with_border_point_(input.params["include_border_point"].get<bool>()),
+        by_component_area_(input.params["border_sampling"].get<std::string>() == "component_area"),
+        max_retries_(input.params["max_retries"].get<int>()),
+        fallback_after_(input.params["interior_fallback_after"].get<int>()),
+        tolerance_(input.params["area_tolerance"].get<double>()),
+        rng_(input.seed),
+        uncovered_(input.workspace.region) {  // U ← W
+    drop_slivers_by_subtraction(uncovered_, tolerance_);
+  }
+
+  Placement run() {
+    // "while |U| > 0": up to the sliver tolerance ε_A (§5 [interpretation] termination).
+    while (uncovered_.area() > tolerance_) {
+      ++iterations_;
+      const auto border_point = draw_border_point();
+      if (!border_point) {
+        fail(border_outside_);
+        continue;
+      }
+      const auto view = visible(*border_point);  // V ← visible(W, d, p_b)
+      if (!view) {
+        fail(geometry_failures_);  // Sect. 5.2: on a failed geometric operation draw again
+        continue;
+      }
+      const auto best = best_candidate(draw_candidates(*border_point, *view));
+      if (!best || best->gain <= tolerance_) {
+        // The check needs all components of U, so it runs on every 8th failure in a row only.
+        if (consecutive_ % 8 == 0 && only_slivers_left()) {
+          ended_on_slivers_ = 1;
+          break;
+        }
+        fail(no_gain_);
+        continue;
+      }
+      add_guard(best->guard, best->seen);
+    }
+    Placement placement;
+    placement.guards = guards_;
+    placement.stats = stats();
+    return placement;
+  }
+
+ private:
+  struct Candidate {
+    geometry::Point guard;
+    Region seen;
+    double gain = 0;  // |U ∩ visible(W, d, guard)|
+  };
+
+  // "p_b ← select random point at border of U": uniform by arc length over all of ∂U (§5
+  // [interpretation]), or (option) a component by area first. ∂U lies in the closed W, but grid
+  // rounding may put p_b up to 0.71 nm outside W: such a p_b is moved 10 nm along an axis into W
+  // (VisibilityIndex::nudge_into without its ulps spiral: the ulps alone, tried on dense at
+  // d = 4, left 23 border points outside and changed the guards), else the caller redraws it.
+  std::optional<geometry::Point> draw_border_point() {
+    geometry::Point p;
+    if (!by_component_area_) {
+      p = uncovered_.random_border_point(rng_);
+    } else {
+      const auto components = uncovered_.component_regions();
+      double total = 0;
+      for (const auto& c : components) total += c.area();
+      double pick = rng_.uniform(0, total);
+      std::size_t k = 0;
+      while (k + 1 < components.size() && pick >= components[k].area()) pick -= components[k++].area();
+      p = components[k].random_border_point(rng_);
+    }
+    const auto inside = in_.index.nudge_into(p, 0, 1e-8);
+    if (inside && !(*inside == p)) ++border_nudged_;
+    return inside;
+  }
+
+  // "{p_1, p_2, ..., p_m} ← random points in V", uniform by area (§5 [interpretation]); p_b as well
+  // with include_border_point (§5 [ambiguity]), and the recovery samples in U after a run of
+  // failures (interior_fallback_after, not in the paper).
+  std::vector<geometry::Point> draw_candidates(geometry::Point border_point, const Region& view) {
+    std::vector<geometry::Point> candidates = view.random_interior_points(rng_, static_cast<std::size_t>(m_));
+    if (with_border_point_) candidates.push_back(border_point);
+    if (fallback_after_ > 0 && consecutive_ >= static_cast<std::uint64_t>(fallback_after_)) {
+      ++interior_fallbacks_;
+      for (const auto& q : uncovered_.random_interior_points(rng_, static_cast<std::size_t>(m_)))
+        candidates.push_back(q);
+      candidates.push_back(border_point);
+    }
+    return candidates;
+  }
+
+  // "p* ← argmax_{p_i} |U ∩ visible(W, d, p_i)|"; ties: the first maximum in sampling order wins
+  // (§5 [ambiguity] ties). Nothing when no candidate gains any area.
+  std::optional<Candidate> best_candidate(const std::vector<geometry::Point>& candidates) {
+    std::optional<Candidate> best;
+    for (const auto& candidate : candidates) {
+      if (!in_.index.contains(candidate)) {
+        ++samples_outside_;
+        continue;
+      }
+      auto seen = visible(candidate);
+      if (!seen) {
+        ++geometry_failures_;
+        continue;
+      }
+      const auto start = Clock::now();
+      ++work_.boolean_ops;
+      const double gain = (*seen & uncovered_).area();  // copies the small operand, not U
+      boolean_s_ += seconds_since(start);
+      if (gain > (best ? best->gain : 0.0)) best = Candidate{candidate, std::move(*seen), gain};
+    }
+    return best;
+  }
+
+  // "G ← G ∪ {p*}; U ← U \ visible(W, d, p*)". Slivers (≤ ε_A) are dropped at 64 guards and then
+  // each time the guard count has grown by a quarter (at least 64), not after each guard:
+  // finding them needs the components of all of U, so a fixed period made the whole run cost
+  // O(guards · |U|) (at d = 1 m on 2p04, 70 % of the time went there). Until then a sliver only
+  // costs a wasted border draw; a run of failures also triggers the cleanup.
+  void add_guard(geometry::Point guard, const Region& seen) {
+    consecutive_ = 0;
+    guards_.push_back(guard);
+    const auto start = Clock::now();
+    ++work_.boolean_ops;
+    uncovered_.subtract(seen);
+    if (guards_.size() >= next_sliver_drop_) {
+      drop_slivers_by_subtraction(uncovered_, tolerance_);
+      next_sliver_drop_ = guards_.size() + std::max<std::size_t>(64, guards_.size() / 4);
+    }
+    boolean_s_ += seconds_since(start);
+  }
+
+  // Termination (§5 [interpretation]): what is left may be only slivers that subtraction cannot
+  // remove (thinner than the grid); then U is covered up to ε_A per component, as
+  // verify_coverage counts it.
+  bool only_slivers_left() {
+    drop_slivers_by_subtraction(uncovered_, tolerance_);
+    // A component has at least 3 vertices, so U has at most |V(U)|/3 of them: if its area exceeds
+    // that many ε_A, some component is larger than ε_A and the answer is no, without computing the
+    // components again (at d = 1 m this check took most of the time).
+    if (uncovered_.area() > tolerance_ * static_cast<double>(uncovered_.vertex_count() / 3 + 1)) return false;
+    for (const auto& c : uncovered_.components())
+      if (geometry::area(c) > tolerance_) return false;
+    return true;
+  }
+
+  // visible(W, d, p) as a region; nothing when the query fails on a point the mesh puts outside W
+  // (the typed error VisibilityIndex::visible documents), which Sect. 5.2 answers with a new draw.
+  std::optional<Region> visible(geometry::Point p) {
+    const auto start = Clock::now();
+    ++work_.visibility_queries;
+    std::optional<Region> r;
+    try {
+      r = Region::from_ring(in_.index.visible(p, in_.range));
+    } catch (const std::invalid_argument&) {
+    }
+    visibility_s_ += seconds_since(start);
+    return r;
+  }
+
+  // An iteration without a new guard; past max_retries in a row RDS gives up (§5 termination) and
+  // reports where it got stuck: every uncovered component with its area and bounding box.
+  void fail(std::uint64_t& counter) {
+    ++counter;
+    ++retries_;
+    ++consecutive_;
+    max_consecutive_ = std::max(max_consecutive_, consecutive_);
+    if (consecutive_ <= static_cast<std::uint64_t>(max_retries_)) return;
+    auto s = stats();
+    s["uncovered_area"] = uncovered_.area();
+    nlohmann::json pieces = nlohmann::json::array();
+    for (const auto& piece : uncovered_.components()) {
+      const auto box = geometry::bbox(piece.outer);
+      pieces.push_back({{"area", geometry::area(piece)}, {"bbox", {box.xmin, box.ymin, box.xmax, box.ymax}},
+                        {"vertices", piece.outer.size()}, {"holes", piece.holes.size()}});
+    }
+    s["uncovered_pieces"] = pieces;
+    throw PlannerError("rds: retry cap hit (" + std::to_string(max_retries_) +
+                           " consecutive failed iterations) with " + std::to_string(uncovered_.area()) +
+                           " m^2 still uncovered",
+                       s);
+  }
+
+  nlohmann::json stats() const {
+    return {{"iterations", iterations_},
+            {"guards", guards_.size()},
+            {"border_points_outside_w", border_outside_},
+            {"border_points_nudged", border_nudged_},
+            {"samples_outside_w", samples_outside_},
+            {"geometry_failures", geometry_failures_},
+            {"no_gain_iterations", no_gain_},
+            {"interior_fallbacks", interior_fallbacks_},
+            {"ended_on_slivers", ended_on_slivers_},
+            {"retries", retries_},
+            {"max_consecutive_retries", max_consecutive_},
+            {"max_retries", max_retries_},
+            {"visibility_queries", work_.visibility_queries},
+            {"boolean_ops", work_.boolean_ops},
+            {"timing_s", {{"visibility", visibility_s_}, {"boolean", boolean_s_}}}};
+  }
+
+  const PlannerInput& in_;
+  const int m_;
+  const bool with_border_point_, by_component_area_;
+  const int max_retries_, fallback_after_;
+  const double tolerance_;
+  Rng rng_;
+  Region uncovered_;  // U
+  std::vector<geometry::Point> guards_;  // G
+  std::size_t next_sliver_drop_ = 64;
+  WorkCounters work_;
+  double visibility_s_ = 0, boolean_s_ = 0;
+  std::uint64_t iterations_ = 0, border_outside_ = 0, border_nudged_ = 0, samples_outside_ = 0,
+                geometry_failures_ = 0, no_gain_ = 0, interior_fallbacks_ = 0, ended_on_slivers_ = 0, retries_ = 0,
+                consecutive_ = 0, max_consecutive_ = 0;
+};
 
 class RdsPlanner final : public GuardPlanner {
  public:
@@ -47,197 +271,7 @@ class RdsPlanner final : public GuardPlanner {
     };
   }
 
-  Placement place(const PlannerInput& input) const override {
-    const int m = input.params["samples"].get<int>();
-    const bool with_border_point = input.params["include_border_point"].get<bool>();
-    const int max_retries = input.params["max_retries"].get<int>();
-    const int fallback_after = input.params["interior_fallback_after"].get<int>();
-    const std::string border_sampling = input.params["border_sampling"].get<std::string>();
-    const double tolerance = input.params["area_tolerance"].get<double>();
-
-    Rng rng(input.seed);  // one generator, consumed in a fixed order (§5 random streams)
-    WorkCounters work;
-    double visibility_s = 0, boolean_s = 0;
-    std::uint64_t iterations = 0, border_outside = 0, samples_outside = 0, geometry_failures = 0,
-                  no_gain = 0, retries = 0, max_consecutive = 0, consecutive = 0, u_repairs = 0, border_nudged = 0,
-                  interior_fallbacks = 0, sub_grid_remainder = 0;
-    double u_repair_area = 0;
-
-    auto visible_region = [&](geometry::Point p) {
-      const auto start = Clock::now();
-      ++work.visibility_queries;
-      Region r = Region::from_ring(input.index.visible(p, input.range));
-      visibility_s += seconds_since(start);
-      return r;
-    };
-
-    Placement placement;
-    std::size_t next_sliver_drop = 64;
-    Region uncovered = input.workspace.region;  // U ← W
-    drop_slivers_by_subtraction(uncovered, tolerance);
-    auto stats = [&] {
-      return nlohmann::json{{"iterations", iterations},
-                            {"guards", placement.guards.size()},
-                            {"border_points_outside_w", border_outside},
-                            {"border_points_nudged", border_nudged},
-                            {"samples_outside_w", samples_outside},
-                            {"geometry_failures", geometry_failures},
-                            {"no_gain_iterations", no_gain},
-                            {"interior_fallbacks", interior_fallbacks},
-                            {"ended_on_slivers", sub_grid_remainder},
-                            {"retries", retries},
-                            {"max_consecutive_retries", max_consecutive},
-                            {"max_retries", max_retries},
-                            {"u_repairs", u_repairs},
-                            {"u_repair_area", u_repair_area},
-                            {"visibility_queries", work.visibility_queries},
-                            {"boolean_ops", work.boolean_ops},
-                            {"timing_s", {{"visibility", visibility_s}, {"boolean", boolean_s}}}};
-    };
-    auto fail = [&](std::uint64_t& counter) {
-      ++counter;
-      ++retries;
-      ++consecutive;
-      max_consecutive = std::max(max_consecutive, consecutive);
-      if (consecutive > static_cast<std::uint64_t>(max_retries)) {
-        auto s = stats();
-        s["uncovered_area"] = uncovered.area();
-        // Where RDS got stuck: every uncovered component with its area and bounding box.
-        nlohmann::json pieces = nlohmann::json::array();
-        for (const auto& piece : uncovered.components()) {
-          const auto box = geometry::bbox(piece.outer);
-          pieces.push_back({{"area", geometry::area(piece)}, {"bbox", {box.xmin, box.ymin, box.xmax, box.ymax}},
-                            {"vertices", piece.outer.size()}, {"holes", piece.holes.size()}});
-        }
-        s["uncovered_pieces"] = pieces;
-        throw PlannerError("rds: retry cap hit (" + std::to_string(max_retries) +
-                               " consecutive failed iterations) with " + std::to_string(uncovered.area()) +
-                               " m^2 still uncovered",
-                           s);
-      }
-    };
-
-    while (uncovered.area() > tolerance) {
-      ++iterations;
-      // p_b on ∂U, uniform by arc length (§5 [interpretation]). ∂U lies in the closed W, but grid
-      // rounding may put p_b 0.5 nm outside W; such a p_b is redrawn and counted.
-      geometry::Point border_point;
-      if (border_sampling == "arc_length") {
-        border_point = uncovered.random_border_point(rng);
-      } else {
-        const auto components = uncovered.component_regions();
-        double total = 0;
-        for (const auto& c : components) total += c.area();
-        double pick = rng.uniform(0, total);
-        std::size_t k = 0;
-        while (k + 1 < components.size() && pick >= components[k].area()) pick -= components[k++].area();
-        border_point = components[k].random_border_point(rng);
-      }
-      if (!input.index.contains(border_point)) {
-        // Grid rounding: try the points 10 nm away along the axes before redrawing.
-        for (const geometry::Point step : {geometry::Point{1e-8, 0}, {-1e-8, 0}, {0, 1e-8}, {0, -1e-8}})
-          if (input.index.contains(border_point + step)) {
-            border_point = border_point + step;
-            ++border_nudged;
-            break;
-          }
-      }
-      if (!input.index.contains(border_point)) {
-        fail(border_outside);
-        // Many misses in a row mean U may hold a piece outside W (seen on dense.txt when slivers
-        // were dropped with Region::drop_slivers: a hole of W became filled). U ⊂ W by definition,
-        // so clip it back to W; counted in stats as u_repairs with the area removed.
-        if (consecutive % 16 == 0) {
-          const double before = uncovered.area();
-          ++work.boolean_ops;
-          drop_slivers_by_subtraction(uncovered.intersect(input.workspace.region), tolerance);
-          ++u_repairs;
-          u_repair_area += before - uncovered.area();
-        }
-        continue;
-      }
-      Region view;
-      try {
-        view = visible_region(border_point);
-      } catch (const std::exception&) {
-        fail(geometry_failures);  // Sect. 5.2: on a failed geometric operation draw again
-        continue;
-      }
-      std::vector<geometry::Point> candidates = view.random_interior_points(rng, static_cast<std::size_t>(m));
-      if (with_border_point) candidates.push_back(border_point);
-      if (fallback_after > 0 && consecutive >= static_cast<std::uint64_t>(fallback_after)) {
-        ++interior_fallbacks;
-        for (const auto& q : uncovered.random_interior_points(rng, static_cast<std::size_t>(m))) candidates.push_back(q);
-        candidates.push_back(border_point);
-      }
-
-      double best_gain = 0;
-      geometry::Point best{};
-      Region best_region;
-      bool found = false;
-      for (const auto& candidate : candidates) {
-        if (!input.index.contains(candidate)) {
-          ++samples_outside;
-          continue;
-        }
-        Region seen;
-        try {
-          seen = visible_region(candidate);
-        } catch (const std::exception&) {
-          ++geometry_failures;
-          continue;
-        }
-        const auto start = Clock::now();
-        ++work.boolean_ops;
-        const double gain = (seen & uncovered).area();  // copies the small operand, not U
-        boolean_s += seconds_since(start);
-        if (gain > best_gain) {  // strict: the first maximum in sampling order wins (§5 ties)
-          best_gain = gain;
-          best = candidate;
-          best_region = std::move(seen);
-          found = true;
-        }
-      }
-      if (!found || best_gain <= tolerance) {
-        // What is left may be only slivers that subtraction cannot remove (thinner than the
-        // grid); then U is covered up to ε_A per component, as verify_coverage counts it. The
-        // check needs all components of U, so it runs on every 8th failure in a row only.
-        if (consecutive % 8 == 0) {
-          drop_slivers_by_subtraction(uncovered, tolerance);
-          // A component has at least 3 vertices, so U has at most |V(U)|/3 of them: if its area
-          // exceeds that many ε_A, some component is larger than ε_A and the answer is no,
-          // without computing the components again (at d = 1 m this check took most of the time).
-          bool only_slivers =
-              uncovered.area() <= tolerance * static_cast<double>(uncovered.vertex_count() / 3 + 1);
-          if (only_slivers)
-            for (const auto& c : uncovered.components()) only_slivers = only_slivers && geometry::area(c) <= tolerance;
-          if (only_slivers) {
-            sub_grid_remainder = 1;
-            break;
-          }
-        }
-        fail(no_gain);
-        continue;
-      }
-      consecutive = 0;
-      placement.guards.push_back(best);
-      const auto start = Clock::now();
-      ++work.boolean_ops;
-      uncovered.subtract(best_region);  // U ← U \ visible(W, d, p*)
-      // Slivers (≤ ε_A) are dropped at 64 guards and then each time the guard count has grown by
-      // a quarter (at least 64), not after each guard: finding them needs the components of all of
-      // U, so a fixed period made the whole run cost O(guards · |U|) (at d = 1 m on 2p04, 70 % of
-      // the time went there). Until then a sliver only costs a wasted border draw; a run of
-      // failures also triggers the cleanup.
-      if (placement.guards.size() >= next_sliver_drop) {
-        drop_slivers_by_subtraction(uncovered, tolerance);
-        next_sliver_drop = placement.guards.size() + std::max<std::size_t>(64, placement.guards.size() / 4);
-      }
-      boolean_s += seconds_since(start);
-    }
-    placement.stats = stats();
-    return placement;
-  }
+  Placement place(const PlannerInput& input) const override { return RdsRun(input).run(); }
 };
 
 }  // namespace
