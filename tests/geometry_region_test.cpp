@@ -1,6 +1,9 @@
 // Region operations, samplers and coverage verification.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <tuple>
+
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
 #include "geometry/region/strictly_simple.hpp"
@@ -193,6 +196,45 @@ TEST(RegionTiling, TiledOperationsMatchTheUntiledGeometry) {
   r.subtract(Region::from_ring(rect(-1, -1, 31, 31)));
   EXPECT_TRUE(r.empty());
   EXPECT_EQ(r.area(), 0.0);
+}
+
+// random_border_point keeps each tile's measured border edges between draws: after a subtraction
+// that changes some tiles only, the draws must follow the new border. Oracle: the border lengths
+// of the rectangles, computed by hand.
+TEST(RegionTiling, BorderSamplesFollowTheBorderAfterEachSubtraction) {
+  Region r = lattice_room();
+  r.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+  ASSERT_GT(r.tile_count(), 1u);
+  Rng rng(5);
+  const int n = 6000;
+  auto shares = [&](double cut_x0, double cut_x1) {
+    int on_holes = 0, on_cut = 0;
+    for (int i = 0; i < n; ++i) {
+      const Point p = r.random_border_point(rng);
+      EXPECT_EQ(r.locate(p), 0) << p.x << "," << p.y;
+      const bool outer = p.x < 0.1 + 1e-6 || p.x > 29.9 - 1e-6 || p.y < 0.1 + 1e-6 || p.y > 29.9 - 1e-6;
+      const bool cut = std::abs(p.x - cut_x0) < 1e-6 || std::abs(p.x - cut_x1) < 1e-6;
+      on_holes += !outer && !cut;
+      on_cut += cut && !outer;
+    }
+    return std::make_pair(static_cast<double>(on_holes) / n, static_cast<double>(on_cut) / n);
+  };
+  // Outer ring 4 x 29.8 m, 400 holes of 0.8 m.
+  auto [holes, cut] = shares(-1, -1);
+  EXPECT_NEAR(holes, 320 / (320 + 4 * 29.8), 0.02);
+  // A strip between two columns of holes splits the room: two new walls of 29.8 m at x = 14.95
+  // and x = 15.15, and the outer rings are now 2 (14.85 + 29.8) + 2 (14.75 + 29.8) = 178.4 m.
+  r.subtract(Region::from_ring(rect(14.95, -1, 15.15, 31)));
+  std::tie(holes, cut) = shares(14.95, 15.15);
+  EXPECT_NEAR(holes, 320 / (320 + 178.4), 0.02);
+  EXPECT_NEAR(cut, 2 * 29.8 / (320 + 178.4), 0.015);
+  // Many small subtractions (tiles change and are split again): every draw still lies on the border.
+  for (int i = 0; i < 300; ++i) {
+    const double x = 0.2 + 0.097 * i, y = 0.2 + 0.0951 * ((i * 37) % 300);
+    r.subtract(Region::from_ring(rect(x, y, x + 0.05, y + 0.05)));
+    const Point p = r.random_border_point(rng);
+    ASSERT_EQ(r.locate(p), 0) << "after " << i << " subtractions: " << p.x << "," << p.y;
+  }
 }
 
 TEST(RegionTiling, ManySmallSubtractionsAgreeWithOneBigUnion) {

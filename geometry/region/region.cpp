@@ -295,7 +295,7 @@ Point Region::from_grid(GridPoint g) {
 }
 
 Region::Piece Region::make_piece(std::vector<GridRing> rings) {
-  Piece piece{std::move(rings), {}};
+  Piece piece{std::move(rings), {}, {}};
   for (const auto& r : piece.rings)
     for (const auto& g : r) {
       piece.box.xmin = std::min(piece.box.xmin, g.x), piece.box.xmax = std::max(piece.box.xmax, g.x);
@@ -414,6 +414,8 @@ Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) 
   }
   pieces_ = std::move(result);
   if (resplit) {
+    // New cuts can make an edge of another piece a cut edge: its border edges are measured again.
+    for (auto& piece : pieces_) piece.border.reset();
     std::sort(cuts_x_.begin(), cuts_x_.end());
     std::sort(cuts_y_.begin(), cuts_y_.end());
     cuts_x_.erase(std::unique(cuts_x_.begin(), cuts_x_.end()), cuts_x_.end());
@@ -653,17 +655,6 @@ struct BorderEdge {
   Point a, b;
 };
 
-// A point uniform by arc length on `edges`, whose running lengths are `cumulative`.
-Point pick_by_length(const std::vector<BorderEdge>& edges, const std::vector<double>& cumulative, Rng& rng) {
-  const double s = rng.uniform01() * cumulative.back();
-  const std::size_t e = std::min<std::size_t>(
-      std::upper_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin(), edges.size() - 1);
-  const double start = e == 0 ? 0.0 : cumulative[e - 1];
-  const double length = cumulative[e] - start;
-  const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
-  return edges[e].a + t * (edges[e].b - edges[e].a);
-}
-
 }  // namespace
 
 double Region::border_length() const {
@@ -678,24 +669,58 @@ double Region::border_length() const {
   return length;
 }
 
-Point Region::random_border_point(Rng& rng) const {
-  if (empty()) throw std::logic_error("random_border_point on an empty region");
+struct Region::BorderEdges {
   std::vector<BorderEdge> edges;
-  std::vector<double> cumulative;
-  double total = 0;
-  for (const auto& piece : pieces_)
+  std::vector<double> lengths;
+};
+
+const Region::BorderEdges& Region::border_of(const Piece& piece) const {
+  if (!piece.border) {
+    auto border = std::make_shared<BorderEdges>();
     for (const auto& r : piece.rings)
       for (std::size_t i = 0; i < r.size(); ++i) {
         const auto& ga = r[i];
         const auto& gb = r[(i + 1) % r.size()];
         if (on_cut(ga, gb)) continue;  // a tiling artefact, not border
         const Point a = from_grid(ga), b = from_grid(gb);
-        total += distance(a, b);
-        edges.push_back({a, b});
-        cumulative.push_back(total);
+        border->edges.push_back({a, b});
+        border->lengths.push_back(distance(a, b));
       }
-  if (edges.empty()) throw std::logic_error("no border to sample");
-  return pick_by_length(edges, cumulative, rng);
+    piece.border = std::move(border);
+  }
+  return *piece.border;
+}
+
+Point Region::random_border_point(Rng& rng) const {
+  if (empty()) throw std::logic_error("random_border_point on an empty region");
+  // Uniform by arc length: s = u · (total length), the edge whose running length first exceeds s
+  // (else the last), and the point at (s - start) / length along it. The running sums add the
+  // stored lengths in ring order, so the point is bit for bit the one of measuring every edge.
+  double total = 0;
+  std::size_t count = 0;
+  for (const auto& piece : pieces_) {
+    const auto& border = border_of(piece);
+    for (const double l : border.lengths) total += l;
+    count += border.lengths.size();
+  }
+  if (count == 0) throw std::logic_error("no border to sample");
+  const double s = rng.uniform01() * total;
+  // The first edge whose running length exceeds s (upper_bound), else the last edge.
+  double start = 0, running = 0;
+  const BorderEdge* chosen = nullptr;
+  for (const auto& piece : pieces_) {
+    const auto& border = border_of(piece);
+    for (std::size_t e = 0; e < border.lengths.size(); ++e) {
+      start = running;
+      running += border.lengths[e];
+      chosen = &border.edges[e];
+      if (running > s) break;
+    }
+    if (running > s) break;
+  }
+  const double length = running - start;
+  const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
+  return chosen->a + t * (chosen->b - chosen->a);
 }
 
 std::vector<Point> Region::random_interior_points(Rng& rng, std::size_t count) const {
@@ -744,7 +769,7 @@ PolylineSet PolylineSet::from_rings(const std::vector<Ring>& rings) {
     if (path.size() < 2) continue;
     Region::GridRing line = from_path(path);
     line.push_back(line.front());
-    set.lines_.push_back(std::move(line));
+    set.add_line(std::move(line));
   }
   return set;
 }
@@ -757,7 +782,7 @@ PolylineSet PolylineSet::from_polylines(const std::vector<std::vector<Point>>& p
       const auto g = Region::to_grid(p);
       if (path.empty() || path.back().X != g.x || path.back().Y != g.y) path.emplace_back(g.x, g.y);
     }
-    if (path.size() >= 2) set.lines_.push_back(from_path(path));
+    if (path.size() >= 2) set.add_line(from_path(path));
   }
   return set;
 }
@@ -773,9 +798,11 @@ PolylineSet& PolylineSet::subtract(const Region& region) {
     box.ymin = std::min(box.ymin, piece.box.ymin), box.ymax = std::max(box.ymax, piece.box.ymax);
   }
   std::vector<Region::GridRing> kept;
+  std::vector<std::vector<double>> kept_lengths;
   cl::Clipper clipper;
   bool any = false;
-  for (auto& line : lines_) {
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    auto& line = lines_[i];
     Region::GridBox lb;
     for (const auto& g : line) {
       lb.xmin = std::min(lb.xmin, g.x), lb.xmax = std::max(lb.xmax, g.x);
@@ -786,9 +813,11 @@ PolylineSet& PolylineSet::subtract(const Region& region) {
       any = true;
     } else {
       kept.push_back(std::move(line));
+      kept_lengths.push_back(std::move(lengths_[i]));
     }
   }
   lines_ = std::move(kept);
+  lengths_ = std::move(kept_lengths);
   if (!any) return *this;
   for (const auto& ring : region.merged_rings()) clipper.AddPath(to_path(ring), cl::ptClip, true);
   cl::PolyTree tree;
@@ -797,42 +826,68 @@ PolylineSet& PolylineSet::subtract(const Region& region) {
   cl::Paths open;
   cl::OpenPathsFromPolyTree(tree, open);
   for (const auto& path : open)
-    if (path.size() >= 2) lines_.push_back(from_path(path));
+    if (path.size() >= 2) add_line(from_path(path));
   return *this;
 }
 
+void PolylineSet::add_line(Region::GridRing line) {
+  std::vector<double> lengths;
+  lengths.reserve(line.size());
+  for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    lengths.push_back(distance(Region::from_grid(line[i]), Region::from_grid(line[i + 1])));
+  lines_.push_back(std::move(line));
+  lengths_.push_back(std::move(lengths));
+}
+
 PolylineSet& PolylineSet::drop_shorter_than(double min_length) {
-  std::erase_if(lines_, [&](const Region::GridRing& line) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
     double length = 0;
-    for (std::size_t i = 0; i + 1 < line.size(); ++i)
-      length += distance(Region::from_grid(line[i]), Region::from_grid(line[i + 1]));
-    return length < min_length;
-  });
+    for (const double l : lengths_[i]) length += l;
+    if (length < min_length) continue;
+    if (out != i) lines_[out] = std::move(lines_[i]), lengths_[out] = std::move(lengths_[i]);
+    ++out;
+  }
+  lines_.resize(out);
+  lengths_.resize(out);
   return *this;
 }
 
 double PolylineSet::length() const {
   double length = 0;
-  for (const auto& line : lines_)
-    for (std::size_t i = 0; i + 1 < line.size(); ++i)
-      length += distance(Region::from_grid(line[i]), Region::from_grid(line[i + 1]));
+  for (const auto& lengths : lengths_)
+    for (const double l : lengths) length += l;
   return length;
 }
 
 Point PolylineSet::random_point(Rng& rng) const {
   if (lines_.empty()) throw std::logic_error("random_point on an empty polyline set");
-  std::vector<BorderEdge> edges;
-  std::vector<double> cumulative;
+  // As Region::random_border_point, over the stored lengths in line order.
   double total = 0;
-  for (const auto& line : lines_)
-    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-      const Point a = Region::from_grid(line[i]), b = Region::from_grid(line[i + 1]);
-      total += distance(a, b);
-      edges.push_back({a, b});
-      cumulative.push_back(total);
+  std::size_t count = 0;
+  for (const auto& lengths : lengths_) {
+    for (const double l : lengths) total += l;
+    count += lengths.size();
+  }
+  if (count == 0) throw std::logic_error("no border to sample");
+  const double s = rng.uniform01() * total;
+  double start = 0, running = 0;
+  std::size_t line = 0, edge = 0;
+  bool found = false;
+  for (std::size_t i = 0; i < lines_.size() && !found; ++i)
+    for (std::size_t k = 0; k < lengths_[i].size(); ++k) {
+      start = running;
+      running += lengths_[i][k];
+      line = i, edge = k;
+      if (running > s) {
+        found = true;
+        break;
+      }
     }
-  if (edges.empty()) throw std::logic_error("no border to sample");
-  return pick_by_length(edges, cumulative, rng);
+  const Point a = Region::from_grid(lines_[line][edge]), b = Region::from_grid(lines_[line][edge + 1]);
+  const double length = running - start;
+  const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
+  return a + t * (b - a);
 }
 
 std::vector<std::vector<Point>> PolylineSet::polylines() const {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "common/random.hpp"
@@ -89,12 +90,18 @@ class Region {
     std::int64_t xmin = INT64_MAX, ymin = INT64_MAX, xmax = INT64_MIN, ymax = INT64_MIN;
     bool overlaps(const GridBox& o) const { return !(o.xmin > xmax || o.xmax < xmin || o.ymin > ymax || o.ymax < ymin); }
   };
+  // The border edges of one piece (those not along a tile cut) in ring order, with their lengths.
+  struct BorderEdges;
   // The region inside one tile (or all of it when untiled). Rings are oriented: outer rings have
-  // positive area, holes negative.
+  // positive area, holes negative. `border` is built by the first random_border_point that needs
+  // it and kept while the piece and the cuts are unchanged (a new piece starts without one, and
+  // new cuts drop them all), so that a draw no longer converts and measures every edge of U.
   struct Piece {
     std::vector<GridRing> rings;
     GridBox box;
+    mutable std::shared_ptr<const BorderEdges> border;
   };
+  const BorderEdges& border_of(const Piece& piece) const;
   static Piece make_piece(std::vector<GridRing> rings);
   void set_untiled(std::vector<GridRing> rings);
   std::vector<GridRing> merged_rings() const;  // all pieces, tile cuts merged away
@@ -130,7 +137,12 @@ class PolylineSet {
   std::vector<std::vector<Point>> polylines() const;
 
  private:
+  void add_line(Region::GridRing line);
   std::vector<Region::GridRing> lines_;
+  // lengths_[i][k]: the length of edge k of line i in metres, measured once when the line is
+  // added, so that length(), drop_shorter_than and random_point sum instead of measuring again
+  // (BP's Part I called the three per guard over all of δB). The sums run in the same order.
+  std::vector<std::vector<double>> lengths_;
 };
 
 }  // namespace vigil::geometry
