@@ -53,26 +53,23 @@ class TwoLevelTour {
     if (c == a) return true;  // the whole cycle: nothing changes
     const int d = prev(a);
     bool complement = false;
-    if (inside(a, b)) {
-      reverse_inside(a, b);
-    } else if (inside(c, d)) {
-      reverse_inside(c, d);
-      complement = true;
-    } else {
-      split_before(a);
+    // a..b, or its complement c..d, inside one segment: reversed there, in place.
+    const auto within_one_segment = [&] {
       if (inside(a, b)) {
         reverse_inside(a, b);
       } else if (inside(c, d)) {
         reverse_inside(c, d);
         complement = true;
       } else {
+        return false;
+      }
+      return true;
+    };
+    if (!within_one_segment()) {
+      split_before(a);
+      if (!within_one_segment()) {
         split_before(c);
-        if (inside(a, b)) {
-          reverse_inside(a, b);
-        } else if (inside(c, d)) {
-          reverse_inside(c, d);
-          complement = true;
-        } else {
+        if (!within_one_segment()) {
           // a heads its segment, c heads its own: a..b and c..d are runs of whole segments.
           const int sa = node_[a].parent, sc = node_[c].parent;
           const int nseg = static_cast<int>(seg_.size());
