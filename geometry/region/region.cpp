@@ -655,6 +655,41 @@ struct BorderEdge {
   Point a, b;
 };
 
+// A point uniform by arc length over groups of edges (a region's pieces, a polyline set's lines),
+// given each group's edge lengths in order: s = u · (total length), the first edge whose running
+// length exceeds s (else the last), and the fraction t of the way along it. The running sum adds
+// the lengths in order, so the point is bit for bit the one of measuring every edge anew.
+struct LengthPick {
+  std::size_t group = 0, edge = 0;
+  double t = 0;
+};
+
+template <class LengthsOf>  // LengthsOf(i) -> const std::vector<double>&, the lengths of group i
+LengthPick pick_by_length(std::size_t groups, const LengthsOf& lengths_of, Rng& rng) {
+  double total = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < groups; ++i) {
+    for (const double l : lengths_of(i)) total += l;
+    count += lengths_of(i).size();
+  }
+  if (count == 0) throw std::logic_error("no border to sample");
+  const double s = rng.uniform01() * total;
+  double start = 0, running = 0;
+  LengthPick pick;
+  for (std::size_t i = 0; i < groups && !(running > s); ++i) {
+    const auto& lengths = lengths_of(i);
+    for (std::size_t e = 0; e < lengths.size(); ++e) {
+      start = running;
+      running += lengths[e];
+      pick.group = i, pick.edge = e;
+      if (running > s) break;
+    }
+  }
+  const double length = running - start;
+  pick.t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
+  return pick;
+}
+
 }  // namespace
 
 double Region::border_length() const {
@@ -693,34 +728,10 @@ const Region::BorderEdges& Region::border_of(const Piece& piece) const {
 
 Point Region::random_border_point(Rng& rng) const {
   if (empty()) throw std::logic_error("random_border_point on an empty region");
-  // Uniform by arc length: s = u · (total length), the edge whose running length first exceeds s
-  // (else the last), and the point at (s - start) / length along it. The running sums add the
-  // stored lengths in ring order, so the point is bit for bit the one of measuring every edge.
-  double total = 0;
-  std::size_t count = 0;
-  for (const auto& piece : pieces_) {
-    const auto& border = border_of(piece);
-    for (const double l : border.lengths) total += l;
-    count += border.lengths.size();
-  }
-  if (count == 0) throw std::logic_error("no border to sample");
-  const double s = rng.uniform01() * total;
-  // The first edge whose running length exceeds s (upper_bound), else the last edge.
-  double start = 0, running = 0;
-  const BorderEdge* chosen = nullptr;
-  for (const auto& piece : pieces_) {
-    const auto& border = border_of(piece);
-    for (std::size_t e = 0; e < border.lengths.size(); ++e) {
-      start = running;
-      running += border.lengths[e];
-      chosen = &border.edges[e];
-      if (running > s) break;
-    }
-    if (running > s) break;
-  }
-  const double length = running - start;
-  const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
-  return chosen->a + t * (chosen->b - chosen->a);
+  const auto pick = pick_by_length(
+      pieces_.size(), [&](std::size_t i) -> const std::vector<double>& { return border_of(pieces_[i]).lengths; }, rng);
+  const auto& edge = border_of(pieces_[pick.group]).edges[pick.edge];
+  return edge.a + pick.t * (edge.b - edge.a);
 }
 
 std::vector<Point> Region::random_interior_points(Rng& rng, std::size_t count) const {
@@ -862,32 +873,10 @@ double PolylineSet::length() const {
 
 Point PolylineSet::random_point(Rng& rng) const {
   if (lines_.empty()) throw std::logic_error("random_point on an empty polyline set");
-  // As Region::random_border_point, over the stored lengths in line order.
-  double total = 0;
-  std::size_t count = 0;
-  for (const auto& lengths : lengths_) {
-    for (const double l : lengths) total += l;
-    count += lengths.size();
-  }
-  if (count == 0) throw std::logic_error("no border to sample");
-  const double s = rng.uniform01() * total;
-  double start = 0, running = 0;
-  std::size_t line = 0, edge = 0;
-  bool found = false;
-  for (std::size_t i = 0; i < lines_.size() && !found; ++i)
-    for (std::size_t k = 0; k < lengths_[i].size(); ++k) {
-      start = running;
-      running += lengths_[i][k];
-      line = i, edge = k;
-      if (running > s) {
-        found = true;
-        break;
-      }
-    }
-  const Point a = Region::from_grid(lines_[line][edge]), b = Region::from_grid(lines_[line][edge + 1]);
-  const double length = running - start;
-  const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
-  return a + t * (b - a);
+  const auto pick = pick_by_length(
+      lines_.size(), [&](std::size_t i) -> const std::vector<double>& { return lengths_[i]; }, rng);
+  const Point a = Region::from_grid(lines_[pick.group][pick.edge]), b = Region::from_grid(lines_[pick.group][pick.edge + 1]);
+  return a + pick.t * (b - a);
 }
 
 std::vector<std::vector<Point>> PolylineSet::polylines() const {
