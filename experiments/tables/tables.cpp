@@ -880,6 +880,22 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     out.push_back(std::move(t));
   }
 
+  // The %coverage cells of Tables 7 and 8 after a row's key cells: ours alone, or with the paper's
+  // table the paper's value, ours and Δ, ours marked against the paper's (columns by position in
+  // `cells`, so a key column added before them moves them along).
+  const auto append_coverage = [](Table& t, std::vector<std::string>& cells, const CsvTable* csv,
+                                  const std::vector<std::string>* paper, const std::string& ours,
+                                  const std::optional<double>& our_sd) {
+    if (!csv) {
+      cells.push_back(ours);
+      return;
+    }
+    const auto pc = paper_cell(csv, paper, "coverage_pct");
+    const auto [tol, basis] = coverage_tolerance(paper_number(fixed(our_sd, kCoverageDecimals)));
+    add_delta(t, cells.size() + 1, cells.size(), paper_number(ours), pc, tol, basis);
+    cells.insert(cells.end(), {pc, ours, delta(ours, pc, kCoverageDecimals)});
+  };
+
   // Table 7 (per-guard and per-solution modes are separate rows).
   if (!position.empty()) {
     const CsvTable* csv = find("table7_position_disturbance");
@@ -897,14 +913,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
                r[csv->column("method")] == row.algorithm && same_number(r[csv->column("d")], row.range);
       });
       std::vector<std::string> cells = {sa, sr, row.mode, row.outside, row.algorithm, d, std::to_string(row.coverage.n)};
-      if (csv) {
-        const auto pc = paper_cell(csv, p, "coverage_pct");
-        const auto [tol, basis] = coverage_tolerance(paper_number(fixed(row.coverage.sd, kCoverageDecimals)));
-        add_delta(t, 8, 7, paper_number(coverage), pc, tol, basis);
-        cells.insert(cells.end(), {pc, coverage, delta(coverage, pc, kCoverageDecimals)});
-      } else {
-        cells.push_back(coverage);
-      }
+      append_coverage(t, cells, csv, p, coverage, row.coverage.sd);
       t.rows.push_back(std::move(cells));
     }
     t.notes.push_back("The paper says neither whether the accuracy error is drawn per guard or per solution nor what happens to a guard pushed outside W (ALGORITHMS.md §8.1); every variant is compared with the same paper column.");
@@ -924,14 +933,7 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
         return r[csv->column("method")] == row.algorithm && same_number(r[csv->column("d")], row.range) && r[csv->column("reduced_d_label")] == reduced;
       });
       std::vector<std::string> cells = {row.algorithm, range_text(row.range), reduced, std::to_string(row.coverage.n)};
-      if (csv) {
-        const auto pc = paper_cell(csv, p, "coverage_pct");
-        const auto [tol, basis] = coverage_tolerance(paper_number(fixed(row.coverage.sd, kCoverageDecimals)));
-        add_delta(t, 5, 4, paper_number(coverage), pc, tol, basis);
-        cells.insert(cells.end(), {pc, coverage, delta(coverage, pc, kCoverageDecimals)});
-      } else {
-        cells.push_back(coverage);
-      }
+      append_coverage(t, cells, csv, p, coverage, row.coverage.sd);
       t.rows.push_back(std::move(cells));
     }
     out.push_back(std::move(t));
