@@ -91,7 +91,7 @@ class Node {
   std::string type() const { return v_.type_name(); }
 
  private:
-  static std::string fmt(double x) { return format_range(x); }
+  static std::string fmt(double x) { return range_to_text(x); }
   const json& v_;
   std::string path_;
   const std::string& source_;
@@ -238,8 +238,6 @@ const std::set<std::string> kPlannerNames = [] {
 
 }  // namespace
 
-std::string format_range(double range) { return range_to_text(range); }
-
 tsp::LkOptions TspConfig::lk() const {
   tsp::LkOptions o;
   o.seed = seed;
@@ -301,7 +299,7 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
   for (std::size_t i = 0, n = ranges.nonempty_array(); i < n; ++i) {
     const double d = ranges.at(i).range();
     for (const double seen : c.ranges)
-      if (seen == d) ranges.at(i).fail("duplicate range " + format_range(d));
+      if (seen == d) ranges.at(i).fail("duplicate range " + range_to_text(d));
     c.ranges.push_back(d);
   }
   resolved["ranges"] = json::array();
@@ -364,9 +362,9 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
       for (std::size_t k = 0, n = r.nonempty_array(); k < n; ++k) {
         const double d = r.at(k).range();
         if (std::find(c.ranges.begin(), c.ranges.end(), d) == c.ranges.end())
-          r.at(k).fail("range " + format_range(d) + " is not one of $.ranges");
+          r.at(k).fail("range " + range_to_text(d) + " is not one of $.ranges");
         if (std::find(entry.ranges.begin(), entry.ranges.end(), d) != entry.ranges.end())
-          r.at(k).fail("duplicate range " + format_range(d));
+          r.at(k).fail("duplicate range " + range_to_text(d));
         entry.ranges.push_back(d);
       }
     }
@@ -445,7 +443,7 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
     const double d = node.range();
     for (const double r : c.ranges)
       if (r == d) return d;
-    node.fail("range " + format_range(d) + " is not one of $.ranges");
+    node.fail("range " + range_to_text(d) + " is not one of $.ranges");
   };
   json resolved_disturbance = {{"position", nullptr}, {"range_reduction", json::object()}};
   if (root.has("disturbance")) {
@@ -518,13 +516,13 @@ SweepConfig parse_config(const json& document, const std::string& source, const 
           if (x > 1) f.fail("expected a fraction of d in (0, 1], got " + f.value().dump());
           entry.fractions.push_back(x);
         }
-        resolved_disturbance["range_reduction"][format_range(d)] = entry.fractions;
+        resolved_disturbance["range_reduction"][range_to_text(d)] = entry.fractions;
         c.disturbance.range_reduction.push_back(std::move(entry));
       }
       for (std::size_t i = 0; i < c.disturbance.range_reduction.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
           if (c.disturbance.range_reduction[i].range == c.disturbance.range_reduction[j].range)
-            rr.fail("range " + format_range(c.disturbance.range_reduction[i].range) + " is given twice");
+            rr.fail("range " + range_to_text(c.disturbance.range_reduction[i].range) + " is given twice");
     }
   }
   resolved["disturbance"] = resolved_disturbance;

@@ -99,8 +99,4 @@ SweepConfig parse_config_text(std::string_view text, const std::string& source, 
 // (dense: b = 0.5 at d = 4; potholes: b = 1 at d = 2). Empty for any other label.
 std::vector<BoundaryRule> paper_boundary_rules(const std::string& label);
 
-// "4", "1.5", "inf": ranges in job ids and JSON keys (shortest round-trip form,
-// common/range_json.hpp's range_to_text).
-std::string format_range(double range);
-
 }  // namespace vigil::sweep

@@ -2,12 +2,13 @@
 
 #include <charconv>
 
+#include "common/range_json.hpp"
 #include "planners/registry.hpp"
 
 namespace vigil::sweep {
 
 std::string job_id(const std::string& map_label, double range, const std::string& algorithm_label, std::uint64_t seed) {
-  return map_label + "/d=" + format_range(range) + "/" + algorithm_label + "/seed=" + std::to_string(seed);
+  return map_label + "/d=" + range_to_text(range) + "/" + algorithm_label + "/seed=" + std::to_string(seed);
 }
 
 std::string solution_file_name(const std::string& id) {
