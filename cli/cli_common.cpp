@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "common/input_error.hpp"
-#include "common/range_json.hpp"
 #include "common/parameter_error.hpp"
+#include "common/range_json.hpp"
 #include "geometry/map/map_source.hpp"
 
 namespace vigil::cli {

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/commands.hpp"
 #include "common/range_json.hpp"
 #include "experiments/pipeline/solution.hpp"
-#include "cli/commands.hpp"
 #include "geometry/free_space/workspace.hpp"
 #include "geometry/visibility/range_model.hpp"
 

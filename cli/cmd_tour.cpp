@@ -6,10 +6,8 @@
 #include "cli/job_options.hpp"
 #include "common/input_error.hpp"
 #include "common/parameter_error.hpp"
-#include "common/range_json.hpp"
 #include "geometry/visibility/coverage.hpp"
 
-#include <limits>
 
 namespace vigil::cli {
 
@@ -17,9 +15,8 @@ namespace {
 
 // The input's "coverage" is a claim, not a fact (it may have been edited, or the guards may have
 // been): it is verified again, exactly, with the solution's own range, k and sliver tolerance.
-nlohmann::json recomputed_coverage(const nlohmann::json& solution, const experiments::Environment& env,
+nlohmann::json recomputed_coverage(const experiments::Solution& typed, const experiments::Environment& env,
                                    const std::string& file) {
-  const auto typed = experiments::solution_from_json(solution, file);
   if (!typed.range) throw InputError(file, 0, "\"coverage\" needs \"range\" (a positive number or \"inf\") to be verified");
   const geometry::RangeModel model = *typed.range;
   const double tolerance = typed.area_tolerance();
@@ -72,18 +69,19 @@ int run_tour(const Args& args) {
     const auto spec = tour_spec(vm);
     const std::string file = vm["solution"].as<std::string>();
     auto solution = read_json_file(file);
-    experiments::solution_guards(solution, file);  // validate before loading the map
+    const auto typed = experiments::solution_from_json(solution, file);  // validated before the map loads
 
     // The tour must run in the W the guards were placed in, so a solution's filter and radius win
     // over this command's defaults.
-    const auto free_space = solution_free_space(vm, experiments::solution_from_json(solution, file), 0.0);
+    const auto free_space = solution_free_space(vm, typed, 0.0);
     const auto env = load_environment(vm, free_space);
     try {
       experiments::add_tour(solution, env, spec);
     } catch (const std::invalid_argument& e) {
       throw InputError(file, 0, e.what());
     }
-    if (solution.contains("coverage")) solution["coverage"] = recomputed_coverage(solution, env, file);
+    // add_tour adds "tour" only: the guards, range and workspace read above still hold.
+    if (solution.contains("coverage")) solution["coverage"] = recomputed_coverage(typed, env, file);
     write_solution(vm, solution);
     return 0;
   });

@@ -1,14 +1,12 @@
 #include "cli/guard_file.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <fstream>
 #include <sstream>
 
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
 #include "common/json_input.hpp"
-#include "common/range_json.hpp"
 #include "experiments/pipeline/pipeline.hpp"
 
 namespace vigil::cli {
