@@ -63,9 +63,9 @@ geometry::FreeSpaceOptions solution_free_space(const experiments::Solution& solu
 // Per map, one drawing per algorithm: the kept solution with the lowest seed at the map's
 // smallest finite range (the most guards; the paper's Figs. 11-14 show one solution each), with
 // its tour and the pieces of W it leaves uncovered (exact verification, as `vigil draw --coverage`).
-std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vector<tables::JobRecord>& records, const fs::path& maps_dir,
+std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vector<experiments::JobRecord>& records, const fs::path& maps_dir,
                                             std::vector<std::string>& notes) {
-  std::map<std::string, std::vector<const tables::JobRecord*>> kept;
+  std::map<std::string, std::vector<const experiments::JobRecord*>> kept;
   for (const auto& r : records)
     if (r.ok && !r.solution_file.empty()) kept[r.map_label].push_back(&r);
   if (kept.empty()) {
@@ -81,7 +81,7 @@ std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vect
       if (std::isinf(range) || (!std::isinf(r->range) && r->range < range)) range = r->range;
     report::MapFigures figures{label, {}, {}};
     for (const auto& algorithm : order) {
-      const tables::JobRecord* chosen = nullptr;
+      const experiments::JobRecord* chosen = nullptr;
       for (const auto* r : list)
         if (r->algorithm == algorithm && r->range == range && (chosen == nullptr || r->seed < chosen->seed)) chosen = r;
       if (chosen == nullptr) {
@@ -120,7 +120,7 @@ std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vect
       scene.uncovered = coverage.uncovered_pieces;
       std::string caption = label + ", " + algorithm + " (seed " + std::to_string(chosen->seed) + "): " +
                             std::to_string(scene.guards.size()) + " guards, d = " + tables::range_text(range) + " m";
-      if (chosen->tour_length) caption += ", tour " + metres(*chosen->tour_length) + " m";
+      if (chosen->tour_length()) caption += ", tour " + metres(*chosen->tour_length()) + " m";
       caption += coverage.uncovered_pieces.empty() ? ", W covered"
                                                    : ", " + std::to_string(coverage.uncovered_pieces.size()) + " uncovered pieces (" +
                                                          metres(coverage.uncovered_area) + " m², orange)";

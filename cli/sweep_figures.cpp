@@ -57,7 +57,7 @@ experiments::draw::BarChart ratio_chart(const std::vector<tables::RatioRow>& row
   return chart;
 }
 
-std::optional<experiments::draw::ScatterChart> time_vs_guards_chart(const std::vector<tables::JobRecord>& records) {
+std::optional<experiments::draw::ScatterChart> time_vs_guards_chart(const std::vector<experiments::JobRecord>& records) {
   experiments::draw::ScatterChart scatter{"Fig. 10: guard placement time against the number of guards", "guards",
                                           "placement time [s] (wall clock)", {}};
   for (const auto& label : tables::algorithm_order(records)) {

@@ -27,6 +27,6 @@ experiments::draw::BarChart ratio_chart(const std::vector<experiments::tables::R
 
 // Fig. 10: guard placement time (timing_s.plan, wall clock) against guards, one series per
 // algorithm; nullopt when no record has a positive time and guard count (log axes).
-std::optional<experiments::draw::ScatterChart> time_vs_guards_chart(const std::vector<experiments::tables::JobRecord>& records);
+std::optional<experiments::draw::ScatterChart> time_vs_guards_chart(const std::vector<experiments::JobRecord>& records);
 
 }  // namespace vigil::cli

@@ -31,7 +31,7 @@ TEST(Report, TablesAndFiguresFromHandMadeInput) {
   t.paper_deltas.push_back({1, 3, 4, 0.50, 0.52, 0.1, "stated"});
   tables::TableSet set;
   set.comparison.push_back(t);
-  std::vector<tables::JobRecord> records(1);
+  std::vector<vigil::experiments::JobRecord> records(1);
   records[0].map_label = "alpha", records[0].algorithm = "RDS", records[0].ok = true;
   report::ReportInput in;
   in.dir = "DIR";

@@ -176,7 +176,7 @@ TEST(SweepConfig, RepairAndFilterVariant) {
   EnvironmentCache cache(config, {});
   const auto jobs = enumerate_jobs(config);
   ASSERT_EQ(jobs.size(), 1u);
-  const auto record = run_job(config, jobs[0], cache, ::testing::TempDir());
+  const auto record = to_json(run_job(config, jobs[0], cache, ::testing::TempDir()));
   ASSERT_EQ(record["status"], "ok") << record.dump();
   EXPECT_EQ(record["coverage"]["workspace"], "raw");
   EXPECT_EQ(record["raw_map"]["repaired"], true);

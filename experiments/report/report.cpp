@@ -11,7 +11,7 @@ namespace vigil::experiments::report {
 
 namespace {
 
-using tables::JobRecord;
+using experiments::JobRecord;
 using tables::Table;
 
 // Everything the page needs besides its data: no external stylesheet, font or script, and a

@@ -34,7 +34,7 @@ struct ReportInput {
   std::string dir;                         // the sweep folder as given (title, provenance)
   nlohmann::json manifest;                 // manifest.json, or null when absent
   nlohmann::json config;                   // config.json, or null when absent
-  const std::vector<tables::JobRecord>* records = nullptr;
+  const std::vector<experiments::JobRecord>* records = nullptr;
   const tables::TableSet* tables = nullptr;
   std::vector<Figure> charts;              // Fig. 8 (GR, LR), Fig. 10
   std::vector<std::string> chart_notes;    // e.g. why a chart is missing

@@ -19,6 +19,8 @@ namespace vigil::sweep {
 namespace {
 
 using json = nlohmann::json;
+using experiments::PositionDisturbance;
+using experiments::RecordTour;
 
 json map_properties(const geometry::Map& map, const geometry::LoadReport& report, const geometry::Workspace& w) {
   const auto info = geometry::map_info(map, report);
@@ -52,12 +54,12 @@ void write_solution(const std::filesystem::path& out_dir, const std::string& nam
 
 namespace {
 // A failed record with the stage the job was in and the time it took to fail.
-json failed(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message,
-            const char* stage, json timing, Clock::time_point start) {
-  json record = failed_record(config, job, kind, message);
-  record["error_stage"] = stage;
+JobRecord failed(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message,
+                 const char* stage, json timing, Clock::time_point start) {
+  JobRecord record = failed_record(config, job, kind, message);
+  record.error_stage = stage;
   timing["total"] = seconds_since(start);
-  record["timing_s"] = timing;
+  record.timing = timing;
   return record;
 }
 }  // namespace
@@ -74,39 +76,40 @@ const EnvironmentCache::Entry& EnvironmentCache::get(std::size_t map, bool* load
   return entries_.emplace(map, std::move(entry)).first->second;
 }
 
-json record_header(const SweepConfig& config, const Job& job) {
+namespace {
+// The fields every record has, "ok" or "failed".
+JobRecord record_header(const SweepConfig& config, const Job& job) {
   const auto& m = config.maps.at(job.map);
   const auto& a = config.algorithms.at(job.algorithm);
-  json params;
+  JobRecord record;
+  record.job = job.id;
+  record.map = m.spec;
+  record.map_label = m.label;
+  record.range = job.range;
+  record.disk_vertices = config.disk_vertices;
+  record.algorithm = a.label;
+  record.planner = a.planner;
   try {
-    params = a.command ? job.overrides : planners::resolve_params(a.planner, job.overrides);
+    record.params = a.command ? job.overrides : planners::resolve_params(a.planner, job.overrides);
   } catch (const std::exception&) {
-    params = job.overrides;  // validated with the config; kept as given if the registry changed
+    record.params = job.overrides;  // validated with the config; kept as given if the registry changed
   }
-  json header = {{"job", job.id},
-          {"map", m.spec},
-          {"map_label", m.label},
-          {"range", range_to_json(job.range)},
-          {"disk_vertices", config.disk_vertices},
-          {"algorithm", a.label},
-          {"planner", a.planner},
-          {"params", params},
-          {"seed", job.seed},
-          {"status", "ok"}};
-  if (a.command) header["command"] = a.command->argv;  // planners/EXTERNAL.md
-  return header;
+  record.seed = job.seed;
+  record.ok = true;
+  if (a.command) record.command = a.command->argv;  // planners/EXTERNAL.md
+  return record;
 }
+}  // namespace
 
-json failed_record(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message) {
-  json record = record_header(config, job);
-  record["status"] = "failed";
-  record["error_kind"] = kind;
-  record["error"] = message;
-  record["solution_file"] = nullptr;
+JobRecord failed_record(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message) {
+  JobRecord record = record_header(config, job);
+  record.ok = false;
+  record.error_kind = kind;
+  record.error = message;
   return record;
 }
 
-json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache, const std::filesystem::path& out_dir) {
+JobRecord run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache, const std::filesystem::path& out_dir) {
   const auto start = Clock::now();
   const char* stage = "load";
   json timing = json::object();
@@ -146,72 +149,72 @@ json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
     const bool raw = experiments::repaired(typed);
     const auto& workspace = raw ? env.raw() : env.workspace;
     const auto& index = raw ? env.raw_visibility() : *env.index;
-    json position = json::array(), range = json::array();
+    JobRecord record = record_header(config, job);
     if (config.disturbance.position_applies(job.range))
       for (std::size_t s = 0; s < config.disturbance.position.size(); ++s) {
         const auto& settings = config.disturbance.position[s];
         const auto r = disturbance::position_disturbance(workspace, index, guards, spec.range, settings,
                                                          job.seed, s);
-        position.push_back({{"sigma_a", settings.sigma_a},
-                            {"sigma_r", settings.sigma_r},
-                            {"mode", disturbance::to_string(settings.mode)},
-                            {"outside", disturbance::to_string(settings.outside)},
-                            {"repetitions", settings.repetitions},
-                            {"coverage_pct_mean", r.coverage_pct_mean},
-                            {"coverage_pct_sd", r.coverage_pct_sd},
-                            {"coverage_pct_min", r.coverage_pct_min},
-                            {"coverage_pct", r.coverage_pct},
-                            {"outside_w", r.outside_w},
-                            {"moved_into_w", r.moved_into_w},
-                            {"dropped", r.dropped}});
+        PositionDisturbance p;
+        p.sigma_a = settings.sigma_a;
+        p.sigma_r = settings.sigma_r;
+        p.mode = disturbance::to_string(settings.mode);
+        p.outside = disturbance::to_string(settings.outside);
+        p.repetitions = settings.repetitions;
+        p.coverage_pct = r.coverage_pct;
+        p.coverage_pct_mean = r.coverage_pct_mean;
+        p.coverage_pct_sd = r.coverage_pct_sd;
+        p.coverage_pct_min = r.coverage_pct_min;
+        p.outside_w = r.outside_w;
+        p.moved_into_w = r.moved_into_w;
+        p.dropped = r.dropped;
+        record.position.push_back(std::move(p));
       }
     if (const auto* fractions = config.disturbance.fractions_for(job.range))
       for (const double f : *fractions) {
         const auto r = disturbance::range_reduction(workspace, index, guards, spec.range, f);
-        range.push_back({{"fraction", r.fraction}, {"range", r.range}, {"coverage_pct", r.coverage_pct}});
+        record.range_reduction.push_back({r.fraction, r.range, r.coverage_pct});
       }
     timing["disturbance"] = seconds_since(t);
 
-    json record = record_header(config, job);
-    record["params"] = solution["params"];
-    record["guards"] = guards.size();
-    record["coverage"] = solution["coverage"];
+    record.params = solution["params"];
+    record.guards = static_cast<int>(guards.size());
+    record.coverage = solution["coverage"];
     if (solution.contains("raw_map")) {  // the plan checked in the map as given (issue 10 §1)
-      json raw_map = solution["raw_map"];
-      raw_map.erase("repair_stats");
-      record["raw_map"] = raw_map;
+      record.raw_map = solution["raw_map"];
+      record.raw_map.erase("repair_stats");
     }
     const auto& tour = solution["tour"];
-    record["tour"] = {{"length", tour["length"]},
-                      {"lower_bound", tour["lower_bound"]},
-                      {"lower_bound_kind", tour["lower_bound_kind"]},
-                      {"distances", tour["distances"]},
-                      {"exact", tour["exact"]},
-                      {"tsp_seed", tour["tsp_seed"]},
-                      {"roadmap_nodes", tour["roadmap_nodes"]},
-                      {"roadmap_edges", tour["roadmap_edges"]}};
-    record["map_properties"] = entry.properties;
-    record["stats"] = solution["stats"];
-    record["disturbance"] = {{"position", position}, {"range", range}};
-    if (solution.contains("log")) record["log"] = solution["log"];  // an external planner's stderr
-    record["solution_file"] = nullptr;
+    RecordTour summary;
+    summary.length = tour["length"].get<double>();
+    summary.lower_bound = tour["lower_bound"].get<double>();
+    summary.lower_bound_kind = tour["lower_bound_kind"].get<std::string>();
+    summary.distances = tour["distances"].get<std::string>();
+    summary.exact = tour["exact"].get<bool>();
+    summary.tsp_seed = tour["tsp_seed"].get<std::uint64_t>();
+    summary.roadmap_nodes = tour["roadmap_nodes"].get<std::uint64_t>();
+    summary.roadmap_edges = tour["roadmap_edges"].get<std::uint64_t>();
+    record.tour = summary;
+    record.map_properties = entry.properties;
+    record.stats = solution["stats"];
+    if (solution.contains("log")) record.log = solution["log"];  // an external planner's stderr
     if (config.keep_solutions) {
       const auto name = solution_file_name(job.id);
       stage = "solution";
       write_solution(out_dir, name, solution);
-      record["solution_file"] = "solutions/" + name;
+      record.solution_file = "solutions/" + name;
     }
     timing["total"] = seconds_since(start);
-    record["timing_s"] = timing;
+    record.timing = timing;
     return record;
   } catch (const external::ExternalPlannerError& e) {  // planners/EXTERNAL.md, "Failures"
     auto record = failed(config, job, e.kind, e.what(), stage, timing, start);
-    record["error_stats"] = e.stats;
-    record["log"] = e.log;
+    record.error_stats = e.stats;
+    record.log = e.log;
     return record;
   } catch (const planners::PlannerError& e) {
     auto record = failed(config, job, "planner", e.what(), stage, timing, start);
-    record["error_stats"] = e.stats;
+    record.error_stats = e.stats;
     return record;
   } catch (const planners::ParamError& e) {
     return failed(config, job, "params", e.what(), stage, timing, start);

@@ -1,6 +1,6 @@
 // One sweep job end to end, as a worker runs it: place + verify guards, tour, disturbance
-// experiments, and the job record of experiments/README.md (one line of runs.jsonl). Failures
-// become records with status "failed" rather than exceptions, so that no job is ever dropped.
+// experiments, and its JobRecord (experiments/record; one line of runs.jsonl). Failures become
+// records with status "failed" rather than exceptions, so that no job is ever dropped.
 #pragma once
 
 #include <filesystem>
@@ -9,10 +9,13 @@
 #include <string>
 
 #include "experiments/pipeline/pipeline.hpp"
+#include "experiments/record/job_record.hpp"
 #include "experiments/sweep/config.hpp"
 #include "experiments/sweep/jobs.hpp"
 
 namespace vigil::sweep {
+
+using experiments::JobRecord;
 
 // Loaded maps of one worker, each loaded once (a map's visibility index serves every job on it).
 class EnvironmentCache {
@@ -32,17 +35,13 @@ class EnvironmentCache {
   std::map<std::size_t, Entry> entries_;
 };
 
-// The fields every record has, "ok" or "failed": job, map, map_label, range, disk_vertices,
-// algorithm, planner, params, seed, status.
-nlohmann::json record_header(const SweepConfig& config, const Job& job);
-
-// A failed record: the header, status "failed", "error", "error_kind" and whatever diagnostics.
-nlohmann::json failed_record(const SweepConfig& config, const Job& job, const std::string& kind,
-                             const std::string& message);
+// A failed record: the header every record has (job, map, map_label, range, disk_vertices,
+// algorithm, planner, params, seed), status "failed", "error" and "error_kind".
+JobRecord failed_record(const SweepConfig& config, const Job& job, const std::string& kind, const std::string& message);
 
 // Runs the job and returns its record; never throws for a job that fails. When the config keeps
 // solutions, writes out_dir/solutions/<id>.json (atomically, by rename).
-nlohmann::json run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
-                       const std::filesystem::path& out_dir);
+JobRecord run_job(const SweepConfig& config, const Job& job, EnvironmentCache& cache,
+                  const std::filesystem::path& out_dir);
 
 }  // namespace vigil::sweep

@@ -128,9 +128,9 @@ class Progress {
     buffer.erase(0, nl + 1);
     json record;
     try {
-      record = run_job(config, all.at(index), cache, out_dir);
+      record = to_json(run_job(config, all.at(index), cache, out_dir));
     } catch (...) {  // run_job records failures itself; this is the last line of defence
-      record = failed_record(config, all.at(index), "error", "unexpected exception in the worker");
+      record = to_json(failed_record(config, all.at(index), "error", "unexpected exception in the worker"));
     }
     const std::string line = record.dump();
     if (!write_all(results_fd, std::to_string(line.size()) + "\n" + line)) _exit(1);
@@ -257,7 +257,7 @@ class WorkerPool {
             const std::size_t job = *w.job;
             w.job.reset();
             if (record.is_discarded() || !record.is_object() || record.value("job", "") != all_[job].id)
-              record = failed_record(config_, all_[job], "crash", "worker sent a malformed record");
+              record = to_json(failed_record(config_, all_[job], "crash", "worker sent a malformed record"));
             done(record);
             if (!w.timed_out) assign(w);  // a worker being killed gets no new job
           }
@@ -271,9 +271,9 @@ class WorkerPool {
         if (w.job && w.timed_out) {
           std::ostringstream message;
           message << "job time limit of " << job_timeout_ << " s exceeded (worker killed)";
-          done(failed_record(config_, all_[*w.job], "timeout", message.str()));
+          done(to_json(failed_record(config_, all_[*w.job], "timeout", message.str())));
         } else if (w.job) {
-          done(failed_record(config_, all_[*w.job], "crash", describe_exit(status)));
+          done(to_json(failed_record(config_, all_[*w.job], "crash", describe_exit(status))));
         }
         workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(i));
         if (!todo.empty() && static_cast<int>(workers.size()) < n) {

@@ -202,7 +202,7 @@ Ratios compute_ratios(const std::vector<JobRecord>& records) {
     const JobRecord& ref = *it->second;
     RatioSample sample{&r, static_cast<double>(r.guards) / ref.guards, std::nullopt};
     if (&r == &ref) sample.gr = 1.0;  // exactly, whatever the division would round to
-    if (r.tour_length && ref.tour_length && *ref.tour_length > 0) sample.lr = *r.tour_length / *ref.tour_length;
+    if (r.tour_length() && ref.tour_length() && *ref.tour_length() > 0) sample.lr = *r.tour_length() / *ref.tour_length();
     if (&r == &ref && sample.lr) sample.lr = 1.0;
     ratios.samples.push_back(sample);
   }
@@ -279,7 +279,7 @@ std::optional<RdsSamples> rds_samples_rows(const std::vector<JobRecord>& records
     if (*m != 1) continue;
     auto& ref = reference[instance_of(r)];
     ref.first.push_back(r.guards);
-    if (r.tour_length) ref.second.push_back(*r.tour_length);
+    if (r.tour_length()) ref.second.push_back(*r.tour_length());
   }
   if (samples_of.empty()) {
     skipped.push_back("table3_rds_samples: no successful plain RDS records");
@@ -302,7 +302,7 @@ std::optional<RdsSamples> rds_samples_rows(const std::vector<JobRecord>& records
     auto& g = groups[{*m, r.algorithm}];
     g.first.push_back(r.guards / summarize(it->second.first).mean);
     const double ref_length = summarize(it->second.second).mean;
-    if (r.tour_length && !it->second.second.empty() && ref_length > 0) g.second.push_back(*r.tour_length / ref_length);
+    if (r.tour_length() && !it->second.second.empty() && ref_length > 0) g.second.push_back(*r.tour_length() / ref_length);
   }
   for (const auto& [key, values] : groups) out.rows.push_back({key.second, key.first, summarize(values.first), summarize(values.second)});
   return out;
@@ -375,7 +375,7 @@ std::vector<Table> per_map_tables(const std::vector<JobRecord>& records) {
     for (const auto* r : list) {
       auto& c = cells[{r->range, r->algorithm}];
       c.first.push_back(r->guards);
-      if (r->tour_length) c.second.push_back(*r->tour_length);
+      if (r->tour_length()) c.second.push_back(*r->tour_length());
     }
     for (double d : ranges) {
       std::vector<std::string> row = {range_text(d)}, lengths;
@@ -434,7 +434,7 @@ std::vector<PositionRow> position_rows(const std::vector<JobRecord>& records, co
       c.repetitions.insert(p.repetitions);
       c.moved += p.moved_into_w;
       c.dropped += p.dropped;
-      if (r.planned_range) c.planned.push_back(*r.planned_range);
+      if (const auto d = r.planned_range()) c.planned.push_back(*d);
       if (const auto it = sample_of.find(&r); it != sample_of.end()) {
         c.gr.push_back(it->second->gr);
         if (it->second->lr) c.lr.push_back(*it->second->lr);
@@ -583,7 +583,7 @@ std::map<std::tuple<std::string, double, std::string>, Means> value_means(const 
     if (!r.ok) continue;
     auto& g = groups[{r.map_label, r.range, r.algorithm}];
     g.first.push_back(r.guards);
-    if (r.tour_length) g.second.push_back(*r.tour_length);
+    if (r.tour_length()) g.second.push_back(*r.tour_length());
   }
   std::map<std::tuple<std::string, double, std::string>, Means> out;
   for (const auto& [key, g] : groups) out[key] = {summarize(g.first), summarize(g.second)};
@@ -665,7 +665,7 @@ std::optional<Table> issue12_targets(const std::vector<JobRecord>& records) {
     g.params = r.params;
     g.robust = robust_sigma_of(r) > 0;
     g.guards.push_back(r.guards);
-    if (r.tour_length) g.length.push_back(*r.tour_length);
+    if (r.tour_length()) g.length.push_back(*r.tour_length());
     if (const auto t = seconds(r.timing, "plan")) g.time.push_back(*t);
     for (const auto& p : r.position)
       if (table7_first_setting(p)) g.coverage.push_back(p.coverage_pct_mean);
