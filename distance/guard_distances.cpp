@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/clock.hpp"
+#include "geometry/errors.hpp"
 
 namespace vigil::distance {
 
@@ -74,8 +75,8 @@ GuardDistances::GuardDistances(const TriangleMesh& mesh, std::vector<Point> guar
   for (int i = 0; i < G; ++i) {
     where[i] = mesh.locate(guards_[i]);
     if (where[i].kind == TriangleMesh::Location::Kind::outside)
-      throw std::invalid_argument("guards[" + std::to_string(i) + "] = (" + std::to_string(guards_[i].x) + ", " +
-                                  std::to_string(guards_[i].y) + ") lies outside the workspace");
+      throw geometry::OutsideWorkspace("guards[" + std::to_string(i) + "] = (" + std::to_string(guards_[i].x) + ", " +
+                                       std::to_string(guards_[i].y) + ") lies outside the workspace");
   }
 
   // Step 1 (§7): roadmap over reflex vertices; an edge joins two nodes that see each other.

@@ -17,8 +17,8 @@ namespace vigil::distance {
 
 namespace {
 
-std::invalid_argument disconnected(int i, int j) {
-  return std::invalid_argument("guards[" + std::to_string(i) + "] and guards[" + std::to_string(j) +
+DisconnectedWorkspace disconnected(int i, int j) {
+  return DisconnectedWorkspace("guards[" + std::to_string(i) + "] and guards[" + std::to_string(j) +
                                "] lie in different connected parts of the workspace: no closed tour");
 }
 

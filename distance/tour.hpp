@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,12 @@
 namespace vigil::distance {
 
 // Candidate lists of the sparse tour (GuardDistances without a matrix).
+// Guards in different connected parts of W: no closed tour exists (a user's input, e.g. a robot
+// radius that closes a corridor).
+struct DisconnectedWorkspace : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 struct SparseTourOptions {
   int neighbours = 10;           // k: candidates per guard, nearest by shortest-path length
   int euclidean_neighbours = 20;  // guards examined per guard: this many nearest in the plane ...

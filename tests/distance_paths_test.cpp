@@ -10,6 +10,7 @@
 #include "common/random.hpp"
 #include "distance/guard_distances.hpp"
 #include "distance/tour.hpp"
+#include "geometry/errors.hpp"
 #include "geometry/visibility/visibility.hpp"
 #include "geometry_fixtures.hpp"
 
@@ -171,8 +172,8 @@ TEST(GuardDistances, AroundThePillar) {
 TEST(GuardDistances, RejectsGuardOutsideAndDisconnectedParts) {
   const auto w = workspace_of(rect(0, 0, 10, 4), {rect(4, 1, 6, 3)});
   const geometry::VisibilityIndex index(w.polygons);
-  EXPECT_THROW(GuardDistances(index.mesh(), {{1, 1}, {5, 2}}), std::invalid_argument);
-  EXPECT_THROW(GuardDistances(index.mesh(), {{1, 1}, {11, 2}}), std::invalid_argument);
+  EXPECT_THROW(GuardDistances(index.mesh(), {{1, 1}, {5, 2}}), geometry::OutsideWorkspace);
+  EXPECT_THROW(GuardDistances(index.mesh(), {{1, 1}, {11, 2}}), geometry::OutsideWorkspace);
   // Two rooms: no finite distance, no tour.
   geometry::Workspace two = workspace_of(rect(0, 0, 2, 2));
   const auto other = workspace_of(rect(5, 0, 7, 2));
@@ -182,7 +183,7 @@ TEST(GuardDistances, RejectsGuardOutsideAndDisconnectedParts) {
   EXPECT_TRUE(std::isinf(gd(0, 1)));
   EXPECT_NEAR(gd(0, 2), std::sqrt(0.5), 1e-12);
   EXPECT_TRUE(gd.path(0, 1).empty());
-  EXPECT_THROW(distance::inspection_tour(gd), std::invalid_argument);
+  EXPECT_THROW(distance::inspection_tour(gd), distance::DisconnectedWorkspace);
 }
 
 // The closed tour: visits each guard once, legs in W and joined, length as reported.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/errors.hpp"
 #include "geometry/visibility/visibility.hpp"
 #include "geometry_fixtures.hpp"
 
@@ -180,9 +181,15 @@ TEST(Visibility, GridRoundedPointsAreNudgedByAxisSteps) {
 TEST(Visibility, PointOutsideIsRejected) {
   const auto w = workspace_of(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)});
   const VisibilityIndex index(w.polygons);
-  EXPECT_THROW(index.visible({5, 5}, {}), std::invalid_argument);   // in the hole
-  EXPECT_THROW(index.visible({11, 5}, {}), std::invalid_argument);  // outside the border
+  EXPECT_THROW(index.visible({5, 5}, {}), geometry::OutsideWorkspace);   // in the hole
+  EXPECT_THROW(index.visible({11, 5}, {}), geometry::OutsideWorkspace);  // outside the border
   EXPECT_THROW(index.visible({1, 1}, RangeModel{-1.0, 24}), std::invalid_argument);
+  try {  // a bad range is not a point outside W: RDS, which draws again on the latter, must not swallow it
+    index.visible({1, 1}, RangeModel{-1.0, 24});
+  } catch (const geometry::OutsideWorkspace&) {
+    ADD_FAILURE() << "a non-positive range reported as a point outside W";
+  } catch (const std::invalid_argument&) {
+  }
   EXPECT_FALSE(index.contains({5, 5}));
   EXPECT_TRUE(index.contains({4, 5}));  // hole boundary belongs to W
 }

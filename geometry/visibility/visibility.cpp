@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geometry/errors.hpp"
+
 namespace vigil::geometry {
 
 namespace {
@@ -151,8 +153,8 @@ Ring VisibilityIndex::visible(Point p, const RangeModel& range) const {
   using Kind = TriangleMesh::Location::Kind;
   switch (location.kind) {
     case Kind::outside:
-      throw std::invalid_argument("point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                                  ") lies outside the workspace");
+      throw OutsideWorkspace("point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                              ") lies outside the workspace");
     case Kind::face:
       expansion.from_edges(location.triangle, 0, 3);
       break;

@@ -37,7 +37,7 @@ class VisibilityIndex {
   std::optional<Point> snap_into(Point p, double tolerance = 1.0 / kGridUnitsPerMetre) const;
 
   // The range-limited visibility polygon of p, counter-clockwise. When p lies on the boundary of
-  // W the polygon has p as a vertex. Throws std::invalid_argument when p is outside W.
+  // W the polygon has p as a vertex. Throws OutsideWorkspace (geometry/errors.hpp) when p is outside W.
   // Exact combinatorics: every decision is an exact orientation test on input points; only the
   // returned vertices that are not map vertices are rounded to double.
   Ring visible(Point p, const RangeModel& range) const;

@@ -6,6 +6,7 @@
 
 #include "common/clock.hpp"
 #include "common/random.hpp"
+#include "geometry/errors.hpp"
 #include "geometry/region/region.hpp"
 #include "planners/region_tools.hpp"
 
@@ -176,7 +177,7 @@ class RdsRun {
     std::optional<Region> r;
     try {
       r = Region::from_ring(in_.index.visible(p, in_.range));
-    } catch (const std::invalid_argument&) {
+    } catch (const geometry::OutsideWorkspace&) {
     }
     visibility_s_ += seconds_since(start);
     return r;

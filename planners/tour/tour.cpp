@@ -12,6 +12,7 @@
 #include "common/clock.hpp"
 #include "distance/guard_distances.hpp"
 #include "distance/tour.hpp"
+#include "geometry/errors.hpp"
 #include "geometry/region/region.hpp"
 #include "geometry/visibility/coverage.hpp"
 #include "planners/registry.hpp"
@@ -130,7 +131,7 @@ class TourPlanner final : public GuardPlanner {
     Tour tour;
     try {
       tour = tour_of(index, guards, lk, &distances);
-    } catch (const std::invalid_argument& e) {
+    } catch (const distance::DisconnectedWorkspace& e) {
       // Guards in different connected parts of W: there is no closed tour to shorten (the
       // pipeline's tour fails the same way), so the start set is the result.
       Placement placement;
@@ -208,7 +209,7 @@ class TourPlanner final : public GuardPlanner {
       try {
         all = std::make_unique<distance::GuardDistances>(index.mesh(), points, distance::RoadmapOptions{},
                                                          distance::DistanceStorage::on_demand);
-      } catch (const std::invalid_argument&) {  // a candidate the mesh puts outside W: no moves
+      } catch (const geometry::OutsideWorkspace&) {  // a candidate the mesh puts outside W: no moves
         all.reset();
       }
       candidate_distances_s += seconds_since(distances_start);
