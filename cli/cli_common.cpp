@@ -73,10 +73,10 @@ geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, doubl
 }
 
 geometry::FreeSpaceOptions solution_free_space(const po::variables_map& vm, const experiments::Solution& solution,
-                                               double default_relevance) {
+                                               double default_relevance, bool held) {
   auto free_space = free_space_options(vm, default_relevance);
   if (!solution.workspace) return free_space;
-  const auto& own = solution.workspace->free_space;  // validated by solution_from_json
+  const auto own = held ? *solution.held_in() : solution.workspace->free_space;  // validated when read
   if (vm["relevance"].defaulted()) free_space.relevance = own.relevance;
   if (vm["robot-radius"].defaulted()) free_space.robot_radius = own.robot_radius;
   if (vm["filter"].defaulted()) free_space.inside_filter = own.inside_filter;

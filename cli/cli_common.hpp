@@ -53,11 +53,12 @@ geometry::Workspace load_workspace(const po::variables_map& vm);
 // --filter paper|inside (UsageError otherwise).
 bool inside_filter(const po::variables_map& vm);
 geometry::FreeSpaceOptions free_space_options(const po::variables_map& vm, double default_relevance);
-// The workspace a solution's guards were placed in: its "workspace" (relevance, filter, robot
-// radius) where the command line left the flag at its default, else free_space_options(vm,
-// default_relevance). Used by tour, coverage and draw.
+// The workspace a solution's guards were placed in (`held` false: what `vigil tour` plans in,
+// checking the raw W beside it) or hold in (`held` true: the raw W after a repair, what coverage
+// and draw check; Solution::held_in): its "workspace" (relevance, filter, robot radius) where the
+// command line left the flag at its default, else free_space_options(vm, default_relevance).
 geometry::FreeSpaceOptions solution_free_space(const po::variables_map& vm, const experiments::Solution& solution,
-                                               double default_relevance);
+                                               double default_relevance, bool held);
 
 // --range D|inf and --disk-vertices K.
 void add_range_options(po::options_description& options);

@@ -37,12 +37,11 @@ int run_coverage(const Args& args) {
     // A solution claims coverage for its own range and workspace: check that claim, not d = inf
     // on the unfiltered map (issue 10 §2). Flags given here still win.
     const bool solution = document.range.has_value();
-    auto free_space = solution ? solution_free_space(vm, document, 0.0) : free_space_options(vm, 0.0);
+    // A repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
+    const auto free_space = solution ? solution_free_space(vm, document, 0.0, true) : free_space_options(vm, 0.0);
     if (solution) {
       if (vm["range"].defaulted()) range.range = document.range->range;
       if (vm["disk-vertices"].defaulted()) range.disk_vertices = document.range->disk_vertices;
-      // A repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
-      if (vm["relevance"].defaulted() && experiments::repaired(document)) free_space.relevance = 0;
     }
     const auto workspace = load_workspace(vm, free_space);
     geometry::check_range("--range", range.range, workspace.diagonal, false);

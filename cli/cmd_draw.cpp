@@ -58,8 +58,7 @@ int run_draw(const Args& args) {
       solution = experiments::solution_from_json(read_json_file(solution_path), solution_path);
       // Guards were placed in the workspace the solution names; draw in that one unless told. A
       // repaired plan holds in the raw W: the map shrunk by the robot radius, unfiltered.
-      free_space = solution_free_space(vm, solution, experiments::kPaperRelevance);
-      if (vm["relevance"].defaulted() && experiments::repaired(solution)) free_space.relevance = 0;
+      free_space = solution_free_space(vm, solution, experiments::kPaperRelevance, true);
       if (!solution.map.empty() &&
           std::filesystem::path(solution.map).stem() != std::filesystem::path(vm["map"].as<std::string>()).stem())
         std::cerr << "warning: the solution was made for " << solution.map << ", drawn on " << vm["map"].as<std::string>() << "\n";
@@ -74,7 +73,7 @@ int run_draw(const Args& args) {
       for (std::size_t g = 0; g < scene.guards.size(); ++g)
         if (!env.index->contains(scene.guards[g]))
           throw InputError(solution_path, 0, "guards[" + std::to_string(g) + "] lies outside the workspace of " + vm["map"].as<std::string>());
-      scene.tour = solution.tour_path(solution_path);
+      scene.tour = solution.tour_path.value_or(std::vector<geometry::Point>{});
       if (!solution.algorithm.empty()) caption += ", " + solution.algorithm;
       caption += ": " + std::to_string(scene.guards.size()) + " guards";
       if (solution.range)

@@ -51,15 +51,6 @@ nlohmann::json optional_json(const fs::path& file) {
   return read_json_file(file);
 }
 
-// The W a kept solution's guards hold in: its "workspace" (relevance, filter, robot radius; else
-// the paper's r), unfiltered after a repair (the raw W).
-geometry::FreeSpaceOptions solution_free_space(const experiments::Solution& solution) {
-  geometry::FreeSpaceOptions options{experiments::kPaperRelevance, 0.0};
-  if (solution.workspace) options = solution.workspace->free_space;
-  if (experiments::repaired(solution)) options.relevance = 0;
-  return options;
-}
-
 // Per map, one drawing per algorithm: the kept solution with the lowest seed at the map's
 // smallest finite range (the most guards; the paper's Figs. 11-14 show one solution each), with
 // its tour and the pieces of W it leaves uncovered (exact verification, as `vigil draw --coverage`).
@@ -98,7 +89,8 @@ std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vect
       }
       const auto solution = experiments::solution_from_json(read_json_file(file), file.string());
       if (!solution.range) throw InputError(file.string(), 0, "no \"range\" (needed to draw its coverage)");
-      const auto free_space = solution_free_space(solution);
+      // The W the guards hold in (Solution::held_in); the paper's r for a bare guard file.
+      const auto free_space = solution.held_in().value_or(geometry::FreeSpaceOptions{experiments::kPaperRelevance, 0.0});
       auto& env = environments[{chosen->map, free_space.relevance, free_space.robot_radius, free_space.inside_filter}];
       try {
         if (!env) env = std::make_shared<experiments::Environment>(experiments::load_environment(chosen->map, maps_dir, free_space));
@@ -114,7 +106,7 @@ std::vector<report::MapFigures> map_figures(const fs::path& dir, const std::vect
       for (std::size_t g = 0; g < scene.guards.size(); ++g)
         if (!env->index->contains(scene.guards[g]))
           throw InputError(file.string(), 0, "guards[" + std::to_string(g) + "] lies outside the workspace of " + chosen->map);
-      scene.tour = solution.tour_path(file.string());
+      scene.tour = solution.tour_path.value_or(std::vector<geometry::Point>{});
       const auto coverage =
           geometry::verify_coverage(env->workspace, *env->index, scene.guards, *solution.range, solution.area_tolerance());
       scene.uncovered = coverage.uncovered_pieces;

@@ -73,7 +73,7 @@ int run_tour(const Args& args) {
 
     // The tour must run in the W the guards were placed in, so a solution's filter and radius win
     // over this command's defaults.
-    const auto free_space = solution_free_space(vm, typed, 0.0);
+    const auto free_space = solution_free_space(vm, typed, 0.0, false);
     const auto env = load_environment(vm, free_space);
     try {
       experiments::add_tour(solution, env, spec);

@@ -41,7 +41,10 @@ TEST(Solution, HandWrittenDocumentReadsIntoItsFields) {
   EXPECT_EQ(s.seed, 7u);
   ASSERT_EQ(s.guards.size(), 2u);
   EXPECT_EQ(s.guards[1].x, 3.5);
-  EXPECT_EQ(s.tour_path("s.json").size(), 3u);
+  ASSERT_TRUE(s.tour_path.has_value());
+  EXPECT_EQ(s.tour_path->size(), 3u);
+  EXPECT_EQ((*s.tour_path)[1].x, 3.5);
+  EXPECT_FALSE(s.rest["tour"].contains("path"));  // one copy: the typed one
   EXPECT_EQ(s.rest["future_key"], nlohmann::json::parse("[1, 2, 3]"));  // unknown keys pass through
   EXPECT_EQ(to_json(s), hand_written());
 }
@@ -53,7 +56,7 @@ TEST(Solution, ABareGuardFileIsASolutionAndStaysBare) {
   EXPECT_FALSE(s.workspace.has_value());
   EXPECT_FALSE(repaired(s));
   EXPECT_EQ(s.area_tolerance(), 1e-6);
-  EXPECT_TRUE(s.tour_path("g.json").empty());
+  EXPECT_FALSE(s.tour_path.has_value());
   EXPECT_EQ(to_json(s), doc);
 }
 

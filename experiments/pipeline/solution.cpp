@@ -68,11 +68,13 @@ double Solution::area_tolerance() const {
   return t != params.end() && t->is_number() ? t->get<double>() : geometry::kDefaultAreaTolerance;
 }
 
-std::vector<geometry::Point> Solution::tour_path(const std::string& source) const {
-  const auto tour = rest.find("tour");
-  if (tour == rest.end() || !tour->is_object() || !tour->contains("path")) return {};
-  return points((*tour)["path"], "tour.path", source);
+std::optional<geometry::FreeSpaceOptions> Solution::held_in() const {
+  if (!workspace) return std::nullopt;
+  auto options = workspace->free_space;
+  if (workspace->repair) options.relevance = 0;
+  return options;
 }
+
 
 Solution solution_from_json(const nlohmann::json& document, const std::string& source) {
   if (!document.is_object() || !document.contains("guards"))
@@ -117,7 +119,10 @@ Solution solution_from_json(const nlohmann::json& document, const std::string& s
     for (const char* t : kTyped) typed = typed || key == t;
     if (!typed) s.rest[key] = value;
   }
-  (void)s.tour_path(source);  // validated here, read where drawn
+  if (auto tour = s.rest.find("tour"); tour != s.rest.end() && tour->is_object() && tour->contains("path")) {
+    s.tour_path = points((*tour)["path"], "tour.path", source);
+    tour->erase("path");
+  }
   return s;
 }
 
@@ -138,6 +143,10 @@ nlohmann::json to_json(const Solution& s) {
   if (!s.params.is_null()) out["params"] = s.params;
   if (s.seed) out["seed"] = *s.seed;
   out["guards"] = points_json(s.guards);
+  if (s.tour_path) {
+    if (!out.contains("tour") || !out["tour"].is_object()) out["tour"] = nlohmann::json::object();
+    out["tour"]["path"] = points_json(*s.tour_path);
+  }
   return out;
 }
 

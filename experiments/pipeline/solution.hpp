@@ -32,14 +32,18 @@ struct Solution {
   nlohmann::json params;  // resolved planner parameters (an object; null when absent)
   std::optional<std::uint64_t> seed;
   std::vector<geometry::Point> guards;
+  // "tour.path": the closed path of the tour in W, read and validated once (absent without a tour
+  // or in a document written before paths were kept); its other tour fields stay in `rest`.
+  std::optional<std::vector<geometry::Point>> tour_path;
   // Blocks the stages write and readers pass on as they are: coverage, stats, timing_s, raw_map,
   // tour, command, log, version and any key this version does not know (null when absent).
   nlohmann::json rest = nlohmann::json::object();
 
   // The sliver tolerance the guards were verified with (params.area_tolerance, else ε_A).
   double area_tolerance() const;
-  // The closed path of "tour.path"; empty without a tour.
-  std::vector<geometry::Point> tour_path(const std::string& source) const;
+  // The free-space options of the W the plan holds in: the one it was planned in, unfiltered
+  // (relevance 0: the raw W) after a repair (issue 10 §1); nullopt for a bare guard file.
+  std::optional<geometry::FreeSpaceOptions> held_in() const;
 };
 
 // Reads and validates every typed field; a document with only "guards" (a bare guard file) is a
