@@ -155,20 +155,18 @@ JobRecord run_job(const SweepConfig& config, const Job& job, EnvironmentCache& c
         const auto& settings = config.disturbance.position[s];
         const auto r = disturbance::position_disturbance(workspace, index, guards, spec.range, settings,
                                                          job.seed, s);
-        PositionDisturbance p;
-        p.sigma_a = settings.sigma_a;
-        p.sigma_r = settings.sigma_r;
-        p.mode = disturbance::to_string(settings.mode);
-        p.outside = disturbance::to_string(settings.outside);
-        p.repetitions = settings.repetitions;
-        p.coverage_pct = r.coverage_pct;
-        p.coverage_pct_mean = r.coverage_pct_mean;
-        p.coverage_pct_sd = r.coverage_pct_sd;
-        p.coverage_pct_min = r.coverage_pct_min;
-        p.outside_w = r.outside_w;
-        p.moved_into_w = r.moved_into_w;
-        p.dropped = r.dropped;
-        record.position.push_back(std::move(p));
+        record.position.push_back(PositionDisturbance{.sigma_a = settings.sigma_a,
+                                                      .sigma_r = settings.sigma_r,
+                                                      .mode = disturbance::to_string(settings.mode),
+                                                      .outside = disturbance::to_string(settings.outside),
+                                                      .repetitions = settings.repetitions,
+                                                      .coverage_pct = r.coverage_pct,
+                                                      .coverage_pct_mean = r.coverage_pct_mean,
+                                                      .coverage_pct_sd = r.coverage_pct_sd,
+                                                      .coverage_pct_min = r.coverage_pct_min,
+                                                      .outside_w = r.outside_w,
+                                                      .moved_into_w = r.moved_into_w,
+                                                      .dropped = r.dropped});
       }
     if (const auto* fractions = config.disturbance.fractions_for(job.range))
       for (const double f : *fractions) {
@@ -185,16 +183,14 @@ JobRecord run_job(const SweepConfig& config, const Job& job, EnvironmentCache& c
       record.raw_map.erase("repair_stats");
     }
     const auto& tour = solution["tour"];
-    RecordTour summary;
-    summary.length = tour["length"].get<double>();
-    summary.lower_bound = tour["lower_bound"].get<double>();
-    summary.lower_bound_kind = tour["lower_bound_kind"].get<std::string>();
-    summary.distances = tour["distances"].get<std::string>();
-    summary.exact = tour["exact"].get<bool>();
-    summary.tsp_seed = tour["tsp_seed"].get<std::uint64_t>();
-    summary.roadmap_nodes = tour["roadmap_nodes"].get<std::uint64_t>();
-    summary.roadmap_edges = tour["roadmap_edges"].get<std::uint64_t>();
-    record.tour = summary;
+    record.tour = RecordTour{.length = tour["length"].get<double>(),
+                             .lower_bound = tour["lower_bound"].get<double>(),
+                             .lower_bound_kind = tour["lower_bound_kind"].get<std::string>(),
+                             .distances = tour["distances"].get<std::string>(),
+                             .exact = tour["exact"].get<bool>(),
+                             .tsp_seed = tour["tsp_seed"].get<std::uint64_t>(),
+                             .roadmap_nodes = tour["roadmap_nodes"].get<std::uint64_t>(),
+                             .roadmap_edges = tour["roadmap_edges"].get<std::uint64_t>()};
     record.map_properties = entry.properties;
     record.stats = solution["stats"];
     if (solution.contains("log")) record.log = solution["log"];  // an external planner's stderr
