@@ -517,6 +517,46 @@ TEST(OracleTourPlanner, GeneratedMapsCoveredAndNeverLongerThanItsStart) {
   EXPECT_GT(shorter, runs / 2) << "the planner should usually shorten its start's tour";
 }
 
+// Greedy's pruning and 2-for-1 swaps (README "Beyond the paper"): on generated maps at d = 4 and
+// inf, every set is exactly covered by the oracle's count, the same seed gives the same guards,
+// and the swaps (which run after the same greedy core, on the same random stream) never leave more
+// guards than pruning alone and do swap somewhere.
+TEST(OracleGreedy, SwapsStayCoveredDeterministicAndNeverAddGuards) {
+  std::uint64_t swaps = 0;
+  for (const std::string spec : {"generated:office:1", "generated:maze:3", "generated:hall:2"}) {
+    const auto env = experiments::load_environment(spec, {}, {experiments::kPaperRelevance, 0});
+    const CoverageOracle oracle(parts_of(env.workspace));
+    for (const double d : {4.0, kInf}) {
+      for (const std::uint64_t seed : {1u, 2u, 3u}) {
+        const experiments::PlacementSpec with{"greedy", {d, 24}, {}, seed};
+        const experiments::PlacementSpec without{"greedy", {d, 24}, {{"swap_partners", 0}}, seed};
+        nlohmann::json planned, again, pruned;
+        ASSERT_NO_THROW(planned = experiments::place_guards(env, with)) << spec << " d=" << d << " seed " << seed;
+        again = experiments::place_guards(env, with);
+        pruned = experiments::place_guards(env, without);
+        EXPECT_EQ(planned.at("guards"), again.at("guards")) << spec << ": not deterministic";
+        EXPECT_LE(planned.at("guards").size(), pruned.at("guards").size()) << spec << " d=" << d << " seed " << seed;
+        const auto& stats = planned.at("stats").at("planner");
+        EXPECT_FALSE(stats.at("swap_fallback").get<bool>()) << spec;
+        EXPECT_EQ(pruned.at("stats").at("planner").at("swaps").get<std::uint64_t>(), 0u);
+        swaps += stats.at("swaps").get<std::uint64_t>();
+        for (const auto* solution : {&planned, &pruned}) {
+          std::vector<P> guards;
+          for (const auto& g : experiments::solution_guards(*solution, "solution")) guards.push_back({g.x, g.y});
+          const auto report = oracle.check(guards, {d, 24}, kSamples, 42);
+          EXPECT_TRUE(report.unseen.empty()) << spec << " d=" << d << " seed " << seed << ": " << report.unseen.size()
+                                             << " unseen:" << describe(report.unseen);
+          EXPECT_TRUE(report.guards_outside.empty()) << spec << ":" << describe(report.guards_outside);
+        }
+        std::printf("greedy %-20s d=%-4g seed %llu: %3zu guards (%zu without swaps, %llu swaps)\n", spec.c_str(), d,
+                    static_cast<unsigned long long>(seed), planned.at("guards").size(), pruned.at("guards").size(),
+                    static_cast<unsigned long long>(stats.at("swaps").get<std::uint64_t>()));
+      }
+    }
+  }
+  EXPECT_GT(swaps, 0u) << "no pair was ever replaced by one guard";
+}
+
 // The case that failed exact verification while the planner trusted the components of one union
 // (touching pieces of what no guard sees were counted apart): dense, d = 4, seed 3, rounds = 8.
 TEST(OracleTourPlanner, DenseD4Seed3StaysCovered) {

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <queue>
 
 #include "common/clock.hpp"
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
+#include "geometry/visibility/coverage.hpp"
 #include "planners/region_tools.hpp"
 
 namespace vigil::planners {
@@ -19,7 +21,9 @@ using geometry::Region;
 struct Candidate {
   Point at;
   Region view;      // visible(W, d, at), computed once
-  double gain = 0;  // |view ∩ U| when last evaluated; U only shrinks, so this is an upper bound
+  Region in_u;      // view ∩ U when last evaluated
+  std::size_t seen = 0;  // how many entries of the log of what left U in_u already excludes
+  double gain = 0;  // |in_u|; U only shrinks, so this is an upper bound of the gain now
   bool discarded = false;  // its gain fell to ε_A: it can never be useful again
 };
 
@@ -39,12 +43,35 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
   std::vector<Candidate> pool;
   std::priority_queue<std::size_t, std::vector<std::size_t>, ByGain> heap(ByGain{&pool});
   constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  // What left U, in order: each chosen guard's view ∩ U (its in_u, just evaluated) and the
+  // slivers dropped. view ∩ U_now = in_u minus the entries since in_u was computed, so a
+  // re-evaluation subtracts a few small regions, those whose boxes meet in_u, instead of
+  // intersecting the view with all of U (whose tiles in the view's box at d = inf are most of
+  // U: 58 % of greedy's time on pol01, d = inf, README "Beyond the paper").
+  std::vector<Region> left_u;
+  std::vector<geometry::BBox> left_box;
+  std::vector<std::size_t> left_vertices;
+  auto log_left = [&](Region r) {
+    left_box.push_back(r.bbox());
+    left_vertices.push_back(r.vertex_count());
+    left_u.push_back(std::move(r));
+  };
+  auto drop_slivers = [&] {
+    std::vector<geometry::PolygonWithHoles> slivers;
+    for (auto& component : uncovered.components())
+      if (geometry::area(component) <= options.area_tolerance) slivers.push_back(std::move(component));
+    if (slivers.empty()) return;
+    Region dropped = Region::disjoint_union(slivers);
+    uncovered.subtract(dropped);
+    log_left(std::move(dropped));
+  };
   auto add_candidate = [&](Point g) -> std::size_t {
     if (!index.contains(g)) return kNone;
     ++work.visibility_queries;
-    Candidate c{g, Region::from_ring(index.visible(g, range)), 0};
+    Candidate c{g, Region::from_ring(index.visible(g, range)), {}, left_u.size(), 0};
     ++work.boolean_ops;
-    c.gain = (c.view & uncovered).area();
+    c.in_u = c.view & uncovered;
+    c.gain = c.in_u.area();
     if (c.gain <= options.area_tolerance) return kNone;
     pool.push_back(std::move(c));
     heap.push(pool.size() - 1);
@@ -87,9 +114,25 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
       Candidate& c = pool[top];
       ++evaluations;
       ++work.boolean_ops;
-      c.gain = (c.view & uncovered).area();
+      // Subtract what left U since, or intersect with U when that is less work (Clipper's cost
+      // grows with the vertices it is given: a candidate stale for many guards at d = inf on
+      // 2p01 meets hundreds of entries).
+      const geometry::BBox box = c.in_u.bbox();
+      std::size_t pending = 0;
+      for (std::size_t t = c.seen; t < left_u.size(); ++t)
+        if (left_box[t].overlaps(box)) pending += left_vertices[t];
+      ++work.boolean_ops;
+      if (pending > uncovered.vertex_count()) {
+        c.in_u.intersect(uncovered);
+      } else {
+        for (std::size_t t = c.seen; t < left_u.size(); ++t)
+          if (left_box[t].overlaps(box)) c.in_u.subtract(left_u[t]);
+      }
+      c.seen = left_u.size();
+      c.gain = c.in_u.area();
       if (c.gain <= options.area_tolerance) {  // gains only fall: never useful again
         c.discarded = true;
+        c.in_u = Region();
         continue;
       }
       if (!heap.empty() && c.gain < pool[heap.top()].gain) {
@@ -100,9 +143,11 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
       chosen.push_back(top);
       ++work.boolean_ops;
       uncovered.subtract(c.view);
-      if (++since_slivers % 64 == 0) drop_slivers_by_subtraction(uncovered, options.area_tolerance);
+      log_left(std::move(c.in_u));
+      c.in_u = Region();
+      if (++since_slivers % 64 == 0) drop_slivers();
     }
-    drop_slivers_by_subtraction(uncovered, options.area_tolerance);
+    drop_slivers();
   }
   cover.candidates = pool.size();
   for (const std::size_t i : chosen) cover.views.push_back(std::move(pool[i].view));
@@ -110,6 +155,210 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
 }
 
 namespace {
+
+// The guard set after greedy, with what each guard alone sees (its private part) kept up to date
+// under removals and additions: pruning and the 2-for-1 swaps below both ask "what does this
+// guard (or pair) see that no other guard does", and the answer is computed by subtracting from
+// its view only the views that meet what is left of it, nearest guards first. The first version
+// united every view whose box met the guard's (all of them at d = inf): 83 % of greedy's time on
+// 2p01, d = inf (README "Beyond the paper", the profile).
+double dist2(Point a, Point b) { return geometry::dot(a - b, a - b); }
+
+class GuardSet {
+ public:
+  GuardSet(std::vector<Point> at, std::vector<Region> views, double tol)
+      : at_(std::move(at)), views_(std::move(views)), tol_(tol) {
+    for (const Region& v : views_) boxes_.push_back(v.bbox());
+    alive_.assign(at_.size(), true);
+    private_.resize(at_.size());
+    clean_.assign(at_.size(), false);
+    generation_.assign(at_.size(), 0);
+  }
+  std::size_t size() const { return at_.size(); }
+  bool alive(std::size_t i) const { return alive_[i]; }
+  Point at(std::size_t i) const { return at_[i]; }
+  const Region& view(std::size_t i) const { return views_[i]; }
+
+  // `region` minus every alive view except those of `excluded`, nearest to `centre` first; stops
+  // as soon as what is left is at most ε_A (then the caller only needs to know that).
+  Region seen_by_none_else(Region region, Point centre, std::size_t excluded_a, std::size_t excluded_b,
+                           WorkCounters& work) const {
+    geometry::BBox box = region.bbox();
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t j = 0; j < at_.size(); ++j)
+      if (alive_[j] && j != excluded_a && j != excluded_b && boxes_[j].overlaps(box))
+        near.push_back({dist2(at_[j], centre), j});
+    std::sort(near.begin(), near.end());
+    for (const auto& [d2, j] : near) {
+      if (!boxes_[j].overlaps(box)) continue;
+      ++work.boolean_ops;
+      region.subtract(views_[j]);
+      if (region.area() <= tol_) return Region();
+      box = region.bbox();
+    }
+    return region;
+  }
+  // What guard i alone sees (empty when at most ε_A), recomputed only after a change near it.
+  const Region& private_part(std::size_t i, WorkCounters& work) {
+    if (!clean_[i]) private_[i] = seen_by_none_else(views_[i], at_[i], i, i, work), clean_[i] = true, ++generation_[i];
+    return private_[i];
+  }
+  // Counts the recomputations of guard i's private part (what is drawn in it goes stale with it).
+  std::uint64_t generation(std::size_t i) const { return generation_[i]; }
+  void remove(std::size_t i) {
+    alive_[i] = false;
+    touch(boxes_[i]);
+  }
+  std::size_t add(Point g, Region view) {
+    at_.push_back(g);
+    boxes_.push_back(view.bbox());
+    views_.push_back(std::move(view));
+    alive_.push_back(true);
+    private_.emplace_back();
+    clean_.push_back(false);
+    generation_.push_back(0);
+    touch(boxes_.back());
+    return at_.size() - 1;
+  }
+  std::vector<Point> alive_guards() const {
+    std::vector<Point> out;
+    for (std::size_t i = 0; i < at_.size(); ++i)
+      if (alive_[i]) out.push_back(at_[i]);
+    return out;
+  }
+
+ private:
+  // A guard's private part can change only if its view meets the view that came or went.
+  void touch(const geometry::BBox& box) {
+    for (std::size_t k = 0; k < at_.size(); ++k)
+      if (clean_[k] && boxes_[k].overlaps(box)) clean_[k] = false;
+  }
+  std::vector<Point> at_;
+  std::vector<Region> views_;
+  std::vector<geometry::BBox> boxes_;
+  std::vector<bool> alive_;
+  std::vector<Region> private_;
+  std::vector<bool> clean_;
+  std::vector<std::uint64_t> generation_;
+  double tol_;
+};
+
+struct Improvement {
+  std::vector<Point> guards;
+  std::uint64_t pruned = 0, swaps = 0, tries = 0;
+  bool fallback = false;
+  double prune_s = 0, swap_s = 0, verify_s = 0;
+};
+
+// Prune, then swap two guards for one. Pruning: a guard whose private part is empty (≤ ε_A) adds
+// nothing; the last chosen (smallest gains) are tried first. Swap: guards i and j can both go if
+// one new guard g sees P = (view_i ∪ view_j) minus every other view, exactly (|P \ view_g| ≤ ε_A,
+// the test pruning uses). g must lie in vis(p) for every p of P, so g is drawn in the
+// intersection of the visibility regions of a few points of P (the dual of "candidates drawn in a
+// sample's visibility region" above), and pairs are first filtered by one anchor point in each
+// private part: if no point sees both anchors, no g exists. Each accepted change keeps W covered.
+Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, int partners, int candidates,
+                    double tol, Rng& rng, WorkCounters& work) {
+  Improvement out;
+  if (!prune || cover.guards.size() < 2) {
+    out.guards = cover.guards;
+    return out;
+  }
+  auto phase = Clock::now();
+  GuardSet set(cover.guards, std::move(cover.views), tol);
+  for (std::size_t i = set.size(); i-- > 0;)
+    if (set.private_part(i, work).empty()) set.remove(i), ++out.pruned;
+  out.prune_s = seconds_since(phase);
+  if (partners == 0) {
+    out.guards = set.alive_guards();
+    return out;
+  }
+  phase = Clock::now();
+  const std::vector<Point> pruned_guards = set.alive_guards();
+
+  auto visible_region = [&](Point p) -> std::optional<Region> {
+    if (!input.index.contains(p)) return std::nullopt;
+    ++work.visibility_queries;
+    return Region::from_ring(input.index.visible(p, input.range));
+  };
+  // A few anchor points per private part, drawn when the part is computed, and the region that
+  // sees all of them: a new guard that sees the private part must lie in it.
+  constexpr std::size_t kAnchors = 3;
+  struct Anchor {
+    std::uint64_t generation = 0;
+    std::optional<Region> seen_from;  // empty when an anchor is not a point of W (grid rounding)
+  };
+  std::vector<std::optional<Anchor>> anchors;
+  auto anchor_of = [&](std::size_t i) -> const std::optional<Region>& {
+    const Region& part = set.private_part(i, work);
+    auto& a = anchors[i];
+    if (!a || a->generation != set.generation(i)) {
+      a = Anchor{set.generation(i), std::nullopt};
+      for (const Point& p : part.random_interior_points(rng, kAnchors)) {
+        auto seen = visible_region(p);
+        if (!seen) continue;
+        ++work.boolean_ops;
+        a->seen_from = a->seen_from ? (*a->seen_from & *seen) : std::move(*seen);
+      }
+    }
+    return a->seen_from;
+  };
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (!set.alive(i)) continue;
+    // Removals and additions elsewhere may have emptied i's private part.
+    if (set.private_part(i, work).empty()) {
+      set.remove(i), ++out.pruned;
+      continue;
+    }
+    anchors.resize(set.size());
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t j = 0; j < set.size(); ++j)
+      if (j != i && set.alive(j)) near.push_back({dist2(set.at(i), set.at(j)), j});
+    std::sort(near.begin(), near.end());
+    if (near.size() > static_cast<std::size_t>(partners)) near.resize(static_cast<std::size_t>(partners));
+    for (const auto& [d2, j] : near) {
+      if (set.private_part(j, work).empty()) continue;
+      const auto& ai = anchor_of(i);
+      const auto& aj = anchor_of(j);
+      if (!ai || !aj) continue;
+      ++work.boolean_ops;
+      const Region where = *ai & *aj;
+      if (where.area() <= tol) continue;
+      ++out.tries;
+      // A candidate must see both private parts (small, cached) before the pair's joint
+      // private part P, which also holds what only i and j see, is computed and tested.
+      const Region& part_i = set.private_part(i, work);
+      const Region& part_j = set.private_part(j, work);
+      std::optional<Region> both;
+      bool swapped = false;
+      for (const Point& g : where.random_interior_points(rng, static_cast<std::size_t>(candidates))) {
+        auto view = visible_region(g);
+        if (!view) continue;
+        work.boolean_ops += 2;
+        if ((part_i - *view).area() + (part_j - *view).area() > tol) continue;
+        if (!both) both = set.seen_by_none_else(set.view(i) | set.view(j), 0.5 * (set.at(i) + set.at(j)), i, j, work);
+        ++work.boolean_ops;
+        if ((*both - *view).area() > tol) continue;
+        set.remove(i), set.remove(j);
+        set.add(g, std::move(*view));
+        ++out.swaps;
+        swapped = true;
+        break;
+      }
+      if (swapped) break;
+    }
+  }
+  out.guards = set.alive_guards();
+  out.swap_s = seconds_since(phase);
+  phase = Clock::now();
+  // The swaps' own check is the pruning's; the verifier decides (a residue of one change that
+  // touched a sliver left by another could in principle exceed ε_A together): if it disagrees,
+  // the pruned set is returned.
+  if (!geometry::verify_coverage(input.workspace, input.index, out.guards, input.range, tol).complete())
+    out.guards = pruned_guards, out.fallback = true;
+  out.verify_s = seconds_since(phase);
+  return out;
+}
 
 class GreedyPlanner final : public GuardPlanner {
  public:
@@ -126,6 +375,16 @@ class GreedyPlanner final : public GuardPlanner {
          .max = 10000,
          .doc = "guard candidates drawn in each sample's visibility region, besides the sample itself"},
         {.name = "prune", .default_value = true, .doc = "drop guards whose whole view the other guards see"},
+        {.name = "swap_partners",
+         .default_value = 6,
+         .min = 0,
+         .max = 10000,
+         .doc = "after pruning, try to replace each guard and one of its this many nearest guards by one new guard that sees what only the two see (0: off; needs prune)"},
+        {.name = "swap_candidates",
+         .default_value = 10,
+         .min = 1,
+         .max = 10000,
+         .doc = "new guards drawn per pair in the region that sees sample points of the pair's joint private part"},
         {.name = "max_rounds",
          .default_value = 100000,
          .min = 1,
@@ -139,6 +398,8 @@ class GreedyPlanner final : public GuardPlanner {
     const int per_sample = input.params["candidates"].get<int>();
     const bool prune = input.params["prune"].get<bool>();
     const int max_rounds = input.params["max_rounds"].get<int>();
+    const int swap_partners = input.params["swap_partners"].get<int>();
+    const int swap_candidates = input.params["swap_candidates"].get<int>();
     const double tol = input.params["area_tolerance"].get<double>();
 
     const auto start = Clock::now();
@@ -152,24 +413,9 @@ class GreedyPlanner final : public GuardPlanner {
 
     // Pruning: a guard whose view the other guards see entirely adds nothing; the last chosen
     // (smallest gains) are tried first. Each removal keeps W covered, so the result stays exact.
-    std::uint64_t pruned = 0;
-    if (prune && guards.size() > 1) {
-      std::vector<bool> alive(guards.size(), true);
-      for (std::size_t i = guards.size(); i-- > 0;) {
-        const Region& view = cover.views[i];
-        const geometry::BBox box = view.bbox();
-        std::vector<geometry::Ring> others;
-        for (std::size_t j = 0; j < guards.size(); ++j)
-          if (j != i && alive[j] && cover.views[j].bbox().overlaps(box))
-            for (auto& ring : cover.views[j].rings()) others.push_back(std::move(ring));
-        ++work.boolean_ops;
-        if ((view - Region::union_of(others)).area() <= tol) alive[i] = false, ++pruned;
-      }
-      std::vector<Point> kept;
-      for (std::size_t i = 0; i < guards.size(); ++i)
-        if (alive[i]) kept.push_back(guards[i]);
-      guards = std::move(kept);
-    }
+    const double cover_s = seconds_since(start);
+    Improvement improved = improve(input, cover, prune, swap_partners, swap_candidates, tol, rng, work);
+    guards = std::move(improved.guards);
 
     Placement placement;
     placement.guards = std::move(guards);
@@ -177,9 +423,16 @@ class GreedyPlanner final : public GuardPlanner {
     placement.stats["rounds"] = cover.rounds;
     placement.stats["candidates"] = cover.candidates;
     placement.stats["evaluations"] = cover.evaluations;
-    placement.stats["pruned"] = pruned;
+    placement.stats["pruned"] = improved.pruned;
+    placement.stats["swaps"] = improved.swaps;
+    placement.stats["swap_tries"] = improved.tries;
+    placement.stats["swap_fallback"] = improved.fallback;
     placement.stats["guards"] = placement.guards.size();
-    placement.stats["timing_s"] = {{"total", seconds_since(start)}};
+    placement.stats["timing_s"] = {{"cover", cover_s},
+                                   {"prune", improved.prune_s},
+                                   {"swap", improved.swap_s},
+                                   {"verify", improved.verify_s},
+                                   {"total", seconds_since(start)}};
     return placement;
   }
 };

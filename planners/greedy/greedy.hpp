@@ -17,8 +17,10 @@ namespace vigil::planners {
 
 // Parameters: samples (points drawn in U per round, 20), candidates (guard candidates drawn in each
 // sample's visibility region, 10; the sample itself is one more), prune (drop guards whose whole
-// view the others see, last-chosen first; true), max_rounds (a cap that turns a stuck run into an
-// error, 100000).
+// view the others see, last-chosen first; true), swap_partners and swap_candidates (after pruning,
+// replace two guards by one that sees what only they see: each guard with its 6 nearest, 10 new
+// guards tried per pair; 0 partners turns it off), max_rounds (a cap that turns a stuck run into
+// an error, 100000).
 std::unique_ptr<GuardPlanner> make_greedy_planner();
 
 struct GreedyOptions {
