@@ -258,7 +258,7 @@ struct Improvement {
 // sample's visibility region" above), and pairs are first filtered by one anchor point in each
 // private part: if no point sees both anchors, no g exists. Each accepted change keeps W covered.
 Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, int partners, int candidates,
-                    double tol, Rng& rng, WorkCounters& work) {
+                    int anchors_per_part, double tol, Rng& rng, WorkCounters& work) {
   Improvement out;
   if (!prune || cover.guards.size() < 2) {
     out.guards = cover.guards;
@@ -283,7 +283,6 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
   };
   // A few anchor points per private part, drawn when the part is computed, and the region that
   // sees all of them: a new guard that sees the private part must lie in it.
-  constexpr std::size_t kAnchors = 3;
   struct Anchor {
     std::uint64_t generation = 0;
     std::optional<Region> seen_from;  // empty when an anchor is not a point of W (grid rounding)
@@ -294,7 +293,7 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
     auto& a = anchors[i];
     if (!a || a->generation != set.generation(i)) {
       a = Anchor{set.generation(i), std::nullopt};
-      for (const Point& p : part.random_interior_points(rng, kAnchors)) {
+      for (const Point& p : part.random_interior_points(rng, static_cast<std::size_t>(anchors_per_part))) {
         auto seen = visible_region(p);
         if (!seen) continue;
         ++work.boolean_ops;
@@ -314,8 +313,9 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
     std::vector<std::pair<double, std::size_t>> near;
     for (std::size_t j = 0; j < set.size(); ++j)
       if (j != i && set.alive(j)) near.push_back({dist2(set.at(i), set.at(j)), j});
-    std::sort(near.begin(), near.end());
-    if (near.size() > static_cast<std::size_t>(partners)) near.resize(static_cast<std::size_t>(partners));
+    const std::size_t keep = std::min(near.size(), static_cast<std::size_t>(partners));
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
+    near.resize(keep);
     for (const auto& [d2, j] : near) {
       if (set.private_part(j, work).empty()) continue;
       const auto& ai = anchor_of(i);
@@ -370,7 +370,7 @@ class GreedyPlanner final : public GuardPlanner {
          .max = 10000,
          .doc = "points drawn uniformly in the uncovered region U per round (not in the paper; README 'Beyond the paper')"},
         {.name = "candidates",
-         .default_value = 10,
+         .default_value = 3,
          .min = 0,
          .max = 10000,
          .doc = "guard candidates drawn in each sample's visibility region, besides the sample itself"},
@@ -385,6 +385,11 @@ class GreedyPlanner final : public GuardPlanner {
          .min = 1,
          .max = 10000,
          .doc = "new guards drawn per pair in the region that sees sample points of the pair's joint private part"},
+        {.name = "swap_anchors",
+         .default_value = 12,
+         .min = 1,
+         .max = 1000,
+         .doc = "points drawn in each guard's private part; a pair is tried only where some point sees all of both guards'"},
         {.name = "max_rounds",
          .default_value = 100000,
          .min = 1,
@@ -400,6 +405,7 @@ class GreedyPlanner final : public GuardPlanner {
     const int max_rounds = input.params["max_rounds"].get<int>();
     const int swap_partners = input.params["swap_partners"].get<int>();
     const int swap_candidates = input.params["swap_candidates"].get<int>();
+    const int swap_anchors = input.params["swap_anchors"].get<int>();
     const double tol = input.params["area_tolerance"].get<double>();
 
     const auto start = Clock::now();
@@ -414,7 +420,7 @@ class GreedyPlanner final : public GuardPlanner {
     // Pruning: a guard whose view the other guards see entirely adds nothing; the last chosen
     // (smallest gains) are tried first. Each removal keeps W covered, so the result stays exact.
     const double cover_s = seconds_since(start);
-    Improvement improved = improve(input, cover, prune, swap_partners, swap_candidates, tol, rng, work);
+    Improvement improved = improve(input, cover, prune, swap_partners, swap_candidates, swap_anchors, tol, rng, work);
     guards = std::move(improved.guards);
 
     Placement placement;

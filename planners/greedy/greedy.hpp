@@ -16,16 +16,16 @@
 namespace vigil::planners {
 
 // Parameters: samples (points drawn in U per round, 20), candidates (guard candidates drawn in each
-// sample's visibility region, 10; the sample itself is one more), prune (drop guards whose whole
-// view the others see, last-chosen first; true), swap_partners and swap_candidates (after pruning,
-// replace two guards by one that sees what only they see: each guard with its 6 nearest, 10 new
-// guards tried per pair; 0 partners turns it off), max_rounds (a cap that turns a stuck run into
-// an error, 100000).
+// sample's visibility region, 3; the sample itself is one more), prune (drop guards whose whole
+// view the others see, last-chosen first; true), swap_partners, swap_candidates and swap_anchors
+// (after pruning, replace two guards by one that sees what only they see: each guard with its 6
+// nearest, 10 new guards tried per pair, drawn where 12 points of each private part are seen; 0
+// partners turns it off), max_rounds (a cap that turns a stuck run into an error, 100000).
 std::unique_ptr<GuardPlanner> make_greedy_planner();
 
 struct GreedyOptions {
   int samples = 20;       // dual samples drawn in U per round
-  int candidates = 10;    // guard candidates per sample (plus the sample itself)
+  int candidates = 10;    // guard candidates per sample (plus the sample itself); the planner passes its own (3)
   int max_rounds = 100000;
   double area_tolerance = geometry::kDefaultAreaTolerance;  // ε_A: U is empty when its area is below it
   std::string name = "greedy";  // names the caller in the PlannerError of a stuck run
