@@ -203,6 +203,13 @@ class GuardSet {
     if (!clean_[i]) private_[i] = seen_by_none_else(views_[i], at_[i], i, i, work), clean_[i] = true, ++generation_[i];
     return private_[i];
   }
+  // The private part as last computed, perhaps before changes nearby: the swaps' filters use it
+  // (anchors, the first test of a new guard), never a decision that coverage rests on. Recomputing
+  // every part whose view box met a change (all of them at d = inf) was 61 % of greedy's time on
+  // 2p01, d = inf (perf).
+  const Region& last_private_part(std::size_t i, WorkCounters& work) {
+    return generation_[i] > 0 ? private_[i] : private_part(i, work);
+  }
   // Counts the recomputations of guard i's private part (what is drawn in it goes stale with it).
   std::uint64_t generation(std::size_t i) const { return generation_[i]; }
   void remove(std::size_t i) {
@@ -289,7 +296,7 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
   };
   std::vector<std::optional<Anchor>> anchors;
   auto anchor_of = [&](std::size_t i) -> const std::optional<Region>& {
-    const Region& part = set.private_part(i, work);
+    const Region& part = set.last_private_part(i, work);
     auto& a = anchors[i];
     if (!a || a->generation != set.generation(i)) {
       a = Anchor{set.generation(i), std::nullopt};
@@ -317,7 +324,7 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
     std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
     near.resize(keep);
     for (const auto& [d2, j] : near) {
-      if (set.private_part(j, work).empty()) continue;
+      if (set.last_private_part(j, work).empty()) continue;
       const auto& ai = anchor_of(i);
       const auto& aj = anchor_of(j);
       if (!ai || !aj) continue;
@@ -328,17 +335,19 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
       // A candidate must see both private parts (small, cached) before the pair's joint
       // private part P, which also holds what only i and j see, is computed and tested.
       const Region& part_i = set.private_part(i, work);
-      const Region& part_j = set.private_part(j, work);
-      std::optional<Region> both;
+      const Region& part_j = set.last_private_part(j, work);
       bool swapped = false;
       for (const Point& g : where.random_interior_points(rng, static_cast<std::size_t>(candidates))) {
         auto view = visible_region(g);
         if (!view) continue;
         work.boolean_ops += 2;
         if ((part_i - *view).area() + (part_j - *view).area() > tol) continue;
-        if (!both) both = set.seen_by_none_else(set.view(i) | set.view(j), 0.5 * (set.at(i) + set.at(j)), i, j, work);
-        ++work.boolean_ops;
-        if ((*both - *view).area() > tol) continue;
+        // The exact test: P \ view_g = ((view_i ∪ view_j) \ view_g) minus the other views, on
+        // the current set (part_j may be stale, it only filters).
+        work.boolean_ops += 2;
+        const Region left = set.seen_by_none_else((set.view(i) | set.view(j)).subtract(*view),
+                                                  0.5 * (set.at(i) + set.at(j)), i, j, work);
+        if (left.area() > tol) continue;
         set.remove(i), set.remove(j);
         set.add(g, std::move(*view));
         ++out.swaps;
