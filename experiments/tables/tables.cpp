@@ -857,7 +857,8 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     }
     for (const auto& [rank, values] : groups) {
       const auto gr = summarize(values.first), lr = summarize(values.second);
-      const auto* p = paper_row(csv, [&](const auto& r) { return r[csv->column("method")] == order[rank]; });
+      const auto& method = order[rank];  // a local, not the binding: clang before 16 cannot capture bindings
+      const auto* p = paper_row(csv, [&](const auto& r) { return r[csv->column("method")] == method; });
       const std::vector<std::string> ours = {fixed(gr.mean, kRatioDecimals), fixed(gr.sd, kRatioDecimals),
                                              lr.n ? fixed(lr.mean, kRatioDecimals) : "n/a", fixed(lr.sd, kRatioDecimals)};
       std::vector<std::string> cells = {order[rank], std::to_string(gr.n)};
@@ -948,7 +949,8 @@ std::vector<Table> comparison_tables(const std::vector<JobRecord>& records, cons
     std::vector<std::tuple<std::string, double, std::string, const std::vector<std::string>*>> keys;
     for (const auto& [key, m] : means) {
       if (std::get<0>(key) != label || !is_paper_label(std::get<2>(key))) continue;
-      const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("d")], std::get<1>(key)); });
+      const double d = std::get<1>(key);  // a local, not the binding: clang before 16 cannot capture bindings
+      const auto* p = paper_row(csv, [&](const auto& r) { return same_number(r[csv->column("d")], d); });
       keys.emplace_back(label, std::get<1>(key), std::get<2>(key), p);
     }
     // Paper columns are per method: cpp_guards, rds_guards, ... ; split the rows by method.
