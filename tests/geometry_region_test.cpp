@@ -1,6 +1,7 @@
 // Region operations, samplers and coverage verification.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -412,6 +413,100 @@ TEST(RegionComponents, FastPathMatchesStrictlySimple) {
     repeated += fast.size() != cases[c].size();
   }
   EXPECT_GT(repeated, 0);
+}
+
+}  // namespace
+}  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+// Region::drop_small_parts_near_changes (RDS's sliver drop, issue 11 §1). Oracle: islands of
+// known size cut out of the lattice room by square frames, each frame in a 1.2 m gap between the
+// columns and rows of holes, so that every island is a square whose area is known by hand. The
+// frames alternate between islands below and above the 1e-6 m^2 limit: the small ones must go,
+// the large ones stay, and the area left is the room's minus the frames' minus the small islands.
+TEST(RegionChanges, DropSmallPartsNearChangesDropsTheNewIslands) {
+  Region r = lattice_room();
+  r.track_changes();
+  EXPECT_EQ(r.drop_small_parts_near_changes(1e-6), 0u);  // one component of ~884 m^2
+  double expected_area = 900 - 400 * 0.04;
+  int frames = 0;
+  std::vector<Point> kept, dropped;
+  for (int step = 0; step < 8; ++step) {  // 15 frames, each in a cell of its own
+    std::size_t small = 0;
+    for (int k = 0; k < 1 + step % 3; ++k, ++frames) {
+      const int i = (frames * 7) % 19, j = (frames * 11) % 19;
+      const double cx = 2.1 + 1.4 * i, cy = 2.1 + 1.4 * j;
+      const double half = frames % 2 == 0 ? 0.0004 : 0.001;  // islands of 6.4e-7 and 4e-6 m^2
+      r.subtract(Region::from_polygon(
+          {rect(cx - 0.5, cy - 0.5, cx + 0.5, cy + 0.5), {reversed(rect(cx - half, cy - half, cx + half, cy + half))}}));
+      expected_area -= 1 - 4 * half * half;
+      if (half < 0.0005) {
+        ++small;
+        expected_area -= 4 * half * half;
+        dropped.push_back({cx, cy});
+      } else {
+        kept.push_back({cx, cy});
+      }
+    }
+    ASSERT_GT(r.tile_count(), 1u);
+    EXPECT_EQ(r.drop_small_parts_near_changes(1e-6), small) << "step " << step;
+    EXPECT_NEAR(r.area(), expected_area, 1e-9) << "step " << step;
+  }
+  for (Point p : dropped) EXPECT_EQ(r.locate(p), -1) << p.x << "," << p.y;
+  for (Point p : kept) EXPECT_EQ(r.locate(p), 1) << p.x << "," << p.y;
+  // Nothing changed since the last call: nothing to drop.
+  EXPECT_EQ(r.drop_small_parts_near_changes(1e-6), 0u);
+}
+
+// A small remainder cut off by a change next to it, then random frames and strips over tile
+// cuts, holes and each other. After every drop, each component of the region before it is either
+// all there (its area inside the region after is its own) or all gone, and then no larger than
+// the limit: the drop never takes part of a component, nor a component above the limit.
+TEST(RegionChanges, DropSmallPartsNearChangesTakesOnlyWholeSmallComponents) {
+  Region r = lattice_room();
+  r.track_changes();
+  const double limit = 1e-4;
+  // A thin corridor along a free row between hole rows, 28 m long, then cut 0.5 mm from its end.
+  r.subtract(Region::from_polygon({rect(0.5, 1.7, 29.5, 2.5), {reversed(rect(1, 2.0, 29, 2.001))}}));
+  EXPECT_EQ(r.drop_small_parts_near_changes(limit), 0u);
+  const double before_cut = r.area();
+  r.subtract(Region::from_ring(rect(1.0005, 1.9, 29.2, 2.1)));
+  const double after_cut = r.area();
+  EXPECT_NEAR(before_cut - after_cut, (29 - 1.0005) * 0.001, 1e-9);  // all but 0.5 mm of the corridor
+  EXPECT_EQ(r.drop_small_parts_near_changes(limit), 1u);
+  EXPECT_NEAR(after_cut - r.area(), 0.0005 * 0.001, 1e-12);
+  Rng rng(11);
+  std::size_t dropped = 0;
+  for (int step = 0; step < 150; ++step) {
+    const double x = rng.uniform(0.5, 29), y = rng.uniform(0.5, 29);
+    if (step % 3 == 2) {  // a strip: cuts islands and corridors into pieces
+      const bool across = rng.uniform01() < 0.5;
+      const double length = rng.uniform(0.05, 2), width = rng.uniform(0.001, 0.02);
+      r.subtract(Region::from_ring(across ? rect(x, y, x + length, y + width) : rect(x, y, x + width, y + length)));
+    } else {
+      const double outer = rng.uniform(0.02, 0.4), half = rng.uniform(0.001, 0.008);
+      const double ix = x + rng.uniform(-0.5, 0.5) * outer, iy = y + rng.uniform(-0.5, 0.5) * outer;
+      r.subtract(Region::from_polygon(
+          {rect(x - outer, y - outer, x + outer, y + outer), {reversed(rect(ix - half, iy - half, ix + half, iy + half))}}));
+    }
+    const Region before = r;
+    const auto components = before.components();
+    dropped += r.drop_small_parts_near_changes(limit);
+    EXPECT_NEAR((r - before).area(), 0.0, 1e-12) << "step " << step;
+    double gone = 0;
+    for (const auto& c : components) {
+      const double a = geometry::area(c);
+      const double left = (Region::from_polygon(c) & r).area();
+      if (std::abs(left - a) <= 1e-12 * std::max(1.0, a)) continue;
+      EXPECT_NEAR(left, 0.0, 1e-12) << "step " << step << ": part of a component of " << a << " m^2 dropped";
+      EXPECT_LE(a, limit) << "step " << step;
+      gone += a;
+    }
+    EXPECT_NEAR(before.area() - r.area(), gone, 1e-12) << "step " << step;
+  }
+  EXPECT_GT(dropped, 20u);
 }
 
 }  // namespace

@@ -295,20 +295,24 @@ Point Region::from_grid(GridPoint g) {
 }
 
 Region::Piece Region::make_piece(std::vector<GridRing> rings) {
-  Piece piece{std::move(rings), {}, {}};
-  for (const auto& r : piece.rings)
+  Piece piece{std::move(rings), {}, {}, 0, {}};
+  for (const auto& r : piece.rings) {
+    piece.twice_area += twice_area(r);
     for (const auto& g : r) {
       piece.box.xmin = std::min(piece.box.xmin, g.x), piece.box.xmax = std::max(piece.box.xmax, g.x);
       piece.box.ymin = std::min(piece.box.ymin, g.y), piece.box.ymax = std::max(piece.box.ymax, g.y);
     }
+  }
   return piece;
 }
 
 void Region::set_untiled(std::vector<GridRing> rings) {
+  for (const auto& piece : pieces_) note_changed(piece.box);
   pieces_.clear();
   cuts_x_.clear();
   cuts_y_.clear();
   if (!rings.empty()) pieces_.push_back(make_piece(std::move(rings)));
+  if (!pieces_.empty()) note_changed(pieces_[0].box);
 }
 
 std::vector<Region::GridRing> Region::merged_rings() const {
@@ -323,6 +327,7 @@ void Region::tile() {
   if (pieces_.size() != 1) return;
   std::vector<GridRing> rings = std::move(pieces_[0].rings);
   const GridBox box = pieces_[0].box;
+  note_changed(box);
   pieces_.clear();
   // Cuts avoid every vertex coordinate, so no true boundary edge can run along a cut.
   std::vector<std::int64_t> xs, ys;
@@ -392,8 +397,10 @@ Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) 
         for (const auto& r : o.rings) clip.push_back(to_path(r));
     if (clip.empty()) {
       if (keep_disjoint) result.push_back(std::move(piece));
+      else note_changed(piece.box);
       continue;
     }
+    note_changed(piece.box);
     auto rings = execute(op, to_paths(piece.rings), clip);
     if (rings.empty()) continue;
     // A tile grows with every subtraction that cuts into it (the boundary of each view a guard
@@ -553,9 +560,8 @@ Region& Region::unite(const Region& other) {
 }
 
 double Region::area() const {
-  __int128 sum = 0;
-  for (const auto& piece : pieces_)
-    for (const auto& r : piece.rings) sum += twice_area(r);
+  __int128 sum = 0;  // integer sums: the same value in any order
+  for (const auto& piece : pieces_) sum += piece.twice_area;
   return static_cast<double>(sum) / (2.0 * kGridUnitsPerMetre * kGridUnitsPerMetre);
 }
 
@@ -593,6 +599,149 @@ std::vector<Region> Region::component_regions() const {
     out.push_back(std::move(r));
   }
   return out;
+}
+
+void Region::track_changes() {
+  track_changes_ = true;
+  changed_.clear();
+  for (const auto& piece : pieces_) changed_.push_back(piece.box);
+}
+
+const std::vector<Region::Part>& Region::parts_of(const Piece& piece) {
+  if (!piece.parts) {
+    // Outer rings (positive area) with the holes they hold, each hole in the smallest outer that
+    // contains it (as grid_components decides it: the first vertex off the outer ring, else the
+    // midpoint of the first edge). The piece's rings are Clipper's output, so they do not cross.
+    auto parts = std::make_shared<std::vector<Part>>();
+    std::vector<std::size_t> holes;
+    for (std::size_t r = 0; r < piece.rings.size(); ++r) {
+      const __int128 a = twice_area(piece.rings[r]);
+      if (a > 0) {
+        Part part{{r}, a, {}};
+        for (const auto& g : piece.rings[r]) {
+          part.box.xmin = std::min(part.box.xmin, g.x), part.box.xmax = std::max(part.box.xmax, g.x);
+          part.box.ymin = std::min(part.box.ymin, g.y), part.box.ymax = std::max(part.box.ymax, g.y);
+        }
+        parts->push_back(std::move(part));
+      } else if (a < 0) {
+        holes.push_back(r);
+      }
+    }
+    std::vector<std::size_t> order(parts->size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return (*parts)[x].twice_area < (*parts)[y].twice_area; });
+    for (std::size_t h : holes) {
+      const auto& hole = piece.rings[h];
+      for (std::size_t k : order) {
+        Part& part = (*parts)[k];
+        const cl::Path outer = to_path(piece.rings[part.rings[0]]);
+        int inside = -1;
+        for (const auto& g : hole) {
+          if (g.x < part.box.xmin || g.x > part.box.xmax || g.y < part.box.ymin || g.y > part.box.ymax) {
+            inside = 0;
+            break;
+          }
+          inside = cl::PointInPolygon(cl::IntPoint(g.x, g.y), outer);
+          if (inside != -1) break;
+        }
+        if (inside == -1)
+          inside = cl::PointInPolygon(cl::IntPoint(hole[0].x + (hole[1].x - hole[0].x) / 2, hole[0].y + (hole[1].y - hole[0].y) / 2),
+                                      outer) != 0;
+        if (inside == 1) {
+          part.rings.push_back(h);
+          part.twice_area += twice_area(hole);
+          break;
+        }
+      }
+    }
+    piece.parts = std::move(parts);
+  }
+  return *piece.parts;
+}
+
+std::size_t Region::drop_small_parts_near_changes(double max_area) {
+  if (!track_changes_) throw std::logic_error("drop_small_parts_near_changes without track_changes");
+  const __int128 limit = static_cast<__int128>(std::floor(2.0 * max_area * kGridUnitsPerMetre * kGridUnitsPerMetre));
+  auto meets_changed = [&](const GridBox& box) {
+    for (const auto& b : changed_)
+      if (b.overlaps(box)) return true;
+    return false;
+  };
+  // A part touches another tile only at points on a cut line, where both boxes meet.
+  auto on_a_cut = [&](const Piece& piece, const Part& part) {
+    for (std::size_t r : part.rings)
+      for (const auto& g : piece.rings[r])
+        if (std::binary_search(cuts_x_.begin(), cuts_x_.end(), g.x) || std::binary_search(cuts_y_.begin(), cuts_y_.end(), g.y))
+          return true;
+    return false;
+  };
+  using Key = std::pair<std::size_t, std::size_t>;  // (piece, part)
+  std::vector<Key> dropped;
+  std::vector<Key> seen;
+  auto was_seen = [&](const Key& k) { return std::find(seen.begin(), seen.end(), k) != seen.end(); };
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    if (!meets_changed(pieces_[i].box)) continue;
+    const auto& parts = parts_of(pieces_[i]);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      if (parts[k].twice_area > limit || was_seen({i, k})) continue;
+      // The group of small parts that may be one component with this one: closed under "touches
+      // a cut and the boxes overlap". It is dropped when no large part meets it and its area is
+      // at most max_area: then every component in it is a sliver. Otherwise it stays (a sliver
+      // may be left for a later drop or for the only-slivers check, never a larger piece dropped).
+      std::vector<Key> group{{i, k}};
+      seen.push_back({i, k});
+      __int128 total = parts[k].twice_area;
+      bool keep = false;
+      for (std::size_t g = 0; g < group.size() && !keep; ++g) {
+        const Piece& piece = pieces_[group[g].first];
+        const Part& part = parts_of(piece)[group[g].second];
+        if (!on_a_cut(piece, part)) continue;
+        for (std::size_t j = 0; j < pieces_.size() && !keep; ++j) {
+          if (j == group[g].first || !pieces_[j].box.overlaps(part.box)) continue;
+          const auto& others = parts_of(pieces_[j]);
+          for (std::size_t q = 0; q < others.size(); ++q) {
+            if (!others[q].box.overlaps(part.box)) continue;
+            if (others[q].twice_area > limit) {
+              keep = true;
+              break;
+            }
+            if (std::find(group.begin(), group.end(), Key{j, q}) != group.end()) continue;
+            group.push_back({j, q});
+            seen.push_back({j, q});
+            total += others[q].twice_area;
+          }
+        }
+        if (total > limit) keep = true;
+      }
+      if (!keep) dropped.insert(dropped.end(), group.begin(), group.end());
+    }
+  }
+  changed_.clear();
+  if (dropped.empty()) return 0;
+  // Dropping is erasing the parts' rings from their pieces: exact, with no Clipper operation, so
+  // that a needle thinner than the grid cannot survive it as it can survive a subtraction.
+  std::sort(dropped.begin(), dropped.end());
+  std::vector<Piece> result;
+  result.reserve(pieces_.size());
+  std::size_t d = 0;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    if (d == dropped.size() || dropped[d].first != i) {
+      result.push_back(std::move(pieces_[i]));
+      continue;
+    }
+    std::vector<char> erase(pieces_[i].rings.size(), 0);
+    const auto& parts = parts_of(pieces_[i]);
+    for (; d < dropped.size() && dropped[d].first == i; ++d)
+      for (std::size_t r : parts[dropped[d].second].rings) erase[r] = 1;
+    std::vector<GridRing> rings;
+    for (std::size_t r = 0; r < pieces_[i].rings.size(); ++r)
+      if (!erase[r]) rings.push_back(std::move(pieces_[i].rings[r]));
+    if (!rings.empty()) result.push_back(make_piece(std::move(rings)));
+  }
+  pieces_ = std::move(result);
+  if (pieces_.empty()) cuts_x_.clear(), cuts_y_.clear();
+  return dropped.size();
 }
 
 Region& Region::drop_slivers(double min_area) {

@@ -60,6 +60,18 @@ class Region {
   // Drops components whose area is at most `min_area` (ALGORITHMS.md §1 sliver tolerance).
   Region& drop_slivers(double min_area);
 
+  // Sliver drop for a region cut down one small piece at a time (RDS's U, issue 11 §1). From
+  // track_changes() on, every tile an operation replaces leaves its old bounding box behind;
+  // drop_small_parts_near_changes() then looks only at the tiles whose box meets one of those
+  // (all tiles on the first call) and forgets them. In each such tile, an outer ring with its
+  // holes (a part) of area at most `max_area` is dropped, with the small parts of other tiles it
+  // may join across a tile cut, when no larger part meets that group and the group's area is at
+  // most `max_area`: so only components no larger than `max_area` are ever dropped, and one that
+  // meets a larger part's box stays (for a later drop, or for components()). Parts are erased
+  // ring by ring, exactly. Returns the number of parts dropped. Cost: the tiles near the changes.
+  void track_changes();
+  std::size_t drop_small_parts_near_changes(double max_area);
+
   // Minkowski difference with a disk of `radius` (robot-radius shrink, ALGORITHMS.md §1); the disk
   // is approximated by arcs whose chords deviate at most `arc_tolerance` metres from the circle.
   Region eroded(double radius, double arc_tolerance = 1e-4) const;
@@ -92,6 +104,7 @@ class Region {
   };
   // The border edges of one piece (those not along a tile cut) in ring order, with their lengths.
   struct BorderEdges;
+  struct Part;  // an outer ring of a piece with its holes, see parts_of
   // The region inside one tile (or all of it when untiled). Rings are oriented: outer rings have
   // positive area, holes negative. `border` is built by the first random_border_point that needs
   // it and kept while the piece and the cuts are unchanged (a new piece starts without one, and
@@ -100,10 +113,22 @@ class Region {
     std::vector<GridRing> rings;
     GridBox box;
     mutable std::shared_ptr<const BorderEdges> border;
+    __int128 twice_area = 0;  // of all rings, exact: area() sums tiles instead of every vertex
+    mutable std::shared_ptr<const std::vector<Part>> parts;  // built by parts_of
   };
+  // An outer ring of a piece with the holes in it (indices into the piece's rings).
+  struct Part {
+    std::vector<std::size_t> rings;
+    __int128 twice_area = 0;
+    GridBox box;
+  };
+  static const std::vector<Part>& parts_of(const Piece& piece);
   const BorderEdges& border_of(const Piece& piece) const;
   static Piece make_piece(std::vector<GridRing> rings);
   void set_untiled(std::vector<GridRing> rings);
+  void note_changed(const GridBox& box) {
+    if (track_changes_) changed_.push_back(box);
+  }
   std::vector<GridRing> merged_rings() const;  // all pieces, tile cuts merged away
   void tile();
   bool on_cut(const GridPoint& a, const GridPoint& b) const;  // edge ab lies along a tile cut
@@ -114,6 +139,9 @@ class Region {
   // Coordinates of the tile cuts, chosen so that no vertex of the region lay on one when it was tiled: an edge
   // along a cut is then always an artefact of tiling, never part of the true boundary.
   std::vector<std::int64_t> cuts_x_, cuts_y_;
+  // With track_changes(): the boxes of the pieces replaced since the last small_components_near_changes.
+  bool track_changes_ = false;
+  std::vector<GridBox> changed_;
 };
 
 // Open polylines on the same grid: BP's boundary δB (ALGORITHMS.md §6.1), from which the parts seen

@@ -7,7 +7,6 @@
 #include "common/clock.hpp"
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
-#include "planners/region_tools.hpp"
 
 namespace vigil::planners {
 
@@ -33,7 +32,8 @@ class RdsRun {
         tolerance_(input.params["area_tolerance"].get<double>()),
         rng_(input.seed),
         uncovered_(input.workspace.region) {  // U ← W
-    drop_slivers_by_subtraction(uncovered_, tolerance_);
+    uncovered_.track_changes();
+    drop_slivers();
   }
 
   Placement run() {
@@ -52,7 +52,7 @@ class RdsRun {
       }
       const auto best = best_candidate(draw_candidates(*border_point, *view));
       if (!best || best->gain <= tolerance_) {
-        // The check needs all components of U, so it runs on every 8th failure in a row only.
+        // The check may need all components of U, so it runs on every 8th failure in a row only.
         if (consecutive_ % 8 == 0 && only_slivers_left()) {
           ended_on_slivers_ = 1;
           break;
@@ -137,10 +137,10 @@ class RdsRun {
   }
 
   // "G ← G ∪ {p*}; U ← U \ visible(W, d, p*)". Slivers (≤ ε_A) are dropped at 64 guards and then
-  // each time the guard count has grown by a quarter (at least 64), not after each guard:
-  // finding them needs the components of all of U, so a fixed period made the whole run cost
-  // O(guards · |U|) (at d = 1 m on 2p04, 70 % of the time went there). Until then a sliver only
-  // costs a wasted border draw; a run of failures also triggers the cleanup.
+  // each time the guard count has grown by a quarter (at least 64), not after each guard (when
+  // a drop needed the components of all of U, a fixed period made the whole run cost
+  // O(guards · |U|)). Until then a sliver only costs a wasted border draw; a run of failures also
+  // triggers the cleanup.
   void add_guard(geometry::Point guard, const Region& seen) {
     consecutive_ = 0;
     guards_.push_back(guard);
@@ -148,7 +148,7 @@ class RdsRun {
     ++work_.boolean_ops;
     uncovered_.subtract(seen);
     if (guards_.size() >= next_sliver_drop_) {
-      drop_slivers_by_subtraction(uncovered_, tolerance_);
+      drop_slivers();
       next_sliver_drop_ = guards_.size() + std::max<std::size_t>(64, guards_.size() / 4);
     }
     boolean_s_ += seconds_since(start);
@@ -158,7 +158,7 @@ class RdsRun {
   // remove (thinner than the grid); then U is covered up to ε_A per component, as
   // verify_coverage counts it.
   bool only_slivers_left() {
-    drop_slivers_by_subtraction(uncovered_, tolerance_);
+    drop_slivers();
     // A component has at least 3 vertices, so U has at most |V(U)|/3 of them: if its area exceeds
     // that many ε_A, some component is larger than ε_A and the answer is no, without computing the
     // components again (at d = 1 m this check took most of the time).
@@ -167,6 +167,16 @@ class RdsRun {
       if (geometry::area(c) > tolerance_) return false;
     return true;
   }
+
+  // Slivers (components of U of at most ε_A, §1 sliver tolerance) are dropped near the tiles of U
+  // changed since the last drop only (the first drop looks at all of U), by
+  // Region::drop_small_parts_near_changes: the only-slivers check drops slivers on the first
+  // failure after every guard, and the components of all of U there took 98.5 % of a d = 1 m run
+  // (2p04, README "Placement time against guard count"). A sliver that meets a larger tile part's
+  // box stays until a later drop or the check's components: slivers are dropped at other moments
+  // than by drop_slivers_by_subtraction, so guard sets on tiled maps differ from before (not in
+  // their statistics: experiments/bench/results/README.md, "Local sliver drop").
+  void drop_slivers() { uncovered_.drop_small_parts_near_changes(tolerance_); }
 
   // visible(W, d, p) as a region; nothing when the query fails on a point the mesh puts outside W
   // (the typed error VisibilityIndex::visible documents), which Sect. 5.2 answers with a new draw.
