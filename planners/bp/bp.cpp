@@ -406,7 +406,9 @@ class BpRun {
     const Point g = 0.5 * (p + c);
     if (!in_.index.contains(g)) return std::nullopt;
     ++boolean_ops_;
-    if ((component & visible(g)).area() <= tolerance_) return std::nullopt;
+    // The view as the first operand: intersect copies and may tile its first operand, and a copy
+    // of a large component was tiled per call (24 % of BP at d = 1 m on 2p04); the same set.
+    if ((visible(g) & component).area() <= tolerance_) return std::nullopt;
     log("large", g, p, c);
     return g;
   }
@@ -433,11 +435,11 @@ class BpRun {
     // portion of the uncovered free space as the point p", read as all of the current part's
     // uncovered components (I or E) that p sees, so that one guard may clear several pieces.
     const Region seen_from_p = visible(p);
-    Region target = component & seen_from_p;
+    Region target = seen_from_p & component;  // the small operand copied, as above
     if (target_part_)
       for (const Component& c : part.parts())
         if (&c.region != &component && c.region.bbox().overlaps(seen_from_p.bbox()))
-          target.unite(c.region & seen_from_p);
+          target.unite(seen_from_p & c.region);
     if (target.area() <= tolerance_) {
       // p sees nothing of the component: a degenerate sample, draw again.
       fail("a border point that sees none of its component");
