@@ -139,7 +139,7 @@ class Region {
   // Coordinates of the tile cuts, chosen so that no vertex of the region lay on one when it was tiled: an edge
   // along a cut is then always an artefact of tiling, never part of the true boundary.
   std::vector<std::int64_t> cuts_x_, cuts_y_;
-  // With track_changes(): the boxes of the pieces replaced since the last small_components_near_changes.
+  // With track_changes(): the boxes of the pieces replaced since the last drop_small_parts_near_changes.
   bool track_changes_ = false;
   std::vector<GridBox> changed_;
 };

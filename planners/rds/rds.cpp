@@ -173,9 +173,10 @@ class RdsRun {
   // Region::drop_small_parts_near_changes: the only-slivers check drops slivers on the first
   // failure after every guard, and the components of all of U there took 98.5 % of a d = 1 m run
   // (2p04, README "Placement time against guard count"). A sliver that meets a larger tile part's
-  // box stays until a later drop or the check's components: slivers are dropped at other moments
-  // than by drop_slivers_by_subtraction, so guard sets on tiled maps differ from before (not in
-  // their statistics: experiments/bench/results/README.md, "Local sliver drop").
+  // box stays in U (a wasted border draw at most) until a drop near it; the only-slivers check
+  // still decides on whole components. Slivers are dropped at other moments than by
+  // drop_slivers_by_subtraction, so guard sets differ from before; Appendix B's means move by
+  // less than one standard error (experiments/bench/results/appendix-b-local-slivers.md).
   void drop_slivers() { uncovered_.drop_small_parts_near_changes(tolerance_); }
 
   // visible(W, d, p) as a region; nothing when the query fails on a point the mesh puts outside W
