@@ -13,14 +13,16 @@ namespace {
 
 using nlohmann::json;
 
-// Field access that names the field and the problem in the error.
+// Field access that names the field and the problem in the error; `prefix` is the path of a
+// nested object ("tour.", "disturbance.position[0].").
 struct Fields {
   const json& j;
   const std::string& file;
   int line;
+  std::string prefix;
 
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(file, line, "field \"" + key + "\": " + problem);
+    throw InputError(file, line, "field \"" + prefix + key + "\": " + problem);
   }
   const json& need(const std::string& key) const {
     if (!j.contains(key)) fail(key, "missing");
@@ -43,6 +45,12 @@ struct Fields {
     return x;
   }
   double number(const std::string& key) const { return number(need(key), key); }
+  // A number where an absent key reads as null (so the message says "got null").
+  double number_or_null(const std::string& key) const { return number(j.contains(key) ? j[key] : json(), key); }
+  // An integer at least `min`, 0 when absent.
+  std::int64_t count(const std::string& key, std::int64_t min) const {
+    return j.contains(key) ? integer(j[key], key, min) : 0;
+  }
   std::int64_t integer(const json& v, const std::string& key, std::int64_t min) const {
     if (!v.is_number_integer()) fail(key, "expected an integer, got " + v.dump());
     const auto x = v.get<std::int64_t>();
@@ -71,28 +79,24 @@ std::vector<PositionDisturbance> parse_position(const json& list, const Fields& 
     const std::string at = "disturbance.position[" + std::to_string(i) + "]";
     const json& e = list[i];
     if (!e.is_object()) outer.fail(at, "expected an object");
-    const Fields f{e, outer.file, outer.line};
-    auto get = [&](const char* key) { return f.number(e.contains(key) ? e[key] : json(), at + "." + key); };
-    auto count = [&](const char* key, std::int64_t min) {
-      return e.contains(key) ? static_cast<int>(f.integer(e[key], at + "." + key, min)) : 0;
-    };
+    const Fields f{e, outer.file, outer.line, at + "."};
     PositionDisturbance p;
-    p.sigma_a = get("sigma_a");
-    p.sigma_r = get("sigma_r");
-    p.coverage_pct_mean = get("coverage_pct_mean");
-    p.coverage_pct_sd = e.contains("coverage_pct_sd") ? get("coverage_pct_sd") : 0.0;
-    if (e.contains("coverage_pct_min")) p.coverage_pct_min = get("coverage_pct_min");
+    p.sigma_a = f.number_or_null("sigma_a");
+    p.sigma_r = f.number_or_null("sigma_r");
+    p.coverage_pct_mean = f.number_or_null("coverage_pct_mean");
+    p.coverage_pct_sd = e.contains("coverage_pct_sd") ? f.number("coverage_pct_sd") : 0.0;
+    if (e.contains("coverage_pct_min")) p.coverage_pct_min = f.number("coverage_pct_min");
     if (e.contains("coverage_pct")) {
-      if (!e["coverage_pct"].is_array()) outer.fail(at + ".coverage_pct", "expected an array");
+      if (!e["coverage_pct"].is_array()) f.fail("coverage_pct", "expected an array");
       for (std::size_t k = 0; k < e["coverage_pct"].size(); ++k)
-        p.coverage_pct.push_back(f.number(e["coverage_pct"][k], at + ".coverage_pct[" + std::to_string(k) + "]"));
+        p.coverage_pct.push_back(f.number(e["coverage_pct"][k], "coverage_pct[" + std::to_string(k) + "]"));
     }
     p.mode = e.value("mode", std::string("per_guard"));
     p.outside = e.value("outside", std::string("nearest"));
-    p.repetitions = count("repetitions", 1);
-    p.outside_w = count("outside_w", 0);
-    p.moved_into_w = count("moved_into_w", 0);
-    p.dropped = count("dropped", 0);
+    p.repetitions = static_cast<int>(f.count("repetitions", 1));
+    p.outside_w = static_cast<int>(f.count("outside_w", 0));
+    p.moved_into_w = static_cast<int>(f.count("moved_into_w", 0));
+    p.dropped = static_cast<int>(f.count("dropped", 0));
     out.push_back(std::move(p));
   }
   return out;
@@ -104,12 +108,12 @@ std::vector<RangeReduction> parse_range_reduction(const json& list, const Fields
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = "disturbance.range[" + std::to_string(i) + "]";
     if (!list[i].is_object()) outer.fail(at, "expected an object");
-    auto get = [&](const char* key) { return outer.number(list[i].contains(key) ? list[i][key] : json(), at + "." + key); };
+    const Fields f{list[i], outer.file, outer.line, at + "."};
     RangeReduction r;
-    r.fraction = get("fraction");
-    r.coverage_pct = get("coverage_pct");
-    r.range = list[i].contains("range") ? get("range") : 0.0;
-    if (r.fraction <= 0 || r.fraction > 1) outer.fail(at + ".fraction", "must lie in (0, 1]");
+    r.fraction = f.number_or_null("fraction");
+    r.coverage_pct = f.number_or_null("coverage_pct");
+    r.range = list[i].contains("range") ? f.number("range") : 0.0;
+    if (r.fraction <= 0 || r.fraction > 1) f.fail("fraction", "must lie in (0, 1]");
     out.push_back(r);
   }
   return out;
@@ -117,28 +121,20 @@ std::vector<RangeReduction> parse_range_reduction(const json& list, const Fields
 
 RecordTour parse_tour(const json& t, const Fields& outer) {
   if (!t.is_object()) outer.fail("tour", "expected an object or null");
+  const Fields f{t, outer.file, outer.line, "tour."};
   RecordTour tour;
-  tour.length = outer.number(t.contains("length") ? t["length"] : json(), "tour.length");
-  if (tour.length < 0) outer.fail("tour.length", "must not be negative");
-  if (t.contains("lower_bound") && !t["lower_bound"].is_null())
-    tour.lower_bound = outer.number(t["lower_bound"], "tour.lower_bound");
-  auto text = [&](const char* key) {
-    if (!t.contains(key) || t[key].is_null()) return std::string();
-    if (!t[key].is_string()) outer.fail(std::string("tour.") + key, "expected a string");
-    return t[key].get<std::string>();
-  };
-  tour.lower_bound_kind = text("lower_bound_kind");
-  tour.distances = text("distances");
+  tour.length = f.number_or_null("length");
+  if (tour.length < 0) f.fail("length", "must not be negative");
+  if (t.contains("lower_bound") && !t["lower_bound"].is_null()) tour.lower_bound = f.number("lower_bound");
+  tour.lower_bound_kind = f.optional_string("lower_bound_kind");
+  tour.distances = f.optional_string("distances");
   if (t.contains("exact")) {
-    if (!t["exact"].is_boolean()) outer.fail("tour.exact", "expected true or false");
+    if (!t["exact"].is_boolean()) f.fail("exact", "expected true or false");
     tour.exact = t["exact"].get<bool>();
   }
-  auto count = [&](const char* key) {
-    return t.contains(key) ? static_cast<std::uint64_t>(outer.integer(t[key], std::string("tour.") + key, 0)) : 0;
-  };
-  tour.tsp_seed = count("tsp_seed");
-  tour.roadmap_nodes = count("roadmap_nodes");
-  tour.roadmap_edges = count("roadmap_edges");
+  tour.tsp_seed = static_cast<std::uint64_t>(f.count("tsp_seed", 0));
+  tour.roadmap_nodes = static_cast<std::uint64_t>(f.count("roadmap_nodes", 0));
+  tour.roadmap_edges = static_cast<std::uint64_t>(f.count("roadmap_edges", 0));
   return tour;
 }
 
@@ -214,7 +210,7 @@ json to_json(const JobRecord& r) {
 
 JobRecord job_record_from_json(const json& j, const std::string& file, int line) {
   if (!j.is_object()) throw InputError(file, line, "expected a JSON object (one job record per line)");
-  const Fields f{j, file, line};
+  const Fields f{j, file, line, ""};
   JobRecord r;
   r.source = file + ":" + std::to_string(line);
   r.job = f.string("job");
