@@ -11,7 +11,8 @@
 
 namespace vigil::planners {
 
-inline geometry::Region& drop_slivers_by_subtraction(geometry::Region& region, double max_area) {
+// Returns what was dropped (empty when nothing was), for callers that log what left U.
+inline geometry::Region drop_slivers_by_subtraction(geometry::Region& region, double max_area) {
   // The slivers are components, so their interiors are disjoint: kept as one piece each, a tile of
   // U is clipped only by the slivers that meet it. Uniting them one by one copied the growing
   // union every time (quadratic: most of the raw-map repair's time on rus02, d = 5), and one union
@@ -19,8 +20,10 @@ inline geometry::Region& drop_slivers_by_subtraction(geometry::Region& region, d
   std::vector<geometry::PolygonWithHoles> slivers;
   for (auto& component : region.components())
     if (geometry::area(component) <= max_area) slivers.push_back(std::move(component));
-  if (!slivers.empty()) region.subtract(geometry::Region::disjoint_union(slivers));
-  return region;
+  if (slivers.empty()) return {};
+  geometry::Region dropped = geometry::Region::disjoint_union(slivers);
+  region.subtract(dropped);
+  return dropped;
 }
 
 }  // namespace vigil::planners

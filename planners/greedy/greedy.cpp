@@ -57,13 +57,8 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
     left_u.push_back(std::move(r));
   };
   auto drop_slivers = [&] {
-    std::vector<geometry::PolygonWithHoles> slivers;
-    for (auto& component : uncovered.components())
-      if (geometry::area(component) <= options.area_tolerance) slivers.push_back(std::move(component));
-    if (slivers.empty()) return;
-    Region dropped = Region::disjoint_union(slivers);
-    uncovered.subtract(dropped);
-    log_left(std::move(dropped));
+    Region dropped = drop_slivers_by_subtraction(uncovered, options.area_tolerance);
+    if (!dropped.empty()) log_left(std::move(dropped));
   };
   auto add_candidate = [&](Point g) -> std::size_t {
     if (!index.contains(g)) return kNone;
