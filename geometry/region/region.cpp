@@ -631,11 +631,13 @@ const std::vector<Region::Part>& Region::parts_of(const Piece& piece) {
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t x, std::size_t y) { return (*parts)[x].twice_area < (*parts)[y].twice_area; });
+    std::vector<cl::Path> outers(parts->size());  // converted once, on first use
     for (std::size_t h : holes) {
       const auto& hole = piece.rings[h];
       for (std::size_t k : order) {
         Part& part = (*parts)[k];
-        const cl::Path outer = to_path(piece.rings[part.rings[0]]);
+        if (outers[k].empty()) outers[k] = to_path(piece.rings[part.rings[0]]);
+        const cl::Path& outer = outers[k];
         int inside = -1;
         for (const auto& g : hole) {
           if (g.x < part.box.xmin || g.x > part.box.xmax || g.y < part.box.ymin || g.y > part.box.ymax) {
