@@ -493,8 +493,13 @@ TEST(RegionChanges, DropSmallPartsNearChangesTakesOnlyWholeSmallComponents) {
     }
     const Region before = r;
     const auto components = before.components();
-    dropped += r.drop_small_parts_near_changes(limit);
+    Region parts;
+    dropped += r.drop_small_parts_near_changes(limit, &parts);
     EXPECT_NEAR((r - before).area(), 0.0, 1e-12) << "step " << step;
+    // What it hands back is what it took: inside the region before, disjoint from the one after.
+    EXPECT_NEAR(parts.area(), before.area() - r.area(), 1e-12) << "step " << step;
+    EXPECT_NEAR((parts & r).area(), 0.0, 1e-12) << "step " << step;
+    EXPECT_NEAR((parts - before).area(), 0.0, 1e-12) << "step " << step;
     double gone = 0;
     for (const auto& c : components) {
       const double a = geometry::area(c);
@@ -507,6 +512,55 @@ TEST(RegionChanges, DropSmallPartsNearChangesTakesOnlyWholeSmallComponents) {
     EXPECT_NEAR(before.area() - r.area(), gone, 1e-12) << "step " << step;
   }
   EXPECT_GT(dropped, 20u);
+}
+
+// Region::subtract_all (greedy's private parts, issue 12 §2): a region minus many overlapping
+// squares at once. Oracle: point membership decided by coordinates alone (in the room, not in its
+// hole, in none of the squares) at points off every edge (edges on multiples of 0.1 m, points at
+// 0.05 + 0.1 k), and the area against the same squares subtracted one at a time.
+TEST(RegionSubtractAll, ManyOverlappingSquaresAtOnce) {
+  Rng rng(5);
+  for (bool tiled : {false, true}) {
+    Region room = Region::from_polygon({rect(0, 0, 20, 20), {reversed(rect(8, 8, 12, 12))}});
+    if (tiled) room = lattice_room();  // 900 m^2 with 400 holes, more than kTilingThreshold vertices
+    struct Square {
+      double x0, y0, x1, y1;
+    };
+    std::vector<Square> squares;
+    std::vector<Region> views;
+    for (int k = 0; k < 40; ++k) {
+      const double x = 0.1 * std::floor(rng.uniform(0, 280)), y = 0.1 * std::floor(rng.uniform(0, 280));
+      const double side = 0.1 * std::floor(rng.uniform(5, 40));
+      squares.push_back({x, y, x + side, y + side});
+      views.push_back(Region::from_ring(rect(x, y, x + side, y + side)));
+    }
+    std::vector<const Region*> all;
+    for (const Region& v : views) all.push_back(&v);
+    Region at_once = room, one_by_one = room;
+    at_once.subtract_all(all);
+    for (const Region& v : views) one_by_one.subtract(v);
+    EXPECT_NEAR(at_once.area(), one_by_one.area(), 1e-9) << "tiled " << tiled;
+    EXPECT_NEAR((at_once - one_by_one).area() + (one_by_one - at_once).area(), 0.0, 1e-9);
+    const Region original = tiled ? lattice_room() : room;
+    int inside = 0;
+    for (double x = 0.05; x < 30; x += 0.1)
+      for (double y = 0.05; y < 30; y += 0.1) {
+        bool in = tiled ? original.locate({x, y}) == 1
+                        : x < 20 && y < 20 && !(x > 8 && x < 12 && y > 8 && y < 12);
+        for (const Square& q : squares)
+          if (x > q.x0 && x < q.x1 && y > q.y0 && y < q.y1) in = false;
+        EXPECT_EQ(at_once.locate({x, y}), in ? 1 : -1) << x << "," << y << " tiled " << tiled;
+        inside += in;
+      }
+    EXPECT_GT(inside, 1000);
+  }
+  // Empty operands change nothing.
+  Region r = Region::from_ring(rect(0, 0, 1, 1));
+  const Region none;
+  r.subtract_all({&none});
+  EXPECT_DOUBLE_EQ(r.area(), 1.0);
+  r.subtract_all({});
+  EXPECT_DOUBLE_EQ(r.area(), 1.0);
 }
 
 }  // namespace

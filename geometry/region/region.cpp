@@ -385,16 +385,19 @@ bool Region::on_cut(const GridPoint& a, const GridPoint& b) const {
 }
 
 template <class Op>
-Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) {
-  if (vertex_count() > kTilingThreshold && other.vertex_count() * 4 < vertex_count()) tile();
+Region& Region::apply_piecewise(const std::vector<const Region*>& others, Op op, bool keep_disjoint) {
+  std::size_t other_vertices = 0;
+  for (const Region* other : others) other_vertices += other->vertex_count();
+  if (vertex_count() > kTilingThreshold && other_vertices * 4 < vertex_count()) tile();
   std::vector<Piece> result;
   result.reserve(pieces_.size());
   bool resplit = false;
   for (auto& piece : pieces_) {
     cl::Paths clip;
-    for (const auto& o : other.pieces_)
-      if (o.box.overlaps(piece.box))
-        for (const auto& r : o.rings) clip.push_back(to_path(r));
+    for (const Region* other : others)
+      for (const auto& o : other->pieces_)
+        if (o.box.overlaps(piece.box))
+          for (const auto& r : o.rings) clip.push_back(to_path(r));
     if (clip.empty()) {
       if (keep_disjoint) result.push_back(std::move(piece));
       else note_changed(piece.box);
@@ -538,7 +541,15 @@ Region Region::from_polygons(const std::vector<PolygonWithHoles>& polygons) {
 
 Region& Region::subtract(const Region& other) {
   if (empty() || other.empty()) return *this;
-  return apply_piecewise(other, cl::ctDifference, true);
+  return apply_piecewise({&other}, cl::ctDifference, true);
+}
+
+Region& Region::subtract_all(const std::vector<const Region*>& others) {
+  std::vector<const Region*> nonempty;
+  for (const Region* other : others)
+    if (!other->empty()) nonempty.push_back(other);
+  if (empty() || nonempty.empty()) return *this;
+  return apply_piecewise(nonempty, cl::ctDifference, true);
 }
 
 Region& Region::intersect(const Region& other) {
@@ -547,7 +558,7 @@ Region& Region::intersect(const Region& other) {
     set_untiled({});
     return *this;
   }
-  return apply_piecewise(other, cl::ctIntersection, false);
+  return apply_piecewise({&other}, cl::ctIntersection, false);
 }
 
 Region& Region::unite(const Region& other) {
@@ -662,8 +673,9 @@ const std::vector<Region::Part>& Region::parts_of(const Piece& piece) {
   return *piece.parts;
 }
 
-std::size_t Region::drop_small_parts_near_changes(double max_area) {
+std::size_t Region::drop_small_parts_near_changes(double max_area, Region* dropped_parts) {
   if (!track_changes_) throw std::logic_error("drop_small_parts_near_changes without track_changes");
+  if (dropped_parts) *dropped_parts = Region();
   const __int128 limit = static_cast<__int128>(std::floor(2.0 * max_area * kGridUnitsPerMetre * kGridUnitsPerMetre));
   auto meets_changed = [&](const GridBox& box) {
     for (const auto& b : changed_)
@@ -736,11 +748,13 @@ std::size_t Region::drop_small_parts_near_changes(double max_area) {
     const auto& parts = parts_of(pieces_[i]);
     for (; d < dropped.size() && dropped[d].first == i; ++d)
       for (std::size_t r : parts[dropped[d].second].rings) erase[r] = 1;
-    std::vector<GridRing> rings;
+    std::vector<GridRing> rings, erased;
     for (std::size_t r = 0; r < pieces_[i].rings.size(); ++r)
-      if (!erase[r]) rings.push_back(std::move(pieces_[i].rings[r]));
+      (erase[r] ? erased : rings).push_back(std::move(pieces_[i].rings[r]));
     if (!rings.empty()) result.push_back(make_piece(std::move(rings)));
+    if (dropped_parts) dropped_parts->pieces_.push_back(make_piece(std::move(erased)));
   }
+  if (dropped_parts) dropped_parts->cuts_x_ = cuts_x_, dropped_parts->cuts_y_ = cuts_y_;
   pieces_ = std::move(result);
   if (pieces_.empty()) cuts_x_.clear(), cuts_y_.clear();
   return dropped.size();

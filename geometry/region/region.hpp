@@ -41,6 +41,11 @@ class Region {
   static Region disjoint_union(const std::vector<PolygonWithHoles>& polygons);
 
   Region& subtract(const Region& other);  // this = this \ other
+  // this = this \ (o_1 ∪ ... ∪ o_k), one Clipper operation per tile with the pieces of every o_i
+  // near it (the nonzero rule unites them), instead of k operations each converting the tile
+  // again: greedy's private parts subtract tens of other views (issue 12 §2). The same set as k
+  // subtractions in a row, up to the rounding of new intersection points.
+  Region& subtract_all(const std::vector<const Region*>& others);
   Region& intersect(const Region& other);
   Region& unite(const Region& other);
   friend Region operator-(Region a, const Region& b) { return a.subtract(b); }
@@ -68,9 +73,11 @@ class Region {
   // may join across a tile cut, when no larger part meets that group and the group's area is at
   // most `max_area`: so only components no larger than `max_area` are ever dropped, and one that
   // meets a larger part's box stays (for a later drop, or for components()). Parts are erased
-  // ring by ring, exactly. Returns the number of parts dropped. Cost: the tiles near the changes.
+  // ring by ring, exactly. Returns the number of parts dropped; with `dropped`, also the parts
+  // themselves (on this region's tiles), for a caller that logs what left U (greedy). Cost: the
+  // tiles near the changes.
   void track_changes();
-  std::size_t drop_small_parts_near_changes(double max_area);
+  std::size_t drop_small_parts_near_changes(double max_area, Region* dropped = nullptr);
 
   // Minkowski difference with a disk of `radius` (robot-radius shrink, ALGORITHMS.md §1); the disk
   // is approximated by arcs whose chords deviate at most `arc_tolerance` metres from the circle.
@@ -133,7 +140,7 @@ class Region {
   void tile();
   bool on_cut(const GridPoint& a, const GridPoint& b) const;  // edge ab lies along a tile cut
   template <class Op>
-  Region& apply_piecewise(const Region& other, Op op, bool keep_disjoint);
+  Region& apply_piecewise(const std::vector<const Region*>& others, Op op, bool keep_disjoint);
 
   std::vector<Piece> pieces_;
   // Coordinates of the tile cuts, chosen so that no vertex of the region lay on one when it was tiled: an edge
