@@ -56,8 +56,18 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
     left_vertices.push_back(r.vertex_count());
     left_u.push_back(std::move(r));
   };
-  auto drop_slivers = [&] {
-    Region dropped = drop_slivers_by_subtraction(uncovered, options.area_tolerance);
+  // Slivers are dropped where U changed since the last drop (Region::drop_small_parts_near_changes,
+  // RDS's drop): the components of all of U, every 64 guards and after every round, were 25 % of
+  // greedy's time on 2p04 at d = 5 (perf). A sliver that meets a larger part's tile box survives
+  // that drop; a round that places no guard (its samples all fell in such slivers) drops by
+  // components, as before.
+  uncovered.track_changes();
+  auto drop_slivers = [&](bool by_components) {
+    Region dropped;
+    if (by_components)
+      dropped = drop_slivers_by_subtraction(uncovered, options.area_tolerance);
+    else
+      uncovered.drop_small_parts_near_changes(options.area_tolerance, &dropped);
     if (!dropped.empty()) log_left(std::move(dropped));
   };
   auto add_candidate = [&](Point g) -> std::size_t {
@@ -85,6 +95,7 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
                              " m^2 still uncovered",
                          {{"guards", guards.size()}});
     // Dual samples: points of U, and for each, candidate guards that see it.
+    const std::size_t guards_before = guards.size();
     const std::vector<Point> dual = uncovered.random_interior_points(rng, static_cast<std::size_t>(options.samples));
     std::vector<std::size_t> own;  // each dual sample's own candidate (the sample as a guard)
     for (const Point& q : dual) {
@@ -120,8 +131,13 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
       if (pending > uncovered.vertex_count()) {
         c.in_u.intersect(uncovered);
       } else {
+        // One operation for all of them (Region::subtract_all): the entries are pieces of U that
+        // left it at different times, so their interiors are disjoint and Clipper has no
+        // intersections between them to find.
+        std::vector<const Region*> since;
         for (std::size_t t = c.seen; t < left_u.size(); ++t)
-          if (left_box[t].overlaps(box)) c.in_u.subtract(left_u[t]);
+          if (left_box[t].overlaps(box)) since.push_back(&left_u[t]);
+        c.in_u.subtract_all(since);
       }
       c.seen = left_u.size();
       c.gain = c.in_u.area();
@@ -140,9 +156,9 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
       uncovered.subtract(c.view);
       log_left(std::move(c.in_u));
       c.in_u = Region();
-      if (++since_slivers % 64 == 0) drop_slivers();
+      if (++since_slivers % 64 == 0) drop_slivers(false);
     }
-    drop_slivers();
+    drop_slivers(guards.size() == guards_before);
   }
   cover.candidates = pool.size();
   for (const std::size_t i : chosen) cover.views.push_back(std::move(pool[i].view));
@@ -166,7 +182,9 @@ class GuardSet {
     for (const Region& v : views_) boxes_.push_back(v.bbox());
     alive_.assign(at_.size(), true);
     private_.resize(at_.size());
+    part_boxes_.resize(at_.size());
     clean_.assign(at_.size(), false);
+    shrunk_.assign(at_.size(), false);
     generation_.assign(at_.size(), 0);
   }
   std::size_t size() const { return at_.size(); }
@@ -175,7 +193,10 @@ class GuardSet {
   const Region& view(std::size_t i) const { return views_[i]; }
 
   // `region` minus every alive view except those of `excluded`, nearest to `centre` first; stops
-  // as soon as what is left is at most ε_A (then the caller only needs to know that).
+  // as soon as what is left is at most ε_A (then the caller only needs to know that). One view at
+  // a time: subtracting them in batches of 2, 4, 8, ... (Region::subtract_all) made pruning on
+  // 2p01 at d = inf 2-4 times slower, as Clipper then also intersects the overlapping views with
+  // each other, where one at a time each meets only what is left of the region.
   Region seen_by_none_else(Region region, Point centre, std::size_t excluded_a, std::size_t excluded_b,
                            WorkCounters& work) const {
     geometry::BBox box = region.bbox();
@@ -195,8 +216,20 @@ class GuardSet {
   }
   // What guard i alone sees (empty when at most ε_A), recomputed only after a change near it.
   const Region& private_part(std::size_t i, WorkCounters& work) {
-    if (!clean_[i]) private_[i] = seen_by_none_else(views_[i], at_[i], i, i, work), clean_[i] = true, ++generation_[i];
+    if (!clean_[i]) {
+      private_[i] = seen_by_none_else(views_[i], at_[i], i, i, work);
+      part_boxes_[i] = private_[i].bbox();
+      clean_[i] = true, shrunk_[i] = false, ++generation_[i];
+    }
     return private_[i];
+  }
+  // The private part, or the one last computed if only removals came near guard i since: those
+  // can only grow it, so the old part is a subset of the current one, and a subset is all that a
+  // new guard's first test needs (a guard that does not see all of it does not see the current
+  // part either). Recomputing every part a removal touched (at d = inf, every part) was 40 % of
+  // the swap pass on 2p01 at d = inf; drawing their anchors again 44 % on 2p04 at d = 5.
+  const Region& part_or_subset(std::size_t i, WorkCounters& work) {
+    return shrunk_[i] || generation_[i] == 0 ? private_part(i, work) : private_[i];
   }
   // The private part as last computed, perhaps before changes nearby: the swaps' filters use it
   // (anchors, the first test of a new guard), never a decision that coverage rests on. Recomputing
@@ -209,7 +242,7 @@ class GuardSet {
   std::uint64_t generation(std::size_t i) const { return generation_[i]; }
   void remove(std::size_t i) {
     alive_[i] = false;
-    touch(boxes_[i]);
+    touch(boxes_[i], false);
   }
   std::size_t add(Point g, Region view) {
     at_.push_back(g);
@@ -217,9 +250,11 @@ class GuardSet {
     views_.push_back(std::move(view));
     alive_.push_back(true);
     private_.emplace_back();
+    part_boxes_.emplace_back();
     clean_.push_back(false);
+    shrunk_.push_back(false);
     generation_.push_back(0);
-    touch(boxes_.back());
+    touch(boxes_.back(), true);
     return at_.size() - 1;
   }
   std::vector<Point> alive_guards() const {
@@ -230,17 +265,25 @@ class GuardSet {
   }
 
  private:
-  // A guard's private part can change only if its view meets the view that came or went.
-  void touch(const geometry::BBox& box) {
-    for (std::size_t k = 0; k < at_.size(); ++k)
-      if (clean_[k] && boxes_[k].overlaps(box)) clean_[k] = false;
+  // A guard's private part can change only if its view meets the view that came or went; it can
+  // shrink only if a view came, and a part known exactly only if the view that came meets the
+  // part itself (at d = inf every view's box meets every other's, but few meet a private part).
+  void touch(const geometry::BBox& box, bool added) {
+    for (std::size_t k = 0; k < at_.size(); ++k) {
+      if (!boxes_[k].overlaps(box)) continue;
+      if (added && clean_[k] && !part_boxes_[k].overlaps(box)) continue;
+      clean_[k] = false;
+      if (added) shrunk_[k] = true;
+    }
   }
   std::vector<Point> at_;
   std::vector<Region> views_;
   std::vector<geometry::BBox> boxes_;
   std::vector<bool> alive_;
   std::vector<Region> private_;
+  std::vector<geometry::BBox> part_boxes_;  // of private_, as last computed
   std::vector<bool> clean_;
+  std::vector<bool> shrunk_;  // a view came near guard i since its part was computed
   std::vector<std::uint64_t> generation_;
   double tol_;
 };
@@ -306,8 +349,8 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
   };
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!set.alive(i)) continue;
-    // Removals and additions elsewhere may have emptied i's private part.
-    if (set.private_part(i, work).empty()) {
+    // Additions elsewhere may have emptied i's private part (removals only grow it).
+    if (set.part_or_subset(i, work).empty() && set.private_part(i, work).empty()) {
       set.remove(i), ++out.pruned;
       continue;
     }
@@ -329,7 +372,7 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
       ++out.tries;
       // A candidate must see both private parts (small, cached) before the pair's joint
       // private part P, which also holds what only i and j see, is computed and tested.
-      const Region& part_i = set.private_part(i, work);
+      const Region& part_i = set.part_or_subset(i, work);
       const Region& part_j = set.last_private_part(j, work);
       bool swapped = false;
       for (const Point& g : where.random_interior_points(rng, static_cast<std::size_t>(candidates))) {
