@@ -56,15 +56,15 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
     left_vertices.push_back(r.vertex_count());
     left_u.push_back(std::move(r));
   };
-  // Slivers are dropped where U changed since the last drop (Region::drop_small_parts_near_changes,
-  // RDS's drop): the components of all of U, every 64 guards and after every round, were 25 % of
-  // greedy's time on 2p04 at d = 5 (perf). A sliver that meets a larger part's tile box survives
-  // that drop; a round that places no guard (its samples all fell in such slivers) drops by
-  // components, as before.
-  uncovered.track_changes();
+  // Incremental: slivers are dropped where U changed since the last drop
+  // (Region::drop_small_parts_near_changes, RDS's drop): the components of all of U, every 64
+  // guards and after every round, were 25 % of greedy's time on 2p04 at d = 5 (perf). A sliver
+  // that meets a larger part's tile box survives that drop; a round that places no guard (its
+  // samples all fell in such slivers) drops by components.
+  if (options.incremental) uncovered.track_changes();
   auto drop_slivers = [&](bool by_components) {
     Region dropped;
-    if (by_components)
+    if (by_components || !options.incremental)
       dropped = drop_slivers_by_subtraction(uncovered, options.area_tolerance);
     else
       uncovered.drop_small_parts_near_changes(options.area_tolerance, &dropped);
@@ -130,6 +130,9 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
       ++work.boolean_ops;
       if (pending > uncovered.vertex_count()) {
         c.in_u.intersect(uncovered);
+      } else if (!options.incremental) {
+        for (std::size_t t = c.seen; t < left_u.size(); ++t)
+          if (left_box[t].overlaps(box)) c.in_u.subtract(left_u[t]);
       } else {
         // One operation for all of them (Region::subtract_all): the entries are pieces of U that
         // left it at different times, so their interiors are disjoint and Clipper has no
@@ -461,7 +464,7 @@ class GreedyPlanner final : public GuardPlanner {
     Region uncovered = input.workspace.region;  // U ← W
     drop_slivers_by_subtraction(uncovered, tol);
     GreedyCover cover = cover_greedily(input.index, input.range, std::move(uncovered),
-                                       {samples, per_sample, max_rounds, tol, "greedy"}, rng, work);
+                                       {samples, per_sample, max_rounds, tol, "greedy", true}, rng, work);
     std::vector<Point>& guards = cover.guards;
 
     // Pruning: a guard whose view the other guards see entirely adds nothing; the last chosen

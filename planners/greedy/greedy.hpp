@@ -29,6 +29,11 @@ struct GreedyOptions {
   int max_rounds = 100000;
   double area_tolerance = geometry::kDefaultAreaTolerance;  // ε_A: U is empty when its area is below it
   std::string name = "greedy";  // names the caller in the PlannerError of a stuck run
+  // Drop slivers only near U's changes and subtract the log of what left U in one operation (the
+  // planner: its time on large maps, issue 12 §2). Off, the sliver drop takes the components of
+  // all of U and the log goes one entry at a time: the repair (planners/repair, whose U is small)
+  // keeps the guards that the plans recorded so far hold.
+  bool incremental = false;
 };
 struct GreedyCover {
   std::vector<Point> guards;           // in the order chosen
