@@ -511,3 +511,127 @@ TEST(RegionChanges, DropSmallPartsNearChangesTakesOnlyWholeSmallComponents) {
 
 }  // namespace
 }  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+// The lattice room tiled (a 0.1 m strip cut around its border), then cut by horizontal strips in
+// the gaps between hole rows and one vertical strip between hole columns into bands whose areas
+// are known by hand (the band's rectangle less 0.04 m^2 per hole in it). Oracle: those areas and
+// which band a point lies in, from the coordinates alone.
+TEST(RegionComponentsKeepingTiles, BandsOfTheLatticeRoomAreItsComponents) {
+  Region r = lattice_room();
+  r.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+  ASSERT_GT(r.tile_count(), 1u);
+  const std::vector<double> cuts_y = {2.0 + 1.4 * 3, 2.0 + 1.4 * 8, 2.0 + 1.4 * 13};  // strips 0.2 m wide
+  for (double y : cuts_y) r.subtract(Region::from_ring(rect(-1, y, 31, y + 0.2)));
+  r.subtract(Region::from_ring(rect(14.95, -1, 15.15, 31)));
+  // Band (row k, side s): y from ys[k] to ys[k + 1], x from xs[s] to xs[s + 1].
+  const std::vector<double> ys = {0.1, cuts_y[0], cuts_y[0] + 0.2, cuts_y[1], cuts_y[1] + 0.2, cuts_y[2], cuts_y[2] + 0.2, 29.9};
+  const std::vector<double> xs = {0.1, 14.95, 15.15, 29.9};
+  auto label = [&](Point p) {  // -1 outside every band, else 2 k + s
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+        if (p.x >= 1.3 + 1.4 * i && p.x <= 1.5 + 1.4 * i && p.y >= 1.3 + 1.4 * j && p.y <= 1.5 + 1.4 * j) return -1;
+    for (int k = 0; k < 4; ++k)
+      for (int s = 0; s < 2; ++s)
+        if (p.y > ys[2 * k] && p.y < ys[2 * k + 1] && p.x > xs[2 * s] && p.x < xs[2 * s + 1]) return 2 * k + s;
+    return -1;
+  };
+  auto band_area = [&](int k, int s) {
+    const double x0 = xs[2 * s], x1 = xs[2 * s + 1], y0 = ys[2 * k], y1 = ys[2 * k + 1];
+    int holes = 0;
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j) holes += 1.3 + 1.4 * i > x0 && 1.5 + 1.4 * i < x1 && 1.3 + 1.4 * j > y0 && 1.5 + 1.4 * j < y1;
+    return (x1 - x0) * (y1 - y0) - 0.04 * holes;
+  };
+  const double total = r.area();
+  const std::size_t tiles = r.tile_count();
+  std::vector<Region> parts = std::move(r).components_keeping_tiles();
+  EXPECT_TRUE(r.empty());
+  ASSERT_EQ(parts.size(), 8u);
+  std::vector<int> label_of(parts.size(), -1);
+  double sum = 0;
+  std::size_t tiles_after = 0;
+  for (std::size_t c = 0; c < parts.size(); ++c) {
+    sum += parts[c].area();
+    tiles_after += parts[c].tile_count();
+    EXPECT_GT(parts[c].tile_count(), 1u) << c;  // the tiles are kept
+    Rng rng(c + 1);
+    const Point p = parts[c].random_interior_points(rng, 1)[0];
+    label_of[c] = label(p);
+    ASSERT_GE(label_of[c], 0) << p.x << "," << p.y;
+    EXPECT_NEAR(parts[c].area(), band_area(label_of[c] / 2, label_of[c] % 2), 1e-9) << label_of[c];
+  }
+  EXPECT_NEAR(sum, total, 1e-9);
+  EXPECT_GE(tiles_after, tiles);
+  std::sort(label_of.begin(), label_of.end());
+  EXPECT_EQ(std::unique(label_of.begin(), label_of.end()), label_of.end());  // each band once
+  // Point membership: a point lies in the one component of its band, in none off the bands.
+  Rng rng(17);
+  for (int i = 0; i < 3000; ++i) {
+    const Point p{rng.uniform(0, 30), rng.uniform(0, 30)};
+    const int want = label(p);
+    if (want < 0 && (p.x < 0.1 || p.x > 29.9 || p.y < 0.1 || p.y > 29.9)) continue;
+    int inside = 0, where = -1;
+    for (std::size_t c = 0; c < parts.size(); ++c)
+      if (parts[c].locate(p) > 0) ++inside, where = static_cast<int>(c);
+    if (want < 0) {
+      EXPECT_EQ(inside, 0) << p.x << "," << p.y;
+    } else {
+      ASSERT_EQ(inside, 1) << p.x << "," << p.y;
+      Rng again(where + 1);
+      EXPECT_EQ(label(parts[where].random_interior_points(again, 1)[0]), want) << p.x << "," << p.y;
+    }
+  }
+}
+
+// Random cuts (squares, thin strips, frames that leave islands) in the tiled lattice room: after
+// each, the components kept tiled have the areas of components() (the strictly simple union of
+// the merged rings, another algorithm), and every interior point of one lies in it alone.
+TEST(RegionComponentsKeepingTiles, MatchTheComponentsOfTheMergedRegion) {
+  Region r = lattice_room();
+  r.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+  ASSERT_GT(r.tile_count(), 1u);
+  Rng rng(23);
+  std::size_t most = 0;
+  for (int step = 0; step < 60; ++step) {
+    const double x = rng.uniform(0.5, 29), y = rng.uniform(0.5, 29);
+    if (step % 3 == 0) {
+      const bool across = rng.uniform01() < 0.5;
+      const double length = rng.uniform(2, 20), width = rng.uniform(0.01, 0.3);
+      r.subtract(Region::from_ring(across ? rect(x - length / 2, y, x + length / 2, y + width)
+                                          : rect(x, y - length / 2, x + width, y + length / 2)));
+    } else if (step % 3 == 1) {
+      const double outer = rng.uniform(0.3, 2), inner = rng.uniform(0.05, 0.25) * outer;
+      r.subtract(Region::from_polygon({rect(x - outer, y - outer, x + outer, y + outer),
+                                       {reversed(rect(x - inner, y - inner, x + inner, y + inner))}}));
+    } else {
+      const double s = rng.uniform(0.2, 1.5);
+      r.subtract(Region::from_ring(rect(x, y, x + s, y + s)));
+    }
+    std::vector<double> want;
+    for (const auto& c : r.components()) want.push_back(geometry::area(c));
+    const std::vector<Region> parts = Region(r).components_keeping_tiles();
+    std::vector<double> got;
+    for (const Region& c : parts) got.push_back(c.area());
+    std::sort(want.begin(), want.end());
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got.size(), want.size()) << "step " << step;
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-9) << "step " << step;
+    most = std::max(most, parts.size());
+    for (std::size_t c = 0; c < parts.size(); ++c) {
+      Rng draw(step * 100 + c);
+      for (Point p : parts[c].random_interior_points(draw, 3)) {
+        int inside = 0;
+        for (const Region& other : parts) inside += other.locate(p) > 0;
+        EXPECT_LE(inside, 1) << "step " << step;
+        EXPECT_GE(parts[c].locate(p), 0) << "step " << step;
+      }
+    }
+  }
+  EXPECT_GT(most, 5u);  // the frames did leave islands
+}
+
+}  // namespace
+}  // namespace vigil::test

@@ -295,7 +295,7 @@ Point Region::from_grid(GridPoint g) {
 }
 
 Region::Piece Region::make_piece(std::vector<GridRing> rings) {
-  Piece piece{std::move(rings), {}, {}, 0, {}};
+  Piece piece{std::move(rings), {}, {}, 0, {}, {}};
   for (const auto& r : piece.rings) {
     piece.twice_area += twice_area(r);
     for (const auto& g : r) {
@@ -389,7 +389,7 @@ Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) 
   if (vertex_count() > kTilingThreshold && other.vertex_count() * 4 < vertex_count()) tile();
   std::vector<Piece> result;
   result.reserve(pieces_.size());
-  bool resplit = false;
+  std::vector<std::int64_t> new_cuts_x, new_cuts_y;
   for (auto& piece : pieces_) {
     cl::Paths clip;
     for (const auto& o : other.pieces_)
@@ -412,17 +412,27 @@ Region& Region::apply_piecewise(const Region& other, Op op, bool keep_disjoint) 
       part.set_untiled(std::move(rings));
       part.tile();
       for (auto& p : part.pieces_) result.push_back(std::move(p));
-      cuts_x_.insert(cuts_x_.end(), part.cuts_x_.begin(), part.cuts_x_.end());
-      cuts_y_.insert(cuts_y_.end(), part.cuts_y_.begin(), part.cuts_y_.end());
-      resplit = true;
+      new_cuts_x.insert(new_cuts_x.end(), part.cuts_x_.begin(), part.cuts_x_.end());
+      new_cuts_y.insert(new_cuts_y.end(), part.cuts_y_.begin(), part.cuts_y_.end());
       continue;
     }
     result.push_back(make_piece(std::move(rings)));
   }
   pieces_ = std::move(result);
-  if (resplit) {
+  if (!new_cuts_x.empty() || !new_cuts_y.empty()) {
     // New cuts can make an edge of another piece a cut edge: its border edges are measured again.
-    for (auto& piece : pieces_) piece.border.reset();
+    // Only a piece whose box spans a new cut can have an edge along it (all of them were reset
+    // before: per resplit, every tile's border was rebuilt, which BP's per-tile frontier felt).
+    auto spans = [](const std::vector<std::int64_t>& cuts, std::int64_t lo, std::int64_t hi) {
+      for (const std::int64_t c : cuts)
+        if (lo <= c && c <= hi) return true;
+      return false;
+    };
+    for (auto& piece : pieces_)
+      if (spans(new_cuts_x, piece.box.xmin, piece.box.xmax) || spans(new_cuts_y, piece.box.ymin, piece.box.ymax))
+        piece.border.reset();
+    cuts_x_.insert(cuts_x_.end(), new_cuts_x.begin(), new_cuts_x.end());
+    cuts_y_.insert(cuts_y_.end(), new_cuts_y.begin(), new_cuts_y.end());
     std::sort(cuts_x_.begin(), cuts_x_.end());
     std::sort(cuts_y_.begin(), cuts_y_.end());
     cuts_x_.erase(std::unique(cuts_x_.begin(), cuts_x_.end()), cuts_x_.end());
@@ -599,6 +609,157 @@ std::vector<Region> Region::component_regions() const {
     out.push_back(std::move(r));
   }
   return out;
+}
+
+// An axis-parallel edge of a piece: the line it runs along (x of a vertical edge, y of a
+// horizontal one), its extent along that line, the side of the line the region lies on (the left
+// of the edge's direction: outer rings are counterclockwise, holes clockwise), and its part.
+struct Region::AxisEdge {
+  bool vertical = false;
+  bool low_side = false;  // the region lies at smaller x (vertical) or smaller y (horizontal)
+  std::uint32_t part = 0;
+  std::int64_t line = 0, lo = 0, hi = 0;
+};
+
+const std::vector<Region::AxisEdge>& Region::axis_edges_of(const Piece& piece) {
+  if (!piece.axis_edges) {
+    auto edges = std::make_shared<std::vector<AxisEdge>>();
+    const auto& parts = parts_of(piece);
+    constexpr std::uint32_t kNone = UINT32_MAX;
+    std::vector<std::uint32_t> part_of_ring(piece.rings.size(), kNone);
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      for (std::size_t r : parts[k].rings) part_of_ring[r] = static_cast<std::uint32_t>(k);
+    for (std::size_t r = 0; r < piece.rings.size(); ++r) {
+      if (part_of_ring[r] == kNone) continue;  // a ring of zero area belongs to no part
+      const auto& ring = piece.rings[r];
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const GridPoint a = ring[i], b = ring[(i + 1) % ring.size()];
+        if (a.x == b.x && a.y != b.y)
+          edges->push_back({true, b.y > a.y, part_of_ring[r], a.x, std::min(a.y, b.y), std::max(a.y, b.y)});
+        else if (a.y == b.y && a.x != b.x)
+          edges->push_back({false, b.x < a.x, part_of_ring[r], a.y, std::min(a.x, b.x), std::max(a.x, b.x)});
+      }
+    }
+    piece.axis_edges = std::move(edges);
+  }
+  return *piece.axis_edges;
+}
+
+std::vector<Region> Region::components_keeping_tiles() && {
+  std::vector<Region> out;
+  if (pieces_.empty()) return out;
+  std::vector<std::size_t> first(pieces_.size() + 1, 0);  // global id of a piece's first part
+  for (std::size_t i = 0; i < pieces_.size(); ++i) first[i + 1] = first[i] + parts_of(pieces_[i]).size();
+  std::vector<std::size_t> parent(first.back());
+  for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = k;
+  auto find = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  auto join = [&](std::size_t a, std::size_t b) {  // the smaller id becomes the root
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  struct Edge {
+    AxisEdge e;
+    std::size_t id;
+  };
+  std::vector<Edge> edges;
+  for (std::size_t i = 0; i < pieces_.size(); ++i)
+    for (const AxisEdge& e : axis_edges_of(pieces_[i])) edges.push_back({e, first[i] + e.part});
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return std::tie(x.e.vertical, x.e.line, x.e.lo, x.e.hi, x.id) < std::tie(y.e.vertical, y.e.line, y.e.lo, y.e.hi, y.id);
+  });
+  // On one line, sorted by where they start: an edge overlaps the later ones that start before it
+  // ends. Edges on the same side of a line never overlap (their parts would overlap), so the scan
+  // meets only the few of the other side.
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const AxisEdge& e = edges[i].e;
+    for (std::size_t j = i + 1; j < edges.size(); ++j) {
+      const AxisEdge& f = edges[j].e;
+      if (f.vertical != e.vertical || f.line != e.line || f.lo >= e.hi) break;
+      if (f.low_side != e.low_side) join(edges[i].id, edges[j].id);
+    }
+  }
+  // Components in the order of their first part; a piece goes whole to its component, or is
+  // split into one piece per component it holds parts of (rings in their order).
+  std::vector<std::size_t> index(parent.size(), SIZE_MAX);  // root -> component
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < parent.size(); ++k)
+    if (find(k) == k) index[k] = count++;
+  if (count == 0) {  // only rings of zero area
+    *this = Region();
+    return out;
+  }
+  if (count == 1) {
+    out.push_back(std::move(*this));
+    *this = Region();
+    return out;
+  }
+  std::vector<std::vector<Piece>> pieces(count);
+  std::vector<GridBox> boxes(count);
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    Piece& piece = pieces_[i];
+    const auto& parts = parts_of(piece);
+    if (parts.empty()) continue;
+    const std::size_t c0 = index[find(first[i])];
+    bool whole = true;
+    for (std::size_t k = 1; k < parts.size() && whole; ++k) whole = index[find(first[i] + k)] == c0;
+    auto grow = [&](std::size_t c, const GridBox& b) {
+      GridBox& box = boxes[c];
+      box.xmin = std::min(box.xmin, b.xmin), box.xmax = std::max(box.xmax, b.xmax);
+      box.ymin = std::min(box.ymin, b.ymin), box.ymax = std::max(box.ymax, b.ymax);
+    };
+    if (whole) {
+      grow(c0, piece.box);
+      pieces[c0].push_back(std::move(piece));
+      continue;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> ring_component;  // (component, ring)
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      for (std::size_t r : parts[k].rings) ring_component.emplace_back(index[find(first[i] + k)], r);
+    std::sort(ring_component.begin(), ring_component.end());
+    for (std::size_t a = 0; a < ring_component.size();) {
+      const std::size_t c = ring_component[a].first;
+      std::vector<GridRing> rings;
+      for (; a < ring_component.size() && ring_component[a].first == c; ++a)
+        rings.push_back(std::move(piece.rings[ring_component[a].second]));
+      Piece split = make_piece(std::move(rings));
+      grow(c, split.box);
+      pieces[c].push_back(std::move(split));
+    }
+  }
+  // Each component keeps the cuts that cross its box: only those can hold an edge of its pieces.
+  auto cuts_within = [](const std::vector<std::int64_t>& cuts, std::int64_t lo, std::int64_t hi) {
+    return std::vector<std::int64_t>(std::lower_bound(cuts.begin(), cuts.end(), lo), std::upper_bound(cuts.begin(), cuts.end(), hi));
+  };
+  for (std::size_t c = 0; c < count; ++c) {
+    Region r;
+    r.pieces_ = std::move(pieces[c]);
+    r.cuts_x_ = cuts_within(cuts_x_, boxes[c].xmin, boxes[c].xmax);
+    r.cuts_y_ = cuts_within(cuts_y_, boxes[c].ymin, boxes[c].ymax);
+    out.push_back(std::move(r));
+  }
+  *this = Region();
+  return out;
+}
+
+std::vector<std::shared_ptr<const Region::BorderEdges>> Region::border_by_tile() const {
+  std::vector<std::shared_ptr<const BorderEdges>> out;
+  out.reserve(pieces_.size());
+  for (const auto& piece : pieces_) {
+    border_of(piece);
+    out.push_back(piece.border);
+  }
+  return out;
+}
+
+double Region::farthest_vertex_distance(Point p) const {
+  double farthest = 0;
+  for (const auto& piece : pieces_)
+    for (const auto& r : piece.rings)
+      for (const auto& g : r) farthest = std::max(farthest, distance(p, from_grid(g)));
+  return farthest;
 }
 
 void Region::track_changes() {
@@ -802,10 +963,6 @@ int Region::locate(Point p) const {
 
 namespace {
 
-struct BorderEdge {
-  Point a, b;
-};
-
 // A point uniform by arc length over groups of edges (a region's pieces, a polyline set's lines),
 // given each group's edge lengths in order: s = u · (total length), the first edge whose running
 // length exceeds s (else the last), and the fraction t of the way along it. The running sum adds
@@ -854,11 +1011,6 @@ double Region::border_length() const {
       }
   return length;
 }
-
-struct Region::BorderEdges {
-  std::vector<BorderEdge> edges;
-  std::vector<double> lengths;
-};
 
 const Region::BorderEdges& Region::border_of(const Piece& piece) const {
   if (!piece.border) {

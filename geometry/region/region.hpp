@@ -56,6 +56,15 @@ class Region {
   // that touch at a single vertex are reported separately, as Clipper's strictly simple output does.
   std::vector<PolygonWithHoles> components() const;
   std::vector<Region> component_regions() const;
+  // The same components without merging the tiles (BP's uncovered components at d = 1 m, issue 11
+  // §1): each keeps the tiles of this region that it occupies (a tile shared by several is split
+  // by its parts, an outer ring with its holes), so the next subtraction clips only the tiles near
+  // it. Two parts of different tiles belong together where an edge of one and an edge of the other
+  // run along the same axis-parallel line in opposite directions and overlap over a positive
+  // length (tiles meet only along cuts); parts that touch at a point stay apart, as in components().
+  // Ordered by their first tile and part; the region is left empty. Cost: the region's parts and
+  // the axis-parallel edges of its tiles (each tile's edges listed once, when the tile is made).
+  std::vector<Region> components_keeping_tiles() &&;
 
   // Drops components whose area is at most `min_area` (ALGORITHMS.md §1 sliver tolerance).
   Region& drop_slivers(double min_area);
@@ -81,6 +90,20 @@ class Region {
 
   // Total length of all boundary rings (m), and a point drawn uniformly by arc length on them.
   double border_length() const;
+  // The border edges of one tile (the edges not along a tile cut), in ring order, with their
+  // lengths; built once per tile and shared while the tile and the cuts stay as they are, so a
+  // caller may key its own per-tile data on the pointer (BP's frontier, issue 11 §1).
+  struct BorderEdge {
+    Point a, b;
+  };
+  struct BorderEdges {
+    std::vector<BorderEdge> edges;
+    std::vector<double> lengths;
+  };
+  std::vector<std::shared_ptr<const BorderEdges>> border_by_tile() const;
+  // max |p v| over the vertices v of the region (tile cuts add only points on its edges, which
+  // are never farther than an edge's ends; up to the grid rounding of those points).
+  double farthest_vertex_distance(Point p) const;
   Point random_border_point(Rng& rng) const;
   // Points drawn uniformly by area (the region is triangulated once per call).
   std::vector<Point> random_interior_points(Rng& rng, std::size_t count) const;
@@ -102,9 +125,8 @@ class Region {
     std::int64_t xmin = INT64_MAX, ymin = INT64_MAX, xmax = INT64_MIN, ymax = INT64_MIN;
     bool overlaps(const GridBox& o) const { return !(o.xmin > xmax || o.xmax < xmin || o.ymin > ymax || o.ymax < ymin); }
   };
-  // The border edges of one piece (those not along a tile cut) in ring order, with their lengths.
-  struct BorderEdges;
-  struct Part;  // an outer ring of a piece with its holes, see parts_of
+  struct Part;      // an outer ring of a piece with its holes, see parts_of
+  struct AxisEdge;  // an axis-parallel edge of a piece, see axis_edges_of
   // The region inside one tile (or all of it when untiled). Rings are oriented: outer rings have
   // positive area, holes negative. `border` is built by the first random_border_point that needs
   // it and kept while the piece and the cuts are unchanged (a new piece starts without one, and
@@ -115,6 +137,7 @@ class Region {
     mutable std::shared_ptr<const BorderEdges> border;
     __int128 twice_area = 0;  // of all rings, exact: area() sums tiles instead of every vertex
     mutable std::shared_ptr<const std::vector<Part>> parts;  // built by parts_of
+    mutable std::shared_ptr<const std::vector<AxisEdge>> axis_edges;  // built by axis_edges_of
   };
   // An outer ring of a piece with the holes in it (indices into the piece's rings).
   struct Part {
@@ -123,6 +146,7 @@ class Region {
     GridBox box;
   };
   static const std::vector<Part>& parts_of(const Piece& piece);
+  static const std::vector<AxisEdge>& axis_edges_of(const Piece& piece);
   const BorderEdges& border_of(const Piece& piece) const;
   static Piece make_piece(std::vector<GridRing> rings);
   void set_untiled(std::vector<GridRing> rings);
