@@ -5,10 +5,13 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
+#include <unordered_map>
 
 #include "common/clock.hpp"
 #include "common/random.hpp"
 #include "geometry/region/region.hpp"
+#include "geometry/visibility/coverage.hpp"
 
 namespace vigil::planners {
 
@@ -74,40 +77,153 @@ class WallIndex {
   std::vector<std::vector<std::size_t>> buckets_;
 };
 
-// One uncovered component with the parts of its border a point may be drawn from.
-struct Component {
-  Region region;
+// The guards placed so far in a bucket grid, for §6.7's "the nearest guard that sees p": cells
+// are scanned in rings outwards from p, within the box of p's view only (a guard outside it cannot
+// see p), until no cell left can hold a nearer guard. The guard found is the one a scan of every
+// guard finds: the least distance among those accepted, then the least index (the scan of all
+// guards per small-region call was 53 % of BP at d = 1 m, issue 11 §1).
+class GuardGrid {
+ public:
+  GuardGrid(const geometry::BBox& box, double range) : box_(box) {
+    if (box_.empty()) box_ = {0, 0, 0, 0};
+    const double span = std::max({box_.width(), box_.height(), 1e-3});
+    cell_ = std::max(std::isfinite(range) ? range : span / 64, span / 1024);
+    nx_ = std::max(1, static_cast<int>(std::ceil(box_.width() / cell_)) + 1);
+    ny_ = std::max(1, static_cast<int>(std::ceil(box_.height() / cell_)) + 1);
+    cells_.resize(static_cast<std::size_t>(nx_) * ny_);
+  }
+  void add(Point g, std::size_t index) { cells_[key(cell_x(g.x), cell_y(g.y))].push_back(index); }
+
+  // The least (|g p|, index) over the guards g in `window` that `accept` takes, or -1.
+  template <class Accept>
+  int nearest(Point p, const geometry::BBox& window, const std::vector<Point>& guards, Accept accept) const {
+    const int cx = cell_x(p.x), cy = cell_y(p.y);
+    const int wx0 = cell_x(window.xmin), wx1 = cell_x(window.xmax), wy0 = cell_y(window.ymin), wy1 = cell_y(window.ymax);
+    int best_index = -1;
+    double best = std::numeric_limits<double>::infinity();
+    auto scan = [&](int x, int y) {
+      if (x < wx0 || x > wx1 || y < wy0 || y > wy1) return;
+      for (const std::size_t i : cells_[key(x, y)]) {
+        const double dist = geometry::distance(guards[i], p);
+        if ((dist < best || (dist == best && static_cast<int>(i) < best_index)) && accept(i))
+          best = dist, best_index = static_cast<int>(i);
+      }
+    };
+    for (int r = 0;; ++r) {
+      if (cx - r < wx0 && cx + r > wx1 && cy - r < wy0 && cy + r > wy1) break;  // the window is done
+      if (r == 0) {
+        scan(cx, cy);
+      } else {
+        for (int x = cx - r; x <= cx + r; ++x) scan(x, cy - r), scan(x, cy + r);
+        for (int y = cy - r + 1; y <= cy + r - 1; ++y) scan(cx - r, y), scan(cx + r, y);
+      }
+      // Every cell beyond ring r is more than r cells' widths from p.
+      if (best_index >= 0 && best < r * cell_) break;
+    }
+    return best_index;
+  }
+
+ private:
+  int cell_x(double x) const { return std::clamp(static_cast<int>(std::floor((x - box_.xmin) / cell_)), 0, nx_ - 1); }
+  int cell_y(double y) const { return std::clamp(static_cast<int>(std::floor((y - box_.ymin) / cell_)), 0, ny_ - 1); }
+  std::size_t key(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
+  geometry::BBox box_;
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<std::size_t>> cells_;
+};
+
+// The border edges of an uncovered component, or of one tile of it, with the frontier among them.
+struct TileEdges {
+  std::shared_ptr<const Region::BorderEdges> key;  // the tile's border (tiled components only)
   std::vector<std::pair<Point, Point>> frontier;  // border edges not on ∂W
   std::vector<std::pair<Point, Point>> border;    // all border edges
   double frontier_length = 0, border_length = 0;
 };
 
+// One uncovered component with the parts of its border a point may be drawn from. A component
+// is untiled (one entry in `tiles`, its edges in the ring order of components()) until a
+// subtraction tiles its region (above Region::kTilingThreshold vertices); from then on it, and
+// every component split from it, keeps the region's tiles and one entry per tile, so that a guard
+// costs the tiles near its view, not the whole component (issue 11 §1: BP at d = 1 m).
+struct Component {
+  Region region;
+  bool tiled = false;
+  geometry::BBox box;  // region.bbox(), kept with the region
+  std::vector<TileEdges> tiles;
+  double frontier_length = 0, border_length = 0;
+};
+
+TileEdges edges_of(const std::vector<std::pair<Point, Point>>& edges, const WallIndex& walls) {
+  TileEdges t;
+  for (const auto& [a, b] : edges) {
+    const double length = geometry::distance(a, b);
+    if (length == 0) continue;
+    t.border.emplace_back(a, b);
+    t.border_length += length;
+    if (!walls.on_wall(a, b)) {
+      t.frontier.emplace_back(a, b);
+      t.frontier_length += length;
+    }
+  }
+  return t;
+}
+
+void sum_tiles(Component& c) {
+  c.border_length = c.frontier_length = 0;
+  for (const TileEdges& t : c.tiles) c.border_length += t.border_length, c.frontier_length += t.frontier_length;
+}
+
 std::vector<Component> split_components(const Region& uncovered, const WallIndex& walls) {
   std::vector<Component> out;
   for (Region& r : uncovered.component_regions()) {
     Component c;
+    std::vector<std::pair<Point, Point>> edges;
     for (const Ring& ring : r.rings())
-      for (std::size_t i = 0; i < ring.size(); ++i) {
-        const Point a = ring[i], b = ring[(i + 1) % ring.size()];
-        const double length = geometry::distance(a, b);
-        if (length == 0) continue;
-        c.border.emplace_back(a, b);
-        c.border_length += length;
-        if (!walls.on_wall(a, b)) {
-          c.frontier.emplace_back(a, b);
-          c.frontier_length += length;
-        }
-      }
+      for (std::size_t i = 0; i < ring.size(); ++i) edges.emplace_back(ring[i], ring[(i + 1) % ring.size()]);
+    c.tiles.push_back(edges_of(edges, walls));
+    c.border_length = c.tiles[0].border_length;
+    c.frontier_length = c.tiles[0].frontier_length;
+    c.box = r.bbox();
     c.region = std::move(r);
     out.push_back(std::move(c));
   }
   return out;
 }
 
+// The per-tile edges of a tiled component: the entries of tiles whose border is unchanged are
+// taken from `known` (keyed by the tile's border, which Region keeps while the tile is unchanged),
+// the others computed.
+using KnownTiles = std::unordered_map<const Region::BorderEdges*, TileEdges*>;
+
+Component tiled_component(Region region, const KnownTiles& known, const WallIndex& walls) {
+  Component c;
+  c.tiled = true;
+  for (auto& key : region.border_by_tile()) {
+    if (const auto it = known.find(key.get()); it != known.end() && it->second->key) {
+      c.tiles.push_back(std::move(*it->second));
+      continue;
+    }
+    std::vector<std::pair<Point, Point>> edges;
+    edges.reserve(key->edges.size());
+    for (const auto& e : key->edges) edges.emplace_back(e.a, e.b);
+    TileEdges t = edges_of(edges, walls);
+    t.key = std::move(key);
+    c.tiles.push_back(std::move(t));
+  }
+  sum_tiles(c);
+  c.box = region.bbox();
+  c.region = std::move(region);
+  return c;
+}
+
 // The uncovered components of one part of BP, kept up to date locally: a new guard's region is
 // subtracted only from the components its bounding box overlaps, and only those are split again.
 // Components are disjoint, so a subtraction can split one but never merge two; recomputing the
 // components of the whole uncovered region per guard made Parts II-III quadratic on large maps.
+// A tiled component is split by Region::components_keeping_tiles, which joins its tiles' parts
+// instead of merging its rings (the strictly simple union of a large component per guard, and
+// the re-tiling of the untiled piece it returned, were 98 % of BP at d = 1 m on 2p04).
 // Components no larger than ε_A are dropped (§1 sliver tolerance), as the verifier ignores them.
 class ComponentSet {
  public:
@@ -133,29 +249,53 @@ class ComponentSet {
     const geometry::BBox box = seen.bbox();
     double a = 0;
     for (const auto& c : parts_)
-      if (c.region.bbox().overlaps(box)) a += (c.region & seen).area();
+      if (c.box.overlaps(box)) a += (c.tiled ? seen & c.region : c.region & seen).area();
     return a;
   }
   void subtract(const Region& seen) {
     const geometry::BBox box = seen.bbox();
-    std::vector<Component> kept;
-    std::vector<Region> changed;
-    for (auto& c : parts_) {
-      if (c.region.bbox().overlaps(box)) {
-        c.region.subtract(seen);
-        changed.push_back(std::move(c.region));
-      } else {
-        kept.push_back(std::move(c));
+    std::vector<Component> changed;
+    std::vector<char> gone(parts_.size(), 0);
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+      Component& c = parts_[i];
+      if (!c.box.overlaps(box)) continue;
+      const double before = c.region.area();
+      c.region.subtract(seen);
+      gone[i] = 1;
+      if (!c.tiled && c.region.tile_count() <= 1) {
+        add(c.region, changed);  // untiled: split and traced as ever
+        continue;
       }
+      KnownTiles known;
+      for (TileEdges& t : c.tiles)
+        if (t.key) known.emplace(t.key.get(), &t);
+      if (c.tiled && c.region.area() == before) {
+        // Nothing of the component's interior was seen (the view only touched its border): it
+        // stays one component where it is, with its tiles' edges brought up to date.
+        c = tiled_component(std::move(c.region), known, walls_);
+        gone[i] = 0;
+        continue;
+      }
+      for (Region& r : std::move(c.region).components_keeping_tiles())
+        if (r.area() > tolerance_) changed.push_back(tiled_component(std::move(r), known, walls_));
     }
-    parts_ = std::move(kept);
-    for (const Region& r : changed) add(r);
+    // The components left as they were keep their order, the new ones follow (moving only the
+    // components after the first one replaced, not all of them per guard).
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+      if (gone[i]) continue;
+      if (out != i) parts_[out] = std::move(parts_[i]);
+      ++out;
+    }
+    parts_.resize(out);
+    for (auto& c : changed) parts_.push_back(std::move(c));
   }
 
  private:
-  void add(const Region& region) {
+  void add(const Region& region) { add(region, parts_); }
+  void add(const Region& region, std::vector<Component>& to) {
     for (auto& c : split_components(region, walls_))
-      if (c.region.area() > tolerance_) parts_.push_back(std::move(c));
+      if (c.region.area() > tolerance_) to.push_back(std::move(c));
   }
   double sum(double Component::*field) const {
     double total = 0;
@@ -178,6 +318,30 @@ Point point_on(const std::vector<std::pair<Point, Point>>& edges, double length,
   return edges.back().second;
 }
 
+// A point uniform by arc length over a component's border (`frontier`: its frontier only): one
+// draw, the tile found by its length, then the edge in it.
+Point point_on(const Component& c, bool frontier, Rng& rng) {
+  auto edges = [&](const TileEdges& t) -> const std::vector<std::pair<Point, Point>>& { return frontier ? t.frontier : t.border; };
+  auto length = [&](const TileEdges& t) { return frontier ? t.frontier_length : t.border_length; };
+  const double total = frontier ? c.frontier_length : c.border_length;
+  if (c.tiles.size() == 1) return point_on(edges(c.tiles[0]), total, rng);
+  double s = rng.uniform01() * total;
+  const TileEdges* last = nullptr;
+  for (const TileEdges& t : c.tiles) {
+    if (edges(t).empty()) continue;
+    last = &t;
+    if (s <= length(t)) break;
+    s -= length(t);
+  }
+  if (!last) throw std::logic_error("bp: a border point drawn from a component without border");
+  for (const auto& [a, b] : edges(*last)) {
+    const double l = geometry::distance(a, b);
+    if (s <= l) return a + (l > 0 ? s / l : 0.0) * (b - a);
+    s -= l;
+  }
+  return edges(*last).back().second;
+}
+
 class BpRun {
  public:
   BpRun(const PlannerInput& input)
@@ -185,7 +349,8 @@ class BpRun {
         walls_(input.workspace),
         rng_(input.seed),
         tolerance_(input.params["area_tolerance"].get<double>()),
-        uncovered_(input.workspace.region) {}
+        uncovered_(input.workspace.region),
+        guard_grid_(input.workspace.region.bbox(), input.range.unlimited() ? INFINITY : input.range.range) {}
 
   Placement run() {
     const double d = in_.range.range;
@@ -240,7 +405,7 @@ class BpRun {
     while (!interior.empty()) {
       auto chosen = best_of_samples(interior, mu_i, [&](const ComponentSet& set) {
         const Component& c = pick(set.parts(), set.border_length(), [](const Component& x) { return x.border_length; });
-        return std::make_pair(&c, point_on(c.border, c.border_length, rng_));
+        return std::make_pair(&c, point_on(c, false, rng_));
       });
       if (!chosen) continue;
       interior.subtract(chosen->second);  // from every interior component, not only I_p (§6.3)
@@ -252,22 +417,78 @@ class BpRun {
     // Part III (§6.4): what is left, sampled on its frontier (∂E \ ∂W).
     start = Clock::now();
     ComponentSet exterior(uncovered_, walls_, tolerance_);  // E, recomputed after Part II (§6.4)
-    while (!exterior.empty()) {
-      auto chosen = best_of_samples(exterior, mu_e, [&](const ComponentSet& set) {
-        const auto& parts = set.parts();
-        const double frontier = set.frontier_length(), border = set.border_length();
+    auto exterior_guard = [&](ComponentSet& set) {
+      auto chosen = best_of_samples(set, mu_e, [&](const ComponentSet& s) {
+        const auto& parts = s.parts();
+        const double frontier = s.frontier_length(), border = s.border_length();
         if (frontier > 0) {
           const Component& c = pick(parts, frontier, [](const Component& x) { return x.frontier_length; });
-          return std::make_pair(&c, point_on(c.frontier, c.frontier_length, rng_));
+          return std::make_pair(&c, point_on(c, true, rng_));
         }
         ++no_frontier_;  // no frontier at all: a part of W that Part I never touched (§6.4)
         const Component& c = pick(parts, border, [](const Component& x) { return x.border_length; });
-        return std::make_pair(&c, point_on(c.border, c.border_length, rng_));
+        return std::make_pair(&c, point_on(c, false, rng_));
       });
-      if (!chosen) continue;
-      exterior.subtract(chosen->second);
+      if (!chosen) return;
+      set.subtract(chosen->second);
       add_guard(chosen->first, chosen->second);
       ++part_guards_[2];
+    };
+    while (!exterior.empty()) exterior_guard(exterior);
+    // The verifier drops the slivers of W minus all views by the components of that region as
+    // it recomputes it (verify_coverage), and there slivers that Parts II-III dropped one by one,
+    // each no larger than ε_A, can form one piece above it: at d = 1 m on 2p04 (seed 1), 22 pairs
+    // of tiny triangles that touch at a vertex, 6e-3 m² in all, failed the check, and which pairs
+    // it joins depends on the rest of the region (Clipper's strictly simple union). So when U
+    // still holds more than ε_A, every group of its pieces whose boxes meet and whose areas add
+    // up to more than ε_A, and then every piece the verifier itself would still report (1 piece
+    // on 2p04 after the groups), gets a guard at a border point p of each piece, as the
+    // small-region strategy does when no guard sees p (§6.7): the pieces are far smaller than d,
+    // below the ε_A of §6.7's target test. Not in the paper, whose exact arithmetic leaves no
+    // slivers; counted as part3_sliver_pieces (present only when some were covered).
+    std::uint64_t sliver_pieces = 0;
+    auto guard_at_border = [&](const geometry::PolygonWithHoles& piece) {
+      const auto g = in_.index.nudge_into(Region::from_polygon(piece).random_border_point(rng_));
+      if (!g) {
+        fail("a border point of a sliver piece outside W");
+        return;
+      }
+      add_guard(*g, visible(*g));
+      ++part_guards_[2];
+      ++sliver_pieces;
+    };
+    if (uncovered_.area() > tolerance_) {
+      const auto pieces = uncovered_.components();
+      std::vector<geometry::BBox> boxes;
+      std::vector<std::size_t> order(pieces.size()), parent(pieces.size());
+      for (std::size_t i = 0; i < pieces.size(); ++i) boxes.push_back(geometry::bbox(pieces[i].outer)), order[i] = parent[i] = i;
+      auto find = [&](std::size_t k) {
+        while (parent[k] != k) k = parent[k] = parent[parent[k]];
+        return k;
+      };
+      std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+        return boxes[x].xmin != boxes[y].xmin ? boxes[x].xmin < boxes[y].xmin : x < y;
+      });
+      constexpr double kTouch = 1e-8;  // 10 grid units: boxes that meet, up to rounding
+      for (std::size_t a = 0; a < order.size(); ++a)
+        for (std::size_t c = a + 1; c < order.size() && boxes[order[c]].xmin <= boxes[order[a]].xmax + kTouch; ++c) {
+          const auto& p = boxes[order[a]];
+          const auto& q = boxes[order[c]];
+          if (q.ymin <= p.ymax + kTouch && p.ymin <= q.ymax + kTouch) {
+            const std::size_t x = find(order[a]), y = find(order[c]);
+            if (x != y) parent[std::max(x, y)] = std::min(x, y);
+          }
+        }
+      std::vector<double> group_area(pieces.size(), 0.0);
+      std::vector<int> group_size(pieces.size(), 0);
+      for (std::size_t i = 0; i < pieces.size(); ++i) group_area[find(i)] += geometry::area(pieces[i]), ++group_size[find(i)];
+      for (std::size_t i = 0; i < pieces.size(); ++i)
+        if (group_size[find(i)] > 1 && group_area[find(i)] > tolerance_) guard_at_border(pieces[i]);
+    }
+    for (int round = 0; round < 8 && uncovered_.area() > tolerance_; ++round) {
+      const auto report = geometry::verify_coverage(in_.workspace, in_.index, guards_, in_.range, tolerance_);
+      if (report.complete()) break;
+      for (const auto& piece : report.uncovered_pieces) guard_at_border(piece);
     }
     timing_["part3"] = seconds_since(start);
 
@@ -290,6 +511,7 @@ class BpRun {
                        {"visibility_queries", queries_},
                        {"boolean_ops", boolean_ops_},
                        {"timing_s", timing_}};
+    if (sliver_pieces > 0) placement.stats["part3_sliver_pieces"] = sliver_pieces;  // only when there were any
     if (trace_) placement.stats["trace"] = trace_log_;
     return placement;
   }
@@ -301,6 +523,7 @@ class BpRun {
   }
 
   void add_guard(Point g, const Region& seen) {
+    guard_grid_.add(g, guards_.size());
     guards_.push_back(g);
     ++boolean_ops_;
     uncovered_.subtract(seen);
@@ -418,12 +641,9 @@ class BpRun {
   std::optional<Point> small_region(Point p, const Region& component, const ComponentSet& part) {
     const Ring view = in_.index.visible(p, geometry::RangeModel{});
     ++queries_;
-    int nearest = -1;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < guards_.size(); ++i) {
-      const double dist = geometry::distance(guards_[i], p);
-      if (dist < best && geometry::locate_in_ring(view, guards_[i]) >= 0) best = dist, nearest = static_cast<int>(i);
-    }
+    const int nearest = guard_grid_.nearest(p, geometry::bbox(view), guards_, [&](std::size_t i) {
+      return geometry::locate_in_ring(view, guards_[i]) >= 0;
+    });
     if (nearest < 0) {
       ++small_at_p_;
       log("small_at_p", p, p, p);
@@ -438,7 +658,7 @@ class BpRun {
     Region target = seen_from_p & component;  // the small operand copied, as above
     if (target_part_)
       for (const Component& c : part.parts())
-        if (&c.region != &component && c.region.bbox().overlaps(seen_from_p.bbox()))
+        if (&c.region != &component && c.box.overlaps(seen_from_p.bbox()))
           target.unite(seen_from_p & c.region);
     if (target.area() <= tolerance_) {
       // p sees nothing of the component: a degenerate sample, draw again.
@@ -447,9 +667,7 @@ class BpRun {
     }
     const Point g = guards_[nearest];
     const double length = geometry::distance(g, p);
-    double farthest = 0;  // |g v| for the vertex v of the component farthest from g
-    for (const Ring& ring : component.rings())
-      for (const Point& v : ring) farthest = std::max(farthest, geometry::distance(g, v));
+    const double farthest = component.farthest_vertex_distance(g);  // |g v| for the farthest vertex v
     const double d = in_.range.range;
     const double s0 = in_.range.unlimited() ? 0.0 : std::clamp(farthest - d, 0.0, length);
     auto at = [&](double s) { return length > 0 ? g + (s / length) * (p - g) : p; };
@@ -502,6 +720,7 @@ class BpRun {
   double tolerance_;
   Region uncovered_;  // W minus everything the guards placed so far see
   std::vector<Point> guards_;
+  GuardGrid guard_grid_;  // the same guards, for small_region's nearest visible guard
   int part_guards_[3] = {0, 0, 0};
   std::uint64_t large_ = 0, large_fallbacks_ = 0, small_at_p_ = 0, small_shifted_ = 0, no_frontier_ = 0;
   std::uint64_t failures_ = 0, queries_ = 0, boolean_ops_ = 0;
