@@ -54,6 +54,14 @@ TEST(PlannersBp, CoversGeneratedMapsWithAndWithoutReduction) {
   }
 }
 
+// At d = 1 m the hall's open floor leaves uncovered components above Region::kTilingThreshold
+// vertices after Part I: Parts II-III then keep them tiled (components_keeping_tiles) and cover
+// the sliver groups after Part III. Oracle: verify_coverage on the final guards.
+TEST(PlannersBp, CoversALargeOpenFloorWithTiledComponents) {
+  const auto w = geometry::make_workspace(geometry::resolve_map("generated:hall:2"), {0.05, 0});
+  for (std::uint64_t seed : {1, 2}) expect_complete(w, 1.0, seed, {{"reduce", seed == 1}});
+}
+
 TEST(PlannersBp, CoversTheSharedMaps) {
   VIGIL_REQUIRE_SHARED(shared);
   // The paper's Appendix B settings (dense d = 4, b = 0.5; potholes d = 2, b = 1) and others.
