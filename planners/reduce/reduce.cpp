@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "geometry/region/region.hpp"
+#include "geometry/visibility/coverage.hpp"
 
 namespace vigil::planners {
 
@@ -239,31 +240,47 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
     // put back, for each such piece, the removed guard that sees most of it until it is gone.
     // The input set covered W, so this ends; it is not in the paper and counted in the stats.
     std::uint64_t restored = 0;
+    // Puts back the removed guard that sees most of `piece`; false when no removed guard sees it.
+    auto restore_for = [&](const geometry::PolygonWithHoles& piece) {
+      const Region open = Region::from_polygon(piece);
+      const geometry::BBox box = geometry::bbox(piece.outer);
+      std::size_t best = dropped.size();
+      double best_area = 0;
+      for (std::size_t i = 0; i < dropped.size(); ++i) {
+        const Point g = dropped[i];
+        const double dx = std::max({box.xmin - g.x, 0.0, g.x - box.xmax}), dy = std::max({box.ymin - g.y, 0.0, g.y - box.ymax});
+        if (std::hypot(dx, dy) > range.range) continue;  // cannot reach the piece
+        const double a = (ctx.visible_region(dropped[i]) & open).area();
+        ++ctx.boolean_ops;
+        if (a > best_area) best_area = a, best = i;
+      }
+      if (best == dropped.size()) return false;  // nothing removed sees it: not this pass's doing
+      kept.push_back(dropped[best]);
+      uncovered.subtract(ctx.visible_region(dropped[best]));
+      dropped.erase(dropped.begin() + static_cast<std::ptrdiff_t>(best));
+      ++restored;
+      ++ctx.boolean_ops;
+      return true;
+    };
     for (bool again = true; again;) {
       again = false;
       for (const auto& piece : uncovered.components()) {
         if (geometry::area(piece) <= tol) continue;
-        const Region open = Region::from_polygon(piece);
-        const geometry::BBox box = geometry::bbox(piece.outer);
-        std::size_t best = dropped.size();
-        double best_area = 0;
-        for (std::size_t i = 0; i < dropped.size(); ++i) {
-          const Point g = dropped[i];
-          const double dx = std::max({box.xmin - g.x, 0.0, g.x - box.xmax}), dy = std::max({box.ymin - g.y, 0.0, g.y - box.ymax});
-          if (std::hypot(dx, dy) > range.range) continue;  // cannot reach the piece
-          const double a = (ctx.visible_region(dropped[i]) & open).area();
-          ++ctx.boolean_ops;
-          if (a > best_area) best_area = a, best = i;
-        }
-        if (best == dropped.size()) break;  // nothing removed sees it: not this pass's doing
-        kept.push_back(dropped[best]);
-        uncovered.subtract(ctx.visible_region(dropped[best]));
-        dropped.erase(dropped.begin() + static_cast<std::ptrdiff_t>(best));
-        ++restored;
-        ++ctx.boolean_ops;
+        if (!restore_for(piece)) break;
         again = true;
         break;  // components changed
       }
+    }
+    // The same for the pieces the verifier would report: it recomputes W minus the kept views and
+    // groups its slivers by the components of all of that region, where leftovers that are each
+    // no larger than ε_A here (or rounded apart) can form one piece above it (BP at d = 1 m on
+    // rus02, seed 1: one such piece). Asked only when U holds more than ε_A.
+    for (int round = 0; round < 8 && uncovered.area() > tol; ++round) {
+      const auto report = geometry::verify_coverage(workspace, index, kept, range, tol);
+      if (report.complete()) break;
+      bool any = false;
+      for (const auto& piece : report.uncovered_pieces) any = restore_for(piece) || any;
+      if (!any) break;
     }
     result.stats["passes"].push_back({{"guards_before", n},
                                       {"guards_after", kept.size()},
