@@ -263,21 +263,33 @@ class ChainedLk {
       const Alt& a = alts[k];
       if (was_added(a.t3, a.t4)) continue;
       ++tried;
+      const double close = a.g - d_(a.t4, a.base);
+      // Whether the next level has a candidate at all: its lists are sorted, so the first one
+      // decides (the same test that ends its loop). If not, the flip is applied only when it
+      // closes an improvement, so a dead end costs no flip and no undo. From a given tour the
+      // search tree is the same; on the array so is every tour (11 TSPLIB and generated instances, 2 seeds each),
+      // while a flip and its undo on the two-level list may leave the orientation turned round,
+      // which later tie orders see, so list tours differ. (Flips and their undos were half of
+      // the search time: perf on fnl4461, where 98 % of the flips tried were undone.)
+      const bool deeper = level < max_depth_ && (can_extend(a.t4, a.g) || (mak_morton_ && can_extend(a.base, a.g)));
+      if (!deeper && close <= best_gain_) continue;
       if (a.fwd) flip(a.end, a.t4);
       else flip(a.t4, a.end);
       added_.push_back({a.end, a.t3});
-      const double close = a.g - d_(a.t4, a.base);
       if (close > best_gain_) {
         best_gain_ = close;
         best_size_ = log_.size();
       }
-      if (level < max_depth_) search(level + 1, a.base, a.t4, a.g, mark);
+      if (deeper) search(level + 1, a.base, a.t4, a.g, mark);
       if (best_size_ > mark) return;  // improvement found: stop backtracking, keep the chain
       undo_last();
       added_.pop_back();
     }
     if (level == 1) alternate_step(t1, t2, gain, mark);
   }
+
+  // True when the chain could grow from `end` with gain `g`: its nearest candidate leaves g > 0.
+  bool can_extend(int end, double g) const { return !cand_[end].empty() && g - cand_[end][0].cost > eps_; }
 
   // Reverses the tour segment x..y, where `anchor` is the tour neighbour of x outside it.
   void reverse_away(int anchor, int x, int y) {
