@@ -7,6 +7,7 @@
 #include "test_support.hpp"
 #include "tsp/chained_lk.hpp"
 #include "tsp/held_karp.hpp"
+#include "tsp/neighbours.hpp"
 #include "tsp/tsplib.hpp"
 
 namespace {
@@ -122,6 +123,39 @@ TEST(ChainedLk, TimeLimitStopsEarly) {
   const TspResult r = solve_tsp(m, o);
   EXPECT_LT(r.kicks, 100000000);  // stopped by the clock, not by the kick budget
   EXPECT_TRUE(is_permutation_of(r.order, 400));
+}
+
+// The search evaluates EUC_2D costs itself (chained_lk.cpp's SearchCost) instead of through
+// CostFunction. Oracle: the same instance as a Callback cost computing TSPLIB's nint(sqrt(dx^2 +
+// dy^2)) here, with the same candidate lists and start tour, must give the same tour and length for
+// every seed, on the array (n = 600) and on the two-level list (from 100 nodes on). Integer
+// coordinates on a small grid give many ties and coincident points.
+TEST(ChainedLk, Euc2DSearchCostEqualsACallbackComputingIt) {
+  vigil::Rng rng(17);
+  const int n = 600;
+  std::vector<Point> pts(static_cast<std::size_t>(n));
+  for (auto& p : pts) p = {static_cast<double>(rng.below(300)), static_cast<double>(rng.below(300))};
+  const CostFunction euc(Metric::Euc2D, pts);
+  const auto nint_distance = [pts](int i, int j) {
+    const double dx = pts[i].x - pts[j].x, dy = pts[i].y - pts[j].y;
+    return static_cast<double>(static_cast<long long>(std::sqrt(dx * dx + dy * dy) + 0.5));
+  };
+  const CostFunction callback(n, nint_distance, true, 500.0);
+  const auto cand = candidate_lists(euc, 10, 2);
+  const std::vector<int> start = greedy_tour(euc, cand);
+  for (int two_level_from : {0, 100}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      LkOptions o;
+      o.seed = seed;
+      o.lower_bound = false;
+      o.initial_tour = start;
+      o.two_level_from = two_level_from;
+      const TspResult a = solve_tsp(euc, cand, o), b = solve_tsp(callback, cand, o);
+      EXPECT_EQ(a.order, b.order) << "seed " << seed << ", two-level from " << two_level_from;
+      EXPECT_EQ(a.length, b.length);
+      EXPECT_TRUE(is_permutation_of(a.order, n));
+    }
+  }
 }
 
 // The closed tour's length summed here, edge by edge, independently of tour_length.

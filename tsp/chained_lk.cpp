@@ -59,6 +59,13 @@ class ArrayTour {
       j = pos_[a] == 0 ? n_ - 1 : pos_[a] - 1;
       len = n_ - len;
     }
+    if (i <= j) {
+      // No wrap-around: reverse the run in place, then rewrite its positions (fewer memory
+      // operations per node than swapping pairs in both arrays).
+      std::reverse(order_.begin() + i, order_.begin() + j + 1);
+      for (int k = i; k <= j; ++k) pos_[order_[k]] = k;
+      return complement;
+    }
     for (int s = 0; s < len / 2; ++s) {
       const int u = order_[i], v = order_[j];
       order_[i] = v;
@@ -74,6 +81,31 @@ class ArrayTour {
  private:
   std::vector<int> order_, pos_;
   int n_;
+};
+
+// The costs as the search asks for them: EUC_2D (every TSPLIB instance in ../shared and the
+// generated ones) evaluated here, inline, by the same expression as CostFunction's, so every cost
+// and every tour is the same; any other metric through CostFunction. The call into CostFunction was
+// not inlined and took 13-16 % of the search (perf on fnl4461 and u20000).
+class SearchCost {
+ public:
+  explicit SearchCost(const CostFunction& cost)
+      : cost_(cost), points_(cost.metric() == Metric::Euc2D ? cost.points().data() : nullptr) {}
+#if defined(__GNUC__)
+  [[gnu::always_inline]]
+#endif
+  double operator()(int i, int j) const {
+    if (points_ != nullptr) {
+      const double dx = points_[i].x - points_[j].x, dy = points_[i].y - points_[j].y;
+      return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
+    }
+    return cost_(i, j);
+  }
+  const CostFunction& base() const { return cost_; }
+
+ private:
+  const CostFunction& cost_;
+  const Point* points_;
 };
 
 // The search, over either tour representation: ArrayTour or TwoLevelTour (tsp/two_level_tour.hpp),
@@ -188,7 +220,7 @@ class ChainedLk {
 
   // An Or-opt move of a segment ending at t1 (tsp/or_opt.hpp), when LK found nothing.
   bool or_opt(int t1) {
-    const double gain = or_opt_move(tour_, d_, cand_, t1, 3, eps_, [&](int a, int b) { flip(a, b); }, ends_);
+    const double gain = or_opt_move(tour_, d_.base(), cand_, t1, 3, eps_, [&](int a, int b) { flip(a, b); }, ends_);
     if (gain <= 0) return false;
     length_ -= gain;
     for (int v : ends_) push(v);
@@ -407,7 +439,7 @@ class ChainedLk {
 
   static constexpr int kWalkSteps = 50;
 
-  const CostFunction& d_;
+  SearchCost d_;
   const std::vector<std::vector<Neighbour>>& cand_;
   Tour tour_;
   int n_;
