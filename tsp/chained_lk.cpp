@@ -165,10 +165,11 @@ class ChainedLk {
   struct Flip {
     int a, b;  // reverse_path(a, b) was applied
     int p;     // prev(a) before it: the flip replaced edges (p, a), (b, q) by (p, b), (a, q)
+    int q;     // next(b) before it
   };
 
   void flip(int a, int b) {
-    log_.push_back({a, b, tour_.prev(a)});
+    log_.push_back({a, b, tour_.prev(a), tour_.next(b)});
     tour_.reverse_path(a, b);
   }
   // The undo removes the two new edges by reversing the path b..a that has p outside it. Which
@@ -240,14 +241,17 @@ class ChainedLk {
     while (log_.size() > best_size_) undo_last();
     if (best_size_ == mark) return false;
     length_ -= best_gain_;
+    // Only the ends of the edges the move changed go back on the queue, as in linkern
+    // (linkern.c: USE_LESS_MARKING, "Do not mark the tour neighbors after swaps"). Queueing their
+    // tour neighbours as well (six nodes per flip instead of four) measured about 2 % more CPU
+    // (geometric mean; per instance within the load's noise) for the same lengths (5 seeds on
+    // rw1621, fnl4461, u2000, c2000, u5000, c5000: geometric mean of the length ratios 0.9999).
     for (std::size_t k = mark; k < log_.size(); ++k) {
       const Flip f = log_[k];
       push(f.a);
       push(f.b);
-      push(tour_.next(f.a));
-      push(tour_.prev(f.a));
-      push(tour_.next(f.b));
-      push(tour_.prev(f.b));
+      push(f.p);
+      push(f.q);
     }
     if (!keep_log_) log_.clear();
     return true;
