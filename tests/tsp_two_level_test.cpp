@@ -141,4 +141,29 @@ TEST(TwoLevelTour, ChainedLkOverTheList) {
   EXPECT_LT(std::abs(a.length - c.length), 0.02 * c.length);
 }
 
+// Every gain the search claims is real: its incremental length (TspResult::search_length) equals
+// the length re-summed from the final tour, on the list and on the array, for several seeds. On
+// the list a flip's undo may turn the whole orientation round, so an orientation read before an
+// undo and used after it reverses the wrong path: the claimed gain is then not the tour's, the
+// tour silently gets longer, and on u10000 (seed 3) the queue never emptied.
+TEST(TwoLevelTour, EveryClaimedGainIsReal) {
+  using namespace vigil::tsp;
+  vigil::Rng rng(21);
+  std::vector<Point> p(1500);
+  for (auto& q : p) q = {std::floor(rng.uniform(0, 1e5)), std::floor(rng.uniform(0, 1e5))};
+  const CostFunction cost(Metric::Euc2D, p);
+  for (int two_level_from : {13, 1 << 30}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      LkOptions o;
+      o.lower_bound = false;
+      o.two_level_from = two_level_from;
+      o.seed = seed;
+      const TspResult r = solve_tsp(cost, o);
+      ASSERT_TRUE(is_permutation_of(r.order, 1500));
+      EXPECT_DOUBLE_EQ(r.length, tour_length(cost, r.order));
+      EXPECT_EQ(r.search_length, r.length) << "seed " << seed << ", list from " << two_level_from;
+    }
+  }
+}
+
 }  // namespace

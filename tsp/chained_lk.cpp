@@ -309,7 +309,11 @@ class ChainedLk {
       // the search time: perf on fnl4461, where 98 % of the flips tried were undone.)
       const bool deeper = level < max_depth_ && (can_extend(a.t4, a.g) || (mak_morton_ && can_extend(a.base, a.g)));
       if (!deeper && close <= best_gain_) continue;
-      if (a.fwd) flip(a.end, a.t4);
+      // The orientation is read now, not taken from when the alternatives were listed: the undo
+      // of the previous alternative may have turned the whole list round (the array's undo
+      // restores it). With the stale one the flip reversed the wrong path and the claimed gain
+      // was not the tour's (TwoLevelTour.EveryClaimedGainIsReal; u10000 seed 3 never ended).
+      if (tour_.next(a.base) == a.end) flip(a.end, a.t4);
       else flip(a.t4, a.end);
       added_.push_back({a.end, a.t3});
       if (close > best_gain_) {
@@ -522,7 +526,7 @@ namespace {
 template <class Tour>
 std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                            const std::vector<int>& initial, const LkOptions& options, Clock::time_point start,
-                           long long& kicks_done) {
+                           long long& kicks_done, double& search_length) {
   ChainedLk<Tour> lk(cost, cand, initial, options);
   // The time limit counts from the solve's start, so it covers the candidate lists and the start
   // tour as well as the search.
@@ -535,6 +539,7 @@ std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vect
     lk.kick();
     ++kicks_done;
   }
+  search_length = lk.length();
   return lk.order();
 }
 
@@ -545,8 +550,8 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
   TspResult result;
   std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
   const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;
-  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, start, result.kicks)
-                                           : run_chain<ArrayTour>(cost, cand, initial, options, start, result.kicks);
+  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, start, result.kicks, result.search_length)
+                                           : run_chain<ArrayTour>(cost, cand, initial, options, start, result.kicks, result.search_length);
   result.order = rotate_to_zero(order);
   if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);

@@ -41,6 +41,9 @@ inline constexpr int kTwoLevelFrom = 10000;
 struct TspResult {
   std::vector<int> order;    // closed tour as a permutation of 0..n-1, starting at node 0
   double length = 0;         // recomputed from the costs
+  // The length as the search tracked it (the start tour's, minus every move's claimed gain, plus
+  // every kept kick's change): equal to `length` when every gain was claimed right; for tests.
+  double search_length = 0;
   double lower_bound = 0;    // 1-tree bound, or the length itself when solved exactly; 0 if off
   double gap = 0;            // 100 * (length - lower_bound) / lower_bound, in percent
   double seconds = 0;        // wall time of the tour search (candidates, start tour, LK, kicks)
