@@ -17,6 +17,7 @@ int run_tsp(const Args& args) {
         "time-limit", po::value<double>()->default_value(0),
         "seconds for the whole solve, set-up included (0: no limit); with the bound on, 80 % go to the "
         "tour and 20 % to the bound's subgradient iterations, plus its one final exact 1-tree")(
+        "cpu-clock", "--time-limit counts this process's CPU seconds (as linkern's -t), not wall seconds")(
         "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern)")(
         "mak-morton", "also grow LK moves from the other end (slower, better tours)")(
         "no-bound", "skip the 1-tree lower bound")("json", "print JSON (includes the tour)")(
@@ -24,7 +25,7 @@ int run_tsp(const Args& args) {
     po::positional_options_description positional;
     positional.add("file", 1);
     po::variables_map vm;
-    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T] [--kicks K] [--json] [-o TOUR]", options,
+    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--json] [-o TOUR]", options,
                     positional, vm))
       return 0;
     const double time_limit = vm["time-limit"].as<double>();
@@ -43,6 +44,7 @@ int run_tsp(const Args& args) {
     lk.time_limit = lk.lower_bound ? 0.8 * time_limit : time_limit;
     lk.bound_time_limit = lk.lower_bound ? 0.2 * time_limit : 0;
     lk.mak_morton = vm.count("mak-morton") > 0;
+    lk.cpu_clock = vm.count("cpu-clock") > 0;
     const tsp::TspResult r = tsp::solve_tsp(inst.cost, lk);
     if (vm.count("output"))
       tsp::write_tour(vm["output"].as<std::string>(), inst.name + ".tour", r.order,

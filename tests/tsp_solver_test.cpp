@@ -158,6 +158,24 @@ TEST(ChainedLk, Euc2DSearchCostEqualsACallbackComputingIt) {
   }
 }
 
+// The same with the limits counted in this process's CPU seconds (LkOptions::cpu_clock, linkern's
+// -t): the search stops by the clock, and the bound, cut short too, is still at most the length.
+TEST(ChainedLk, CpuClockTimeLimitStopsEarly) {
+  vigil::Rng rng(9);
+  const DistanceMatrix m = random_euclidean(400, rng);
+  LkOptions o;
+  o.kicks = 100000000;
+  o.time_limit = 0.2;
+  o.bound_time_limit = 0.05;
+  o.cpu_clock = true;
+  const TspResult r = solve_tsp(m, o);
+  EXPECT_LT(r.kicks, 100000000);
+  EXPECT_TRUE(is_permutation_of(r.order, 400));
+  EXPECT_NEAR(r.length, tour_length(CostFunction(m), r.order), 1e-9);
+  EXPECT_GT(r.lower_bound, 0);
+  EXPECT_LE(r.lower_bound, r.length);
+}
+
 // The closed tour's length summed here, edge by edge, independently of tour_length.
 double resum(const CostFunction& c, const std::vector<int>& order) {
   double sum = 0;

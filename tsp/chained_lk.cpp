@@ -108,6 +108,17 @@ class SearchCost {
   const Point* points_;
 };
 
+// When the solve started, by the wall clock and by this process's CPU clock, and its time limit
+// in the one of the two that LkOptions::cpu_clock picks.
+struct Budget {
+  Clock::time_point wall_start = Clock::now();
+  double cpu_start = process_cpu_seconds();
+  double limit = 0;  // <= 0: none
+  bool cpu = false;
+  double elapsed() const { return cpu ? process_cpu_seconds() - cpu_start : seconds_since(wall_start); }
+  bool over() const { return limit > 0 && elapsed() > limit; }
+};
+
 // The search, over either tour representation: ArrayTour or TwoLevelTour (tsp/two_level_tour.hpp),
 // which share next, prev, between, precedes, reverse_path and order.
 template <class Tour>
@@ -130,13 +141,9 @@ class ChainedLk {
 
   double length() const { return length_; }
   std::vector<int> order() const { return tour_.order(); }
-  // A wall-clock end for the search (the caller's time limit): the queue stops being worked once
-  // it has passed. Every move applied so far shortened the tour, so the tour stays valid.
-  void set_deadline(Clock::time_point deadline) {
-    deadline_ = deadline;
-    has_deadline_ = true;
-  }
-  bool past_deadline() const { return has_deadline_ && Clock::now() > deadline_; }
+  // An end for the search (the caller's time limit): the queue stops being worked once it has
+  // passed. Every move applied so far shortened the tour, so the tour stays valid.
+  void set_budget(const Budget& budget) { budget_ = budget; }
 
   // Lin-Kernighan from every node until no improving move is left (don't-look bits as a queue).
   void optimise_all() {
@@ -200,7 +207,7 @@ class ChainedLk {
         queue_head_ = 0;
       }
       improve_from(t1);
-      if (has_deadline_ && (++pops_ & 63) == 0 && past_deadline()) break;
+      if (budget_.limit > 0 && (++pops_ & 63) == 0 && budget_.over()) break;
     }
     for (std::size_t k = queue_head_; k < queue_.size(); ++k) queued_[queue_[k]] = 0;
     queue_.clear();
@@ -466,8 +473,7 @@ class ChainedLk {
   std::vector<std::pair<int, int>> added_;
   double best_gain_ = 0;
   std::size_t best_size_ = 0;
-  Clock::time_point deadline_{};
-  bool has_deadline_ = false;
+  Budget budget_;
   std::uint64_t pops_ = 0;
 };
 
@@ -479,12 +485,13 @@ std::vector<int> rotate_to_zero(std::vector<int> order) {
 }
 
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Clock::time_point start);
+                     const LkOptions& options, Budget budget);
 
 }  // namespace
 
 TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
-  const auto start = Clock::now();
+  const Budget budget{Clock::now(), process_cpu_seconds(), options.time_limit, options.cpu_clock};
+  const auto start = budget.wall_start;
   const int n = cost.size();
   TspResult result;
   const double largest = max_cost_bound(cost);
@@ -501,14 +508,14 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     result.seconds = seconds_since(start);
     return result;
   }
-  return chained_lk(cost, candidate_lists(cost, options.neighbours, options.quadrant), options, start);
+  return chained_lk(cost, candidate_lists(cost, options.neighbours, options.quadrant), options, budget);
 }
 
 TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
                     const LkOptions& options) {
   const int n = cost.size();
   if (n <= 12) return solve_tsp(cost, options);
-  const auto start = Clock::now();
+  const Budget budget{Clock::now(), process_cpu_seconds(), options.time_limit, options.cpu_clock};
   if (static_cast<int>(candidates.size()) != n)
     throw std::invalid_argument("solve_tsp: one candidate list per node expected");
   for (const auto& list : candidates)
@@ -517,7 +524,7 @@ TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neig
   if (!(largest <= max_cost(n)))
     throw std::invalid_argument("solve_tsp: a cost of up to " + std::to_string(largest) +
                                 " exceeds the solver's limit 2^53 / n = " + std::to_string(max_cost(n)));
-  return chained_lk(cost, candidates, options, start);
+  return chained_lk(cost, candidates, options, budget);
 }
 
 namespace {
@@ -525,17 +532,16 @@ namespace {
 // The kicks loop over one tour representation; returns the final order and counts the kicks.
 template <class Tour>
 std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                           const std::vector<int>& initial, const LkOptions& options, Clock::time_point start,
+                           const std::vector<int>& initial, const LkOptions& options, const Budget& budget,
                            long long& kicks_done, double& search_length) {
   ChainedLk<Tour> lk(cost, cand, initial, options);
   // The time limit counts from the solve's start, so it covers the candidate lists and the start
   // tour as well as the search.
-  if (options.time_limit > 0)
-    lk.set_deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit)));
+  lk.set_budget(budget);
   lk.optimise_all();
   const long long kicks = options.kicks < 0 ? cost.size() : options.kicks;
   for (long long k = 0; k < kicks; ++k) {
-    if (options.time_limit > 0 && seconds_since(start) > options.time_limit) break;
+    if (budget.over()) break;
     lk.kick();
     ++kicks_done;
   }
@@ -545,22 +551,23 @@ std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vect
 
 // Chained LK from the greedy tour (or the caller's) over candidate lists `cand`, then the bound.
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Clock::time_point start) {
+                     const LkOptions& options, Budget budget) {
   const int n = cost.size();
   TspResult result;
   std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
   const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;
-  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, start, result.kicks, result.search_length)
-                                           : run_chain<ArrayTour>(cost, cand, initial, options, start, result.kicks, result.search_length);
+  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, budget, result.kicks, result.search_length)
+                                           : run_chain<ArrayTour>(cost, cand, initial, options, budget, result.kicks, result.search_length);
   result.order = rotate_to_zero(order);
   if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);
-  result.seconds = seconds_since(start);
+  result.seconds = seconds_since(budget.wall_start);
   if (options.lower_bound) {
     OneTreeOptions bo;
     bo.upper_bound = result.length;
     bo.tour = result.order;
     bo.time_limit = options.bound_time_limit;
+    bo.cpu_clock = options.cpu_clock;
     const OneTreeBound b = one_tree_bound(cost, bo);
     result.lower_bound = std::min(b.bound, result.length);
     result.bound_seconds = b.seconds;

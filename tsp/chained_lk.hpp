@@ -15,6 +15,9 @@ struct LkOptions {
   std::uint64_t seed = 1;
   long long kicks = -1;       // number of kicks; < 0 means n (linkern's default)
   double time_limit = 0;      // seconds for the whole solve; <= 0 means no limit
+  // The time limits (time_limit, bound_time_limit) count this process's CPU seconds, as linkern's
+  // -t does, instead of wall seconds: for budgets compared on a loaded machine.
+  bool cpu_clock = false;
   int neighbours = 10;        // candidate list size
   int quadrant = 2;           // quadrant neighbours per quadrant (only with coordinates)
   int max_depth = 50;         // LK search depth (number of flips in one move)

@@ -7,6 +7,7 @@
 #include <queue>
 #include <tuple>
 
+#include "common/clock.hpp"
 #include "tsp/neighbours.hpp"
 #include "tsp/planar_grid.hpp"
 
@@ -235,6 +236,7 @@ double round_bound(const CostFunction& cost, double w) {
 
 OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = vigil::process_cpu_seconds();
   const int n = cost.size();
   OneTreeBound result;
   result.pi.assign(static_cast<std::size_t>(n), 0.0);
@@ -312,7 +314,9 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
     }
     if (round_bound(cost, best_w) >= ub || lambda < 1e-5) break;
     if (options.time_limit > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.time_limit)
+        (options.cpu_clock ? vigil::process_cpu_seconds() - cpu_start
+                           : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) >
+            options.time_limit)
       break;
     const double t = lambda * (ub - tv.w) / norm;
     for (int i = 0; i < n; ++i) {

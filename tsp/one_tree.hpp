@@ -19,6 +19,7 @@ struct OneTreeOptions {
   // clock, so the same input always gives the same bound.
   int max_iterations = 0;
   double time_limit = 0;  // optional wall-clock cap in seconds (<= 0: none); makes the bound machine-dependent
+  bool cpu_clock = false;  // time_limit counts this process's CPU seconds instead
 };
 
 struct OneTreeBound {
