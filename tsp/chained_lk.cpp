@@ -59,6 +59,13 @@ class ArrayTour {
       j = pos_[a] == 0 ? n_ - 1 : pos_[a] - 1;
       len = n_ - len;
     }
+    if (i <= j) {
+      // No wrap-around: reverse the run in place, then rewrite its positions (fewer memory
+      // operations per node than swapping pairs in both arrays).
+      std::reverse(order_.begin() + i, order_.begin() + j + 1);
+      for (int k = i; k <= j; ++k) pos_[order_[k]] = k;
+      return complement;
+    }
     for (int s = 0; s < len / 2; ++s) {
       const int u = order_[i], v = order_[j];
       order_[i] = v;
@@ -74,6 +81,42 @@ class ArrayTour {
  private:
   std::vector<int> order_, pos_;
   int n_;
+};
+
+// The costs as the search asks for them: EUC_2D (every TSPLIB instance in ../shared and the
+// generated ones) evaluated here, inline, by the same expression as CostFunction's, so every cost
+// and every tour is the same; any other metric through CostFunction. The call into CostFunction was
+// not inlined and took 13-16 % of the search (perf on fnl4461 and u20000).
+class SearchCost {
+ public:
+  explicit SearchCost(const CostFunction& cost)
+      : cost_(cost), points_(cost.metric() == Metric::Euc2D ? cost.points().data() : nullptr) {}
+#if defined(__GNUC__)
+  [[gnu::always_inline]]
+#endif
+  double operator()(int i, int j) const {
+    if (points_ != nullptr) {
+      const double dx = points_[i].x - points_[j].x, dy = points_[i].y - points_[j].y;
+      return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
+    }
+    return cost_(i, j);
+  }
+  const CostFunction& base() const { return cost_; }
+
+ private:
+  const CostFunction& cost_;
+  const Point* points_;
+};
+
+// When the solve started, by the wall clock and by this process's CPU clock, and its time limit
+// in the one of the two that LkOptions::cpu_clock picks.
+struct Budget {
+  Clock::time_point wall_start = Clock::now();
+  double cpu_start = process_cpu_seconds();
+  double limit = 0;  // <= 0: none
+  bool cpu = false;
+  double elapsed() const { return cpu ? process_cpu_seconds() - cpu_start : seconds_since(wall_start); }
+  bool over() const { return limit > 0 && elapsed() > limit; }
 };
 
 // The search, over either tour representation: ArrayTour or TwoLevelTour (tsp/two_level_tour.hpp),
@@ -98,13 +141,9 @@ class ChainedLk {
 
   double length() const { return length_; }
   std::vector<int> order() const { return tour_.order(); }
-  // A wall-clock end for the search (the caller's time limit): the queue stops being worked once
-  // it has passed. Every move applied so far shortened the tour, so the tour stays valid.
-  void set_deadline(Clock::time_point deadline) {
-    deadline_ = deadline;
-    has_deadline_ = true;
-  }
-  bool past_deadline() const { return has_deadline_ && Clock::now() > deadline_; }
+  // An end for the search (the caller's time limit): the queue stops being worked once it has
+  // passed. Every move applied so far shortened the tour, so the tour stays valid.
+  void set_budget(const Budget& budget) { budget_ = budget; }
 
   // Lin-Kernighan from every node until no improving move is left (don't-look bits as a queue).
   void optimise_all() {
@@ -133,10 +172,11 @@ class ChainedLk {
   struct Flip {
     int a, b;  // reverse_path(a, b) was applied
     int p;     // prev(a) before it: the flip replaced edges (p, a), (b, q) by (p, b), (a, q)
+    int q;     // next(b) before it
   };
 
   void flip(int a, int b) {
-    log_.push_back({a, b, tour_.prev(a)});
+    log_.push_back({a, b, tour_.prev(a), tour_.next(b)});
     tour_.reverse_path(a, b);
   }
   // The undo removes the two new edges by reversing the path b..a that has p outside it. Which
@@ -167,7 +207,7 @@ class ChainedLk {
         queue_head_ = 0;
       }
       improve_from(t1);
-      if (has_deadline_ && (++pops_ & 63) == 0 && past_deadline()) break;
+      if (budget_.limit > 0 && (++pops_ & 63) == 0 && budget_.over()) break;
     }
     for (std::size_t k = queue_head_; k < queue_.size(); ++k) queued_[queue_[k]] = 0;
     queue_.clear();
@@ -188,7 +228,7 @@ class ChainedLk {
 
   // An Or-opt move of a segment ending at t1 (tsp/or_opt.hpp), when LK found nothing.
   bool or_opt(int t1) {
-    const double gain = or_opt_move(tour_, d_, cand_, t1, 3, eps_, [&](int a, int b) { flip(a, b); }, ends_);
+    const double gain = or_opt_move(tour_, d_.base(), cand_, t1, 3, eps_, [&](int a, int b) { flip(a, b); }, ends_);
     if (gain <= 0) return false;
     length_ -= gain;
     for (int v : ends_) push(v);
@@ -208,14 +248,17 @@ class ChainedLk {
     while (log_.size() > best_size_) undo_last();
     if (best_size_ == mark) return false;
     length_ -= best_gain_;
+    // Only the ends of the edges the move changed go back on the queue, as in linkern
+    // (linkern.c: USE_LESS_MARKING, "Do not mark the tour neighbors after swaps"). Queueing their
+    // tour neighbours as well (six nodes per flip instead of four) measured about 2 % more CPU
+    // (geometric mean; per instance within the load's noise) for the same lengths (5 seeds on
+    // rw1621, fnl4461, u2000, c2000, u5000, c5000: geometric mean of the length ratios 0.9999).
     for (std::size_t k = mark; k < log_.size(); ++k) {
       const Flip f = log_[k];
       push(f.a);
       push(f.b);
-      push(tour_.next(f.a));
-      push(tour_.prev(f.a));
-      push(tour_.next(f.b));
-      push(tour_.prev(f.b));
+      push(f.p);
+      push(f.q);
     }
     if (!keep_log_) log_.clear();
     return true;
@@ -263,21 +306,37 @@ class ChainedLk {
       const Alt& a = alts[k];
       if (was_added(a.t3, a.t4)) continue;
       ++tried;
-      if (a.fwd) flip(a.end, a.t4);
+      const double close = a.g - d_(a.t4, a.base);
+      // Whether the next level has a candidate at all: its lists are sorted, so the first one
+      // decides (the same test that ends its loop). If not, the flip is applied only when it
+      // closes an improvement, so a dead end costs no flip and no undo. From a given tour the
+      // search tree is the same; on the array so is every tour (11 TSPLIB and generated instances, 2 seeds each),
+      // while a flip and its undo on the two-level list may leave the orientation turned round,
+      // which later tie orders see, so list tours differ. (Flips and their undos were half of
+      // the search time: perf on fnl4461, where 98 % of the flips tried were undone.)
+      const bool deeper = level < max_depth_ && (can_extend(a.t4, a.g) || (mak_morton_ && can_extend(a.base, a.g)));
+      if (!deeper && close <= best_gain_) continue;
+      // The orientation is read now, not taken from when the alternatives were listed: the undo
+      // of the previous alternative may have turned the whole list round (the array's undo
+      // restores it). With the stale one the flip reversed the wrong path and the claimed gain
+      // was not the tour's (TwoLevelTour.EveryClaimedGainIsReal; u10000 seed 3 never ended).
+      if (tour_.next(a.base) == a.end) flip(a.end, a.t4);
       else flip(a.t4, a.end);
       added_.push_back({a.end, a.t3});
-      const double close = a.g - d_(a.t4, a.base);
       if (close > best_gain_) {
         best_gain_ = close;
         best_size_ = log_.size();
       }
-      if (level < max_depth_) search(level + 1, a.base, a.t4, a.g, mark);
+      if (deeper) search(level + 1, a.base, a.t4, a.g, mark);
       if (best_size_ > mark) return;  // improvement found: stop backtracking, keep the chain
       undo_last();
       added_.pop_back();
     }
     if (level == 1) alternate_step(t1, t2, gain, mark);
   }
+
+  // True when the chain could grow from `end` with gain `g`: its nearest candidate leaves g > 0.
+  bool can_extend(int end, double g) const { return !cand_[end].empty() && g - cand_[end][0].cost > eps_; }
 
   // Reverses the tour segment x..y, where `anchor` is the tour neighbour of x outside it.
   void reverse_away(int anchor, int x, int y) {
@@ -395,7 +454,7 @@ class ChainedLk {
 
   static constexpr int kWalkSteps = 50;
 
-  const CostFunction& d_;
+  SearchCost d_;
   const std::vector<std::vector<Neighbour>>& cand_;
   Tour tour_;
   int n_;
@@ -414,8 +473,7 @@ class ChainedLk {
   std::vector<std::pair<int, int>> added_;
   double best_gain_ = 0;
   std::size_t best_size_ = 0;
-  Clock::time_point deadline_{};
-  bool has_deadline_ = false;
+  Budget budget_;
   std::uint64_t pops_ = 0;
 };
 
@@ -427,12 +485,13 @@ std::vector<int> rotate_to_zero(std::vector<int> order) {
 }
 
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Clock::time_point start);
+                     const LkOptions& options, Budget budget);
 
 }  // namespace
 
 TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
-  const auto start = Clock::now();
+  const Budget budget{Clock::now(), process_cpu_seconds(), options.time_limit, options.cpu_clock};
+  const auto start = budget.wall_start;
   const int n = cost.size();
   TspResult result;
   const double largest = max_cost_bound(cost);
@@ -449,14 +508,14 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     result.seconds = seconds_since(start);
     return result;
   }
-  return chained_lk(cost, candidate_lists(cost, options.neighbours, options.quadrant), options, start);
+  return chained_lk(cost, candidate_lists(cost, options.neighbours, options.quadrant), options, budget);
 }
 
 TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
                     const LkOptions& options) {
   const int n = cost.size();
   if (n <= 12) return solve_tsp(cost, options);
-  const auto start = Clock::now();
+  const Budget budget{Clock::now(), process_cpu_seconds(), options.time_limit, options.cpu_clock};
   if (static_cast<int>(candidates.size()) != n)
     throw std::invalid_argument("solve_tsp: one candidate list per node expected");
   for (const auto& list : candidates)
@@ -465,7 +524,7 @@ TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neig
   if (!(largest <= max_cost(n)))
     throw std::invalid_argument("solve_tsp: a cost of up to " + std::to_string(largest) +
                                 " exceeds the solver's limit 2^53 / n = " + std::to_string(max_cost(n)));
-  return chained_lk(cost, candidates, options, start);
+  return chained_lk(cost, candidates, options, budget);
 }
 
 namespace {
@@ -473,41 +532,42 @@ namespace {
 // The kicks loop over one tour representation; returns the final order and counts the kicks.
 template <class Tour>
 std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                           const std::vector<int>& initial, const LkOptions& options, Clock::time_point start,
-                           long long& kicks_done) {
+                           const std::vector<int>& initial, const LkOptions& options, const Budget& budget,
+                           long long& kicks_done, double& search_length) {
   ChainedLk<Tour> lk(cost, cand, initial, options);
   // The time limit counts from the solve's start, so it covers the candidate lists and the start
   // tour as well as the search.
-  if (options.time_limit > 0)
-    lk.set_deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit)));
+  lk.set_budget(budget);
   lk.optimise_all();
   const long long kicks = options.kicks < 0 ? cost.size() : options.kicks;
   for (long long k = 0; k < kicks; ++k) {
-    if (options.time_limit > 0 && seconds_since(start) > options.time_limit) break;
+    if (budget.over()) break;
     lk.kick();
     ++kicks_done;
   }
+  search_length = lk.length();
   return lk.order();
 }
 
 // Chained LK from the greedy tour (or the caller's) over candidate lists `cand`, then the bound.
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Clock::time_point start) {
+                     const LkOptions& options, Budget budget) {
   const int n = cost.size();
   TspResult result;
   std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
   const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;
-  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, start, result.kicks)
-                                           : run_chain<ArrayTour>(cost, cand, initial, options, start, result.kicks);
+  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, budget, result.kicks, result.search_length)
+                                           : run_chain<ArrayTour>(cost, cand, initial, options, budget, result.kicks, result.search_length);
   result.order = rotate_to_zero(order);
   if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);
-  result.seconds = seconds_since(start);
+  result.seconds = seconds_since(budget.wall_start);
   if (options.lower_bound) {
     OneTreeOptions bo;
     bo.upper_bound = result.length;
     bo.tour = result.order;
     bo.time_limit = options.bound_time_limit;
+    bo.cpu_clock = options.cpu_clock;
     const OneTreeBound b = one_tree_bound(cost, bo);
     result.lower_bound = std::min(b.bound, result.length);
     result.bound_seconds = b.seconds;

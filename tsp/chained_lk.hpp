@@ -15,6 +15,9 @@ struct LkOptions {
   std::uint64_t seed = 1;
   long long kicks = -1;       // number of kicks; < 0 means n (linkern's default)
   double time_limit = 0;      // seconds for the whole solve; <= 0 means no limit
+  // The time limits (time_limit, bound_time_limit) count this process's CPU seconds, as linkern's
+  // -t does, instead of wall seconds: for budgets compared on a loaded machine.
+  bool cpu_clock = false;
   int neighbours = 10;        // candidate list size
   int quadrant = 2;           // quadrant neighbours per quadrant (only with coordinates)
   int max_depth = 50;         // LK search depth (number of flips in one move)
@@ -41,6 +44,9 @@ inline constexpr int kTwoLevelFrom = 10000;
 struct TspResult {
   std::vector<int> order;    // closed tour as a permutation of 0..n-1, starting at node 0
   double length = 0;         // recomputed from the costs
+  // The length as the search tracked it (the start tour's, minus every move's claimed gain, plus
+  // every kept kick's change): equal to `length` when every gain was claimed right; for tests.
+  double search_length = 0;
   double lower_bound = 0;    // 1-tree bound, or the length itself when solved exactly; 0 if off
   double gap = 0;            // 100 * (length - lower_bound) / lower_bound, in percent
   double seconds = 0;        // wall time of the tour search (candidates, start tour, LK, kicks)
