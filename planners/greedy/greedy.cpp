@@ -230,7 +230,8 @@ class GuardSet {
   // can only grow it, so the old part is a subset of the current one, and a subset is all that a
   // new guard's first test needs (a guard that does not see all of it does not see the current
   // part either). Recomputing every part a removal touched (at d = inf, every part) was 40 % of
-  // the swap pass on 2p01 at d = inf; drawing their anchors again 44 % on 2p04 at d = 5.
+  // the swap pass on 2p01 at d = inf, drawing their anchors again 44 % on 2p04 at d = 5; on 2p01
+  // most parts are still recomputed, as nearly every new guard's view meets their boxes.
   const Region& part_or_subset(std::size_t i, WorkCounters& work) {
     return shrunk_[i] || generation_[i] == 0 ? private_part(i, work) : private_[i];
   }
