@@ -141,6 +141,35 @@ struct TileEdges {
   double frontier_length = 0, border_length = 0;
 };
 
+// For each piece, the least index of its group: pieces are joined when their bounding boxes meet
+// (up to 10 grid units of rounding), transitively (union-find over a sweep in x). Part III's
+// sliver pass uses it to find slivers that the verifier may join into one piece.
+std::vector<std::size_t> groups_of_touching_boxes(const std::vector<geometry::PolygonWithHoles>& pieces) {
+  std::vector<geometry::BBox> boxes;
+  std::vector<std::size_t> order(pieces.size()), parent(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) boxes.push_back(geometry::bbox(pieces[i].outer)), order[i] = parent[i] = i;
+  auto find = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return boxes[x].xmin != boxes[y].xmin ? boxes[x].xmin < boxes[y].xmin : x < y;
+  });
+  constexpr double kTouch = 1e-8;  // 10 grid units: boxes that meet, up to rounding
+  for (std::size_t a = 0; a < order.size(); ++a)
+    for (std::size_t c = a + 1; c < order.size() && boxes[order[c]].xmin <= boxes[order[a]].xmax + kTouch; ++c) {
+      const auto& p = boxes[order[a]];
+      const auto& q = boxes[order[c]];
+      if (q.ymin <= p.ymax + kTouch && p.ymin <= q.ymax + kTouch) {
+        const std::size_t x = find(order[a]), y = find(order[c]);
+        if (x != y) parent[std::max(x, y)] = std::min(x, y);
+      }
+    }
+  std::vector<std::size_t> group(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) group[i] = find(i);
+  return group;
+}
+
 // One uncovered component with the parts of its border a point may be drawn from. A component
 // is untiled (one entry in `tiles`, its edges in the ring order of components()) until a
 // subtraction tiles its region (above Region::kTilingThreshold vertices); from then on it, and
@@ -459,31 +488,12 @@ class BpRun {
     };
     if (uncovered_.area() > tolerance_) {
       const auto pieces = uncovered_.components();
-      std::vector<geometry::BBox> boxes;
-      std::vector<std::size_t> order(pieces.size()), parent(pieces.size());
-      for (std::size_t i = 0; i < pieces.size(); ++i) boxes.push_back(geometry::bbox(pieces[i].outer)), order[i] = parent[i] = i;
-      auto find = [&](std::size_t k) {
-        while (parent[k] != k) k = parent[k] = parent[parent[k]];
-        return k;
-      };
-      std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-        return boxes[x].xmin != boxes[y].xmin ? boxes[x].xmin < boxes[y].xmin : x < y;
-      });
-      constexpr double kTouch = 1e-8;  // 10 grid units: boxes that meet, up to rounding
-      for (std::size_t a = 0; a < order.size(); ++a)
-        for (std::size_t c = a + 1; c < order.size() && boxes[order[c]].xmin <= boxes[order[a]].xmax + kTouch; ++c) {
-          const auto& p = boxes[order[a]];
-          const auto& q = boxes[order[c]];
-          if (q.ymin <= p.ymax + kTouch && p.ymin <= q.ymax + kTouch) {
-            const std::size_t x = find(order[a]), y = find(order[c]);
-            if (x != y) parent[std::max(x, y)] = std::min(x, y);
-          }
-        }
+      const std::vector<std::size_t> group = groups_of_touching_boxes(pieces);
       std::vector<double> group_area(pieces.size(), 0.0);
       std::vector<int> group_size(pieces.size(), 0);
-      for (std::size_t i = 0; i < pieces.size(); ++i) group_area[find(i)] += geometry::area(pieces[i]), ++group_size[find(i)];
+      for (std::size_t i = 0; i < pieces.size(); ++i) group_area[group[i]] += geometry::area(pieces[i]), ++group_size[group[i]];
       for (std::size_t i = 0; i < pieces.size(); ++i)
-        if (group_size[find(i)] > 1 && group_area[find(i)] > tolerance_) guard_at_border(pieces[i]);
+        if (group_size[group[i]] > 1 && group_area[group[i]] > tolerance_) guard_at_border(pieces[i]);
     }
     for (int round = 0; round < 8 && uncovered_.area() > tolerance_; ++round) {
       const auto report = geometry::verify_coverage(in_.workspace, in_.index, guards_, in_.range, tolerance_);
