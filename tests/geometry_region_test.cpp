@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <tuple>
 
@@ -685,6 +686,161 @@ TEST(RegionComponentsKeepingTiles, MatchTheComponentsOfTheMergedRegion) {
     }
   }
   EXPECT_GT(most, 5u);  // the frames did leave islands
+}
+
+}  // namespace
+}  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+// Region::interiors_disjoint (greedy's private parts skip views that cannot cut them, issue 12
+// §2). Oracle: rectangles on a 0.1 m lattice, whose interiors are disjoint iff their open
+// intervals are, decided by the coordinates alone; contact (a shared edge or corner) must answer
+// false, a positive gap true. Then rings inside holes, nesting and a tiled region by hand.
+TEST(RegionInteriorsDisjoint, RectanglesByTheirCoordinates) {
+  Rng rng(11);
+  int disjoint = 0, touching = 0, overlapping = 0;
+  for (int k = 0; k < 3000; ++k) {
+    auto draw = [&] {
+      const double x = std::floor(rng.uniform(0, 40)), y = std::floor(rng.uniform(0, 40));
+      const double w = 1 + std::floor(rng.uniform(0, 12)), h = 1 + std::floor(rng.uniform(0, 12));
+      return std::array<double, 4>{0.1 * x, 0.1 * y, 0.1 * (x + w), 0.1 * (y + h)};
+    };
+    const auto a = draw(), b = draw();
+    const Region ra = Region::from_ring(rect(a[0], a[1], a[2], a[3]));
+    const Region rb = Region::from_ring(rect(b[0], b[1], b[2], b[3]));
+    const double eps = 1e-9;
+    const bool apart = a[2] < b[0] - eps || b[2] < a[0] - eps || a[3] < b[1] - eps || b[3] < a[1] - eps;
+    const bool open_overlap = a[2] > b[0] + eps && b[2] > a[0] + eps && a[3] > b[1] + eps && b[3] > a[1] + eps;
+    const bool answer = ra.interiors_disjoint(rb);
+    EXPECT_EQ(answer, rb.interiors_disjoint(ra));
+    if (apart) {
+      EXPECT_TRUE(answer) << k;
+      ++disjoint;
+    } else if (open_overlap) {
+      EXPECT_FALSE(answer) << k;
+      ++overlapping;
+    } else {
+      EXPECT_FALSE(answer) << "contact answers false, " << k;
+      ++touching;
+    }
+  }
+  EXPECT_GT(disjoint, 500);
+  EXPECT_GT(touching, 50);
+  EXPECT_GT(overlapping, 150);
+}
+
+TEST(RegionInteriorsDisjoint, HolesNestingAndTiles) {
+  const Region frame = Region::from_polygon({rect(0, 0, 10, 10), {reversed(rect(3, 3, 7, 7))}});
+  EXPECT_TRUE(frame.interiors_disjoint(Region::from_ring(rect(4, 4, 6, 6))));   // inside the hole
+  EXPECT_FALSE(frame.interiors_disjoint(Region::from_ring(rect(3, 4, 6, 6))));  // touches the hole's edge
+  EXPECT_FALSE(frame.interiors_disjoint(Region::from_ring(rect(1, 1, 2, 2))));  // inside the frame
+  EXPECT_FALSE(Region::from_ring(rect(1, 1, 2, 2)).interiors_disjoint(frame));
+  EXPECT_FALSE(frame.interiors_disjoint(Region::from_ring(rect(-1, -1, 11, 11))));  // contains it all
+  EXPECT_FALSE(frame.interiors_disjoint(Region::from_ring(rect(2, 2, 8, 8))));      // spans the hole
+  EXPECT_TRUE(frame.interiors_disjoint(Region::from_ring(rect(11, 0, 12, 10))));
+  EXPECT_TRUE(frame.interiors_disjoint(Region()));
+  // A triangle whose box meets the square's but which stays off it (the case a box test misses).
+  const Region square = Region::from_ring(rect(0, 0, 1, 1));
+  EXPECT_TRUE(square.interiors_disjoint(Region::from_ring({{2.5, 0}, {2.5, 2.5}, {0, 2.5}})));
+  EXPECT_FALSE(square.interiors_disjoint(Region::from_ring({{2, 0}, {2, 2}, {0, 2}})));  // meets it at (1, 1)
+  EXPECT_FALSE(square.interiors_disjoint(Region::from_ring({{0.9, 0}, {1.5, 1.5}, {0, 0.9}})));
+  // Tiled: the lattice room (holes 0.2 m wide on a 1.4 m pitch) against small squares, some
+  // inside its holes; the answer must be Clipper's (random coordinates never touch an edge).
+  Region tiled = lattice_room();
+  tiled.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+  ASSERT_GT(tiled.tile_count(), 1u);
+  Rng rng(3);
+  int yes = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double x = rng.uniform(0, 29), y = rng.uniform(0, 29), s = rng.uniform(0.01, 0.1);
+    const Region q = Region::from_ring(rect(x, y, x + s, y + s));
+    const bool answer = tiled.interiors_disjoint(q);
+    EXPECT_EQ(answer, (tiled & q).area() == 0.0) << k;
+    yes += answer;
+  }
+  const Region in_hole = Region::from_ring(rect(1.35, 1.35, 1.45, 1.45));
+  EXPECT_EQ((tiled & in_hole).area(), 0.0);
+  EXPECT_TRUE(tiled.interiors_disjoint(in_hole));
+  EXPECT_GT(yes, 0);
+}
+
+}  // namespace
+}  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+Ring regular_polygon(Point centre, double radius, int n, double phase = 0) {
+  Ring ring;
+  for (int k = 0; k < n; ++k) {
+    const double a = phase + 2 * M_PI * k / n;
+    ring.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
+  }
+  return ring;
+}
+
+// Region::subtract_near (greedy's private parts, issue 12 §2) against Region::subtract: the same
+// set, bit for bit the same area. Oracles: areas known by hand (a square inside an annulus'
+// hole, inside its solid part, inside a spiral that winds around it), and plain subtraction for
+// squares across the annulus' rings and for random star-shaped views of 300 vertices.
+TEST(RegionSubtractNear, SameSetAsSubtract) {
+  const Region annulus =
+      Region::from_polygon({regular_polygon({0, 0}, 50, 200), {reversed(regular_polygon({0, 0}, 10, 200, 0.01))}});
+  Region in_hole = Region::from_ring(rect(0, 0, 1, 1));
+  in_hole.subtract_near(annulus);
+  EXPECT_DOUBLE_EQ(in_hole.area(), 1.0);
+  Region in_solid = Region::from_ring(rect(20, 0, 21, 1));
+  in_solid.subtract_near(annulus);
+  EXPECT_TRUE(in_solid.empty());
+  for (double x : {9.5, 49.6, -10.2}) {
+    Region near = Region::from_ring(rect(x, 0.3, x + 0.8, 1.1)), plain = near;
+    near.subtract_near(annulus);
+    plain.subtract(annulus);
+    EXPECT_EQ(near.area(), plain.area()) << x;
+    EXPECT_LT(plain.area(), 0.64) << x;
+    EXPECT_EQ((near - plain).area() + (plain - near).area(), 0.0) << x;
+  }
+  // A spiral arm of 400 vertices that winds once around the unit square at radius 5 to 6 and
+  // overlaps itself nowhere: the square is outside it, so nothing is removed.
+  Ring spiral;
+  for (int k = 0; k <= 200; ++k) spiral.push_back({0.5 + (5 + k / 400.0) * std::cos(1.9 * M_PI * k / 200), 0.5 + (5 + k / 400.0) * std::sin(1.9 * M_PI * k / 200)});
+  for (int k = 200; k >= 0; --k) spiral.push_back({0.5 + (5.3 + k / 400.0) * std::cos(1.9 * M_PI * k / 200), 0.5 + (5.3 + k / 400.0) * std::sin(1.9 * M_PI * k / 200)});
+  Region square = Region::from_ring(rect(0, 0, 1, 1));
+  square.subtract_near(Region::from_ring(spiral));
+  EXPECT_DOUBLE_EQ(square.area(), 1.0);
+
+  Rng rng(17);
+  int cut = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Ring star;
+    const Point c{rng.uniform(-5, 5), rng.uniform(-5, 5)};
+    for (int k = 0; k < 300; ++k) {
+      const double a = 2 * M_PI * k / 300, r = rng.uniform(2, 12);
+      star.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+    }
+    const Region view = Region::from_ring(star);
+    const double x = rng.uniform(-12, 12), y = rng.uniform(-12, 12), s = rng.uniform(0.1, 3);
+    Region near = Region::from_polygon({{{x, y}, {x + s, y + 0.2 * s}, {x + 0.7 * s, y + s}, {x - 0.1 * s, y + 0.6 * s}}, {}});
+    Region plain = near;
+    near.subtract_near(view);
+    plain.subtract(view);
+    EXPECT_EQ(near.area(), plain.area()) << trial;
+    EXPECT_EQ((near - plain).area() + (plain - near).area(), 0.0) << trial;
+    cut += plain.area() > 0 && plain.area() < (Region::from_polygon({{{x, y}, {x + s, y + 0.2 * s}, {x + 0.7 * s, y + s}, {x - 0.1 * s, y + 0.6 * s}}, {}})).area();
+  }
+  EXPECT_GT(cut, 30);  // enough squares straddle a view's boundary
+  // A tiled region minus a large view: every tile windows the view to its own box.
+  Region tiled = lattice_room(), plain_tiled = lattice_room();
+  tiled.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+  plain_tiled.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+  ASSERT_GT(tiled.tile_count(), 1u);
+  const Region big = Region::from_ring(regular_polygon({15, 15}, 11, 500));
+  tiled.subtract_near(big);
+  plain_tiled.subtract(big);
+  EXPECT_NEAR(tiled.area(), plain_tiled.area(), 1e-9);
+  EXPECT_NEAR((tiled - plain_tiled).area() + (plain_tiled - tiled).area(), 0.0, 1e-9);
 }
 
 }  // namespace

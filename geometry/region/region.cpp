@@ -384,8 +384,123 @@ bool Region::on_cut(const GridPoint& a, const GridPoint& b) const {
          (a.y == b.y && std::binary_search(cuts_y_.begin(), cuts_y_.end(), a.y));
 }
 
+namespace {
+
+__int128 cross(const Region::GridPoint& o, const Region::GridPoint& a, const Region::GridPoint& b) {
+  return static_cast<__int128>(a.x - o.x) * (b.y - o.y) - static_cast<__int128>(a.y - o.y) * (b.x - o.x);
+}
+int sign(__int128 v) { return (v > 0) - (v < 0); }
+bool on_segment(const Region::GridPoint& a, const Region::GridPoint& b, const Region::GridPoint& p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+// Closed segments ab and cd share a point (touching and collinear overlap included), exactly.
+bool segments_meet(const Region::GridPoint& a, const Region::GridPoint& b, const Region::GridPoint& c,
+                   const Region::GridPoint& d) {
+  if (std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
+      std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y))
+    return false;
+  const int d1 = sign(cross(c, d, a)), d2 = sign(cross(c, d, b));
+  const int d3 = sign(cross(a, b, c)), d4 = sign(cross(a, b, d));
+  if (d1 * d2 < 0 && d3 * d4 < 0) return true;
+  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) ||
+         (d3 == 0 && on_segment(a, b, c)) || (d4 == 0 && on_segment(a, b, d));
+}
+// Winding number of the oriented rings around p, a point on none of them (crossing rule with
+// half-open edges, exact).
+int winding_at(const std::vector<Region::GridRing>& rings, const Region::GridPoint& p) {
+  int winding = 0;
+  for (const auto& ring : rings) {
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      const auto& a = ring[j];
+      const auto& b = ring[i];
+      if (a.y <= p.y) {
+        if (b.y > p.y && cross(a, b, p) > 0) ++winding;
+      } else if (b.y <= p.y && cross(a, b, p) < 0) {
+        --winding;
+      }
+    }
+  }
+  return winding;
+}
+
+// What edge ab adds to the winding number around p (crossing rule with half-open edges).
+int winding_step(const Region::GridPoint& a, const Region::GridPoint& b, const Region::GridPoint& p) {
+  if (a.y <= p.y) return b.y > p.y && cross(a, b, p) > 0 ? 1 : 0;
+  return b.y <= p.y && cross(a, b, p) < 0 ? -1 : 0;
+}
+
+// `ring` as seen from inside `box`: its edges whose boxes meet the box are kept as they are, and
+// each run of edges that stays off it is replaced by the chord between the run's ends when the
+// chord stays off the box too and the run and the chord wind 0 times around it (else the run is
+// halved and each half tried). The winding number at every point of the box is then the same, so
+// under the nonzero rule the ring's set within the box is the same, with the same vertices there:
+// Clipper finds the same intersections with what lies inside the box, rounded the same way. A
+// ring wholly off the box becomes nothing (winding 0) or a rectangle around the box.
+struct Window {
+  std::int64_t xmin, ymin, xmax, ymax;
+};
+void window_ring(const Region::GridRing& ring, const Window& box, std::vector<Region::GridRing>& out) {
+  const std::size_t n = ring.size();
+  if (n < 3) return;
+  auto off = [&](const Region::GridPoint& a, const Region::GridPoint& b) {
+    return std::max(a.x, b.x) < box.xmin || std::min(a.x, b.x) > box.xmax || std::max(a.y, b.y) < box.ymin ||
+           std::min(a.y, b.y) > box.ymax;
+  };
+  const Region::GridPoint corner{box.xmin, box.ymin};
+  std::size_t start = n;
+  for (std::size_t i = 0; i < n && start == n; ++i)
+    if (!off(ring[i], ring[(i + 1) % n])) start = i;
+  if (start == n) {
+    int winding = 0;
+    for (std::size_t i = 0; i < n; ++i) winding += winding_step(ring[i], ring[(i + 1) % n], corner);
+    const Window g{box.xmin - 1, box.ymin - 1, box.xmax + 1, box.ymax + 1};
+    Region::GridRing around{{g.xmin, g.ymin}, {g.xmax, g.ymin}, {g.xmax, g.ymax}, {g.xmin, g.ymax}};
+    if (winding < 0) std::reverse(around.begin(), around.end());
+    for (int k = 0; k < std::abs(winding); ++k) out.push_back(around);
+    return;
+  }
+  auto at = [&](std::size_t k) -> const Region::GridPoint& { return ring[(start + k) % n]; };
+  Region::GridRing kept;
+  // Emits the vertices after at(a) up to at(b) for a run of off-box edges from at(a) to at(b).
+  auto emit_run = [&](auto& self, std::size_t a, std::size_t b) -> void {
+    if (b - a > 1 && off(at(a), at(b))) {
+      int winding = winding_step(at(b), at(a), corner);
+      for (std::size_t k = a; k < b; ++k) winding += winding_step(at(k), at(k + 1), corner);
+      if (winding == 0) {
+        kept.push_back(at(b));
+        return;
+      }
+    }
+    if (b - a == 1) {
+      kept.push_back(at(b));
+      return;
+    }
+    const std::size_t mid = a + (b - a) / 2;
+    self(self, a, mid);
+    self(self, mid, b);
+  };
+  kept.push_back(at(0));
+  for (std::size_t k = 0; k < n;) {
+    if (!off(at(k), at(k + 1))) {
+      if (k + 1 < n) kept.push_back(at(k + 1));
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end < n && off(at(end), at(end + 1))) ++end;
+    emit_run(emit_run, k, end);  // ends at at(end), which is at(0) again when end == n
+    if (end == n) kept.pop_back();
+    k = end;
+  }
+  if (kept.size() >= 3) out.push_back(std::move(kept));
+}
+
+}  // namespace
+
 template <class Op>
-Region& Region::apply_piecewise(const std::vector<const Region*>& others, Op op, bool keep_disjoint) {
+Region& Region::apply_piecewise(const std::vector<const Region*>& others, Op op, bool keep_disjoint, bool window) {
   std::size_t other_vertices = 0;
   for (const Region* other : others) other_vertices += other->vertex_count();
   if (vertex_count() > kTilingThreshold && other_vertices * 4 < vertex_count()) tile();
@@ -394,10 +509,20 @@ Region& Region::apply_piecewise(const std::vector<const Region*>& others, Op op,
   std::vector<std::int64_t> new_cuts_x, new_cuts_y;
   for (auto& piece : pieces_) {
     cl::Paths clip;
+    std::vector<GridRing> windowed;
+    const Window grown{piece.box.xmin - 1, piece.box.ymin - 1, piece.box.xmax + 1, piece.box.ymax + 1};
     for (const Region* other : others)
       for (const auto& o : other->pieces_)
         if (o.box.overlaps(piece.box))
-          for (const auto& r : o.rings) clip.push_back(to_path(r));
+          for (const auto& r : o.rings) {
+            if (!window) {
+              clip.push_back(to_path(r));
+              continue;
+            }
+            windowed.clear();
+            window_ring(r, grown, windowed);
+            for (const auto& w : windowed) clip.push_back(to_path(w));
+          }
     if (clip.empty()) {
       if (keep_disjoint) result.push_back(std::move(piece));
       else note_changed(piece.box);
@@ -549,9 +674,55 @@ Region Region::from_polygons(const std::vector<PolygonWithHoles>& polygons) {
   return region;
 }
 
+bool Region::interiors_disjoint(const Region& other) const {
+  struct Edge {
+    GridPoint a, b;
+  };
+  auto meets = [](const GridBox& box, const GridPoint& a, const GridPoint& b) {
+    return !(std::max(a.x, b.x) < box.xmin || std::min(a.x, b.x) > box.xmax || std::max(a.y, b.y) < box.ymin ||
+             std::min(a.y, b.y) > box.ymax);
+  };
+  std::vector<Edge> near_p;  // the edges of a piece of this region in the common box
+  // With the boundaries apart, each ring of one piece lies wholly inside or wholly outside the
+  // other, and the interiors meet iff some ring lies inside (a point common to both interiors
+  // has a boundary point of their intersection nearby, on one boundary and inside the other).
+  auto some_ring_inside = [](const Piece& piece, const Piece& of) {
+    for (const auto& ring : piece.rings) {
+      const GridPoint& v = ring.front();
+      if (v.x < of.box.xmin || v.x > of.box.xmax || v.y < of.box.ymin || v.y > of.box.ymax) continue;
+      if (winding_at(of.rings, v) != 0) return true;
+    }
+    return false;
+  };
+  for (const auto& p : pieces_)
+    for (const auto& q : other.pieces_) {
+      if (!p.box.overlaps(q.box)) continue;
+      const GridBox common{std::max(p.box.xmin, q.box.xmin), std::max(p.box.ymin, q.box.ymin),
+                           std::min(p.box.xmax, q.box.xmax), std::min(p.box.ymax, q.box.ymax)};
+      near_p.clear();
+      for (const auto& ring : p.rings)
+        for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+          if (meets(common, ring[j], ring[i])) near_p.push_back({ring[j], ring[i]});
+      if (!near_p.empty())
+        for (const auto& ring : q.rings)
+          for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+            if (!meets(common, ring[j], ring[i])) continue;
+            for (const Edge& e : near_p)
+              if (segments_meet(e.a, e.b, ring[j], ring[i])) return false;
+          }
+      if (some_ring_inside(p, q) || some_ring_inside(q, p)) return false;
+    }
+  return true;
+}
+
 Region& Region::subtract(const Region& other) {
   if (empty() || other.empty()) return *this;
   return apply_piecewise({&other}, cl::ctDifference, true);
+}
+
+Region& Region::subtract_near(const Region& other) {
+  if (empty() || other.empty()) return *this;
+  return apply_piecewise({&other}, cl::ctDifference, true, true);
 }
 
 Region& Region::subtract_all(const std::vector<const Region*>& others) {

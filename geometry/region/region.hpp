@@ -41,6 +41,13 @@ class Region {
   static Region disjoint_union(const std::vector<PolygonWithHoles>& polygons);
 
   Region& subtract(const Region& other);  // this = this \ other
+  // The same set as subtract(other), for a small region and a large `other` (greedy's private
+  // parts: a part of a few square metres minus views of hundreds of vertices, issue 12 §2):
+  // each ring of `other` is first reduced to its edges near the tile (runs of edges away from it
+  // become chords that wind around it the same number of times), so Clipper gets a few dozen
+  // vertices instead of hundreds; the edges near the tile, and so every new intersection point,
+  // are the same. A tile that no ring reaches is kept as it is, not passed through Clipper again.
+  Region& subtract_near(const Region& other);
   // this = this \ (o_1 ∪ ... ∪ o_k), one Clipper operation per tile with the pieces of every o_i
   // near it (the nonzero rule unites them), instead of k operations each converting the tile
   // again: greedy's private parts subtract tens of other views (issue 12 §2). The same set as k
@@ -51,6 +58,13 @@ class Region {
   friend Region operator-(Region a, const Region& b) { return a.subtract(b); }
   friend Region operator&(Region a, const Region& b) { return a.intersect(b); }
   friend Region operator|(Region a, const Region& b) { return a.unite(b); }
+
+  // True only when the interiors of this region and `other` are proven disjoint, exactly on the
+  // grid: no edge of one touches an edge of the other (any contact answers false) and no ring of
+  // one lies inside the other. Then `subtract(other)` could not remove anything, so a caller may
+  // skip it; greedy's private parts at d = inf ran ~70 % of their subtractions on views that do
+  // not meet the part (issue 12 §2). Cost: the edges of both near their pieces' common boxes.
+  bool interiors_disjoint(const Region& other) const;
 
   bool empty() const { return pieces_.empty(); }
   double area() const;  // exact area of the grid polygons, in m^2
@@ -164,7 +178,7 @@ class Region {
   void tile();
   bool on_cut(const GridPoint& a, const GridPoint& b) const;  // edge ab lies along a tile cut
   template <class Op>
-  Region& apply_piecewise(const std::vector<const Region*>& others, Op op, bool keep_disjoint);
+  Region& apply_piecewise(const std::vector<const Region*>& others, Op op, bool keep_disjoint, bool window = false);
 
   std::vector<Piece> pieces_;
   // Coordinates of the tile cuts, chosen so that no vertex of the region lay on one when it was tiled: an edge

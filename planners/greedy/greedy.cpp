@@ -137,10 +137,11 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
         // One operation for all of them (Region::subtract_all): the entries are pieces of U that
         // left it at different times, so their interiors are disjoint and Clipper has no
         // intersections between them to find.
+        // Entries that do not meet in_u itself (Region::interiors_disjoint) stay out of it.
         std::vector<const Region*> since;
         for (std::size_t t = c.seen; t < left_u.size(); ++t)
-          if (left_box[t].overlaps(box)) since.push_back(&left_u[t]);
-        c.in_u.subtract_all(since);
+          if (left_box[t].overlaps(box) && !c.in_u.interiors_disjoint(left_u[t])) since.push_back(&left_u[t]);
+        if (!since.empty()) c.in_u.subtract_all(since);
       }
       c.seen = left_u.size();
       c.gain = c.in_u.area();
@@ -210,8 +211,11 @@ class GuardSet {
     std::sort(near.begin(), near.end());
     for (const auto& [d2, j] : near) {
       if (!boxes_[j].overlaps(box)) continue;
+      // Most views whose box meets the part do not meet the part itself (~70 % on 2p01 at
+      // d = inf); an exact test on the edges near it is far cheaper than Clipper's operation.
+      if (region.interiors_disjoint(views_[j])) continue;
       ++work.boolean_ops;
-      region.subtract(views_[j]);
+      region.subtract_near(views_[j]);
       if (region.area() <= tol_) return Region();
       box = region.bbox();
     }
