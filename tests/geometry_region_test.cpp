@@ -782,7 +782,7 @@ Ring regular_polygon(Point centre, double radius, int n, double phase = 0) {
 }
 
 // Region::subtract_near (greedy's private parts, issue 12 §2) against Region::subtract: the same
-// set, bit for bit the same area. Oracles: areas known by hand (a square inside an annulus'
+// set up to the rounding of new intersection points (1e-9 m^2 here, grid units are 1e-18 m^2). Oracles: areas known by hand (a square inside an annulus'
 // hole, inside its solid part, inside a spiral that winds around it), and plain subtraction for
 // squares across the annulus' rings and for random star-shaped views of 300 vertices.
 TEST(RegionSubtractNear, SameSetAsSubtract) {
@@ -798,9 +798,9 @@ TEST(RegionSubtractNear, SameSetAsSubtract) {
     Region near = Region::from_ring(rect(x, 0.3, x + 0.8, 1.1)), plain = near;
     near.subtract_near(annulus);
     plain.subtract(annulus);
-    EXPECT_EQ(near.area(), plain.area()) << x;
+    EXPECT_NEAR(near.area(), plain.area(), 1e-9) << x;
     EXPECT_LT(plain.area(), 0.64) << x;
-    EXPECT_EQ((near - plain).area() + (plain - near).area(), 0.0) << x;
+    EXPECT_NEAR((near - plain).area() + (plain - near).area(), 0.0, 1e-9) << x;
   }
   // A spiral arm of 400 vertices that winds once around the unit square at radius 5 to 6 and
   // overlaps itself nowhere: the square is outside it, so nothing is removed.
@@ -826,8 +826,8 @@ TEST(RegionSubtractNear, SameSetAsSubtract) {
     Region plain = near;
     near.subtract_near(view);
     plain.subtract(view);
-    EXPECT_EQ(near.area(), plain.area()) << trial;
-    EXPECT_EQ((near - plain).area() + (plain - near).area(), 0.0) << trial;
+    EXPECT_NEAR(near.area(), plain.area(), 1e-9) << trial;
+    EXPECT_NEAR((near - plain).area() + (plain - near).area(), 0.0, 1e-9) << trial;
     cut += plain.area() > 0 && plain.area() < (Region::from_polygon({{{x, y}, {x + s, y + 0.2 * s}, {x + 0.7 * s, y + s}, {x - 0.1 * s, y + 0.6 * s}}, {}})).area();
   }
   EXPECT_GT(cut, 30);  // enough squares straddle a view's boundary
@@ -841,6 +841,41 @@ TEST(RegionSubtractNear, SameSetAsSubtract) {
   plain_tiled.subtract(big);
   EXPECT_NEAR(tiled.area(), plain_tiled.area(), 1e-9);
   EXPECT_NEAR((tiled - plain_tiled).area() + (plain_tiled - tiled).area(), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace vigil::test
+
+namespace vigil::test {
+namespace {
+
+// Region::intersect_near against Region::intersect (greedy's first gains): small views against a
+// region with many holes, tiled and untiled; oracle: the plain intersection, up to rounding.
+TEST(RegionIntersectNear, SameSetAsIntersect) {
+  Rng rng(23);
+  for (bool tiled : {false, true}) {
+    Region room = lattice_room();
+    if (tiled) room.subtract(Region::from_polygon({rect(-1, -1, 31, 31), {reversed(rect(0.1, 0.1, 29.9, 29.9))}}));
+    else room = Region::from_polygon({rect(0, 0, 30, 30), {reversed(rect(4, 4, 5, 5)), reversed(rect(10, 3, 12, 20))}});
+    ASSERT_EQ(room.tile_count() > 1, tiled);
+    int partial = 0;
+    for (int k = 0; k < 200; ++k) {
+      const double x = rng.uniform(-2, 31), y = rng.uniform(-2, 31), r = rng.uniform(0.2, 4);
+      Ring view;
+      for (int v = 0; v < 24; ++v)
+        view.push_back({x + r * std::cos(2 * M_PI * v / 24), y + rng.uniform(0.5, 1) * r * std::sin(2 * M_PI * v / 24)});
+      const Region v = Region::from_ring(view);
+      Region near = v, plain = v;
+      near.intersect_near(room);
+      plain.intersect(room);
+      EXPECT_NEAR(near.area(), plain.area(), 1e-9) << k << " tiled " << tiled;
+      EXPECT_NEAR((near - plain).area() + (plain - near).area(), 0.0, 1e-9) << k;
+      partial += plain.area() > 0 && plain.area() < v.area();
+    }
+    EXPECT_GT(partial, 20);
+  }
+  Region r = Region::from_ring(rect(0, 0, 1, 1));
+  EXPECT_TRUE(r.intersect_near(Region()).empty());
 }
 
 }  // namespace

@@ -435,9 +435,9 @@ int winding_step(const Region::GridPoint& a, const Region::GridPoint& b, const R
 // each run of edges that stays off it is replaced by the chord between the run's ends when the
 // chord stays off the box too and the run and the chord wind 0 times around it (else the run is
 // halved and each half tried). The winding number at every point of the box is then the same, so
-// under the nonzero rule the ring's set within the box is the same, with the same vertices there:
-// Clipper finds the same intersections with what lies inside the box, rounded the same way. A
-// ring wholly off the box becomes nothing (winding 0) or a rectangle around the box.
+// under the nonzero rule the ring's set within the box is the same, with the same vertices there
+// (up to Clipper's rounding where a chord crosses a long edge outside the box). A ring wholly off
+// the box becomes nothing (winding 0) or a rectangle around the box.
 struct Window {
   std::int64_t xmin, ymin, xmax, ymax;
 };
@@ -723,6 +723,15 @@ Region& Region::subtract(const Region& other) {
 Region& Region::subtract_near(const Region& other) {
   if (empty() || other.empty()) return *this;
   return apply_piecewise({&other}, cl::ctDifference, true, true);
+}
+
+Region& Region::intersect_near(const Region& other) {
+  if (empty()) return *this;
+  if (other.empty()) {
+    set_untiled({});
+    return *this;
+  }
+  return apply_piecewise({&other}, cl::ctIntersection, false, true);
 }
 
 Region& Region::subtract_all(const std::vector<const Region*>& others) {

@@ -45,9 +45,14 @@ class Region {
   // parts: a part of a few square metres minus views of hundreds of vertices, issue 12 §2):
   // each ring of `other` is first reduced to its edges near the tile (runs of edges away from it
   // become chords that wind around it the same number of times), so Clipper gets a few dozen
-  // vertices instead of hundreds; the edges near the tile, and so every new intersection point,
-  // are the same. A tile that no ring reaches is kept as it is, not passed through Clipper again.
+  // vertices instead of hundreds. The edges near the tile are the same, so the result is the same
+  // up to the rounding of new intersection points (Clipper may split a long edge where it crosses
+  // a chord away from the tile; areas agree to ~1e-11 m^2). A tile that no ring reaches is kept as
+  // it is, not passed through Clipper again.
   Region& subtract_near(const Region& other);
+  // The same set as intersect(other), `other`'s rings reduced to each tile's neighbourhood in the
+  // same way (greedy's first gains: a view of a few dozen vertices against all of U).
+  Region& intersect_near(const Region& other);
   // this = this \ (o_1 ∪ ... ∪ o_k), one Clipper operation per tile with the pieces of every o_i
   // near it (the nonzero rule unites them), instead of k operations each converting the tile
   // again: greedy's private parts subtract tens of other views (issue 12 §2). The same set as k

@@ -75,7 +75,9 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
     ++work.visibility_queries;
     Candidate c{g, Region::from_ring(index.visible(g, range)), {}, left_u.size(), 0};
     ++work.boolean_ops;
-    c.in_u = c.view & uncovered;
+    c.in_u = c.view;
+    if (options.incremental) c.in_u.intersect_near(uncovered);  // U windowed to the view's box
+    else c.in_u.intersect(uncovered);
     c.gain = c.in_u.area();
     if (c.gain <= options.area_tolerance) return kNone;
     pool.push_back(std::move(c));
@@ -129,7 +131,8 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
         if (left_box[t].overlaps(box)) pending += left_vertices[t];
       ++work.boolean_ops;
       if (pending > uncovered.vertex_count()) {
-        c.in_u.intersect(uncovered);
+        if (options.incremental) c.in_u.intersect_near(uncovered);
+        else c.in_u.intersect(uncovered);
       } else if (!options.incremental) {
         for (std::size_t t = c.seen; t < left_u.size(); ++t)
           if (left_box[t].overlaps(box)) c.in_u.subtract(left_u[t]);
