@@ -12,6 +12,7 @@
 
 #include "common/random.hpp"
 #include "geometry/free_space/workspace.hpp"
+#include "geometry/visibility/nearest_point.hpp"
 #include "geometry/visibility/range_model.hpp"
 #include "geometry/visibility/visibility.hpp"
 
@@ -44,10 +45,9 @@ struct PositionSettings {
   OutsidePolicy outside = OutsidePolicy::nearest;
 };
 
-// The nearest point of W to p, a point of W (index.contains is true for it). p in W is returned
-// unchanged; otherwise p is projected onto the closest boundary edge of the workspace polygons
-// and the rounded projection is nudged into W. Throws std::runtime_error when even that fails.
-Point nearest_point_in(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index, Point p);
+// The nearest point of W to p (geometry/visibility/nearest_point.hpp, where robust placement
+// uses it too): a perturbed guard outside W goes there under OutsidePolicy::nearest.
+using geometry::nearest_point_in;
 
 // One repetition's guard positions after the two-step Gaussian of §8.1, before any out-of-W
 // handling: g + ε_a + ε_r.
