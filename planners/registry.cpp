@@ -13,6 +13,7 @@
 #include "planners/greedy/greedy.hpp"
 #include "planners/rds/rds.hpp"
 #include "planners/reduce/reduce.hpp"
+#include "planners/robust/robust.hpp"
 #include "planners/tour/tour.hpp"
 
 namespace vigil::planners {
@@ -93,6 +94,23 @@ ParamSpecs common_param_specs() {
        .max = 10,
        .doc = "robust placement: the margin in units of robust_sigma, measured so that Table 7's procedure keeps >= "
               "99.99 % coverage (README 'Robust placement')"},
+      {.name = "robust_views",
+       .default_value = 0,
+       .min = 0,
+       .max = 64,
+       .doc = "robust to occlusion, not in the paper (issue 12 §4; needs robust_sigma > 0): J ring points per guard; "
+              "after the plan and Part IV, guards are added until the robust views R(g) (what g sees from its centre "
+              "and from every ring point) cover W; 0 = off (README 'Robust placement')"},
+      {.name = "robust_k_views",
+       .default_value = kRobustKViews,
+       .min = 0,
+       .max = 10,
+       .doc = "robust to occlusion: the ring's radius r in units of robust_sigma"},
+      {.name = "robust_views_range",
+       .default_value = "nominal",
+       .choices = {"nominal", "planned"},
+       .doc = "robust to occlusion: the range the ring points see at, the nominal d (the shrink already buys the range "
+              "margin) or the planned d' (the range margin taken twice)"},
   };
 }
 
@@ -110,12 +128,22 @@ ParamSpecs all_param_specs(const GuardPlanner& planner) {
 
 namespace {
 Params resolve_against(const ParamSpecs& specs, const std::string& name, const Params& overrides);
+
+// The one check across common parameters: the ring of robust_views has radius robust_k_views *
+// robust_sigma, so it needs a sigma (a ring of radius 0 would add nothing but time).
+void check_robust_views(const Params& resolved) {
+  const int views = resolved.value("robust_views", 0);
+  if (views > 0 && !(resolved.value("robust_sigma", 0.0) > 0))
+    throw ParamError("robust_views " + std::to_string(views) +
+                     " needs robust_sigma > 0 (the ring's radius is robust_k_views times robust_sigma)");
 }
+}  // namespace
 
 Params resolve_params(const std::string& name, const Params& overrides) {
   const auto planner = make_planner(name);
   Params resolved = resolve_against(all_param_specs(*planner), name, overrides);
   planner->check_params(resolved);
+  check_robust_views(resolved);
   return resolved;
 }
 
@@ -251,6 +279,8 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
   PlannerInput resolved{input.workspace, input.index, range, result.params, input.seed};
   if (sigma > 0) geometry::check_range("--param robust_sigma (the shrunk range)", range.range, diagonal, true);
   geometry::check_area_tolerance("--param area_tolerance", tolerance, input.workspace.area);
+  check_robust_views(harness);
+  const int views = harness.value("robust_views", 0);
 
   nlohmann::json timing = nlohmann::json::object();
   auto start = std::chrono::steady_clock::now();
@@ -277,6 +307,29 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     result.placement.stats["reduce"] = std::move(reduced.stats);
   }
 
+  // Robust to occlusion (planners/robust): after Part IV, which decides on plain views and would
+  // undo what this adds. Not in the paper, which only shrinks the range (its remark under Table 8).
+  nlohmann::json robust_views = nullptr;
+  if (views > 0) {
+    RobustViewOptions options;
+    options.views = views;
+    options.radius = harness.value("robust_k_views", kRobustKViews) * sigma;
+    options.centre_range = range;
+    options.ring_range = harness.value("robust_views_range", std::string("nominal")) == "planned" ? range : input.range;
+    start = std::chrono::steady_clock::now();
+    auto cover = cover_robustly(input.workspace, input.index, result.placement.guards, options, tolerance, input.seed);
+    timing["robust"] = seconds_since(start);
+    result.placement.guards = std::move(cover.guards);
+    robust_views = {{"views", views},
+                    {"radius", options.radius},
+                    {"ring_range", range_to_json(options.ring_range.range)},
+                    {"guards_added", cover.added},
+                    {"uncovered_before", cover.uncovered_before},
+                    {"uncovered_after", cover.uncovered_after},
+                    {"stopped", cover.stopped},
+                    {"work", std::move(cover.stats)}};
+  }
+
   // The source of truth (ALGORITHMS.md §1, "check coverage independently at the end").
   start = std::chrono::steady_clock::now();
   result.coverage =
@@ -289,6 +342,7 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
                                         {"k", k},
                                         {"range", range_to_json(input.range.range)},
                                         {"planned_range", range_to_json(range.range)}};
+    if (views > 0) result.placement.stats["robust"]["views"] = std::move(robust_views);
   }
   result.placement.stats["timing_s"] = timing;
   if (!result.coverage.complete()) {

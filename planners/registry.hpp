@@ -21,7 +21,8 @@ std::unique_ptr<GuardPlanner> make_planner(const std::string& name);
 
 // Parameters every run accepts on top of the planner's own, handled by plan_guards: Part IV
 // (reduce, reduce_rule0, reduce_passes, reduce_uncovered), the area tolerance ε_A and robust
-// placement (robust_sigma, robust_k: plan at a shrunk range, below).
+// placement (robust_sigma, robust_k: plan at a shrunk range, below; robust_views, robust_k_views,
+// robust_views_range: robust to occlusion as well, planners/robust/robust.hpp).
 ParamSpecs common_param_specs();
 Params common_params();
 // What a planner accepts: its own declarations, then the common ones it does not redeclare (a
@@ -50,6 +51,9 @@ double robust_range(const geometry::RangeModel& range, double sigma, double k);
 // integer k at which every BP and greedy run on potholes d = 2 m (3 seeds each) kept >= 99.99 %
 // under Table 7's sigma = (14, 8) cm; k = 2 left greedy and RDS at 99.978-99.995 %.
 inline constexpr double kRobustK = 3.0;
+// The default ring radius of robust_views in units of robust_sigma (README "Robust placement",
+// configs/robust-views.json).
+inline constexpr double kRobustKViews = 3.0;
 
 struct PlanResult {
   Placement placement;
@@ -63,7 +67,10 @@ struct PlanResult {
 // Resolves input.params, runs the planner and the optional reduction, then verifies coverage
 // with geometry::verify_coverage and throws PlannerError (naming the uncovered area) unless it
 // is complete. stats = {"planner": ..., "reduce": ..., "timing_s": {...}}, and with
-// robust_sigma > 0 "robust": {sigma, k, range (nominal d), planned_range (d')}.
+// robust_sigma > 0 "robust": {sigma, k, range (nominal d), planned_range (d')}, and with
+// robust_views = J > 0 "robust.views": {views, radius, ring_range, guards_added,
+// uncovered_before (|U_R|, m^2), uncovered_after, stopped, work} (planners/robust: after Part IV,
+// guards are added until the robust views cover W; the final verification stays the plain one at d').
 PlanResult plan_guards(const std::string& name, const PlannerInput& input);
 // The same with a planner object that need not be registered (tests, experiments); `name` is
 // used in messages and params are resolved against planner.default_params() (or passed as given

@@ -73,7 +73,7 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
   auto add_candidate = [&](Point g) -> std::size_t {
     if (!index.contains(g)) return kNone;
     ++work.visibility_queries;
-    Candidate c{g, Region::from_ring(index.visible(g, range)), {}, left_u.size(), 0};
+    Candidate c{g, options.view ? options.view(g) : Region::from_ring(index.visible(g, range)), {}, left_u.size(), 0};
     ++work.boolean_ops;
     c.in_u = c.view & uncovered;
     c.gain = c.in_u.area();
@@ -89,6 +89,7 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
   std::uint64_t& rounds = cover.rounds;
   std::uint64_t& evaluations = cover.evaluations;
   std::uint64_t since_slivers = 0;
+  int idle_rounds = 0;
   while (uncovered.area() > options.area_tolerance) {
     if (++rounds > static_cast<std::uint64_t>(options.max_rounds))
       throw PlannerError(options.name + ": " + std::to_string(options.max_rounds) + " rounds, " + std::to_string(uncovered.area()) +
@@ -98,20 +99,39 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
     const std::size_t guards_before = guards.size();
     const std::vector<Point> dual = uncovered.random_interior_points(rng, static_cast<std::size_t>(options.samples));
     std::vector<std::size_t> own;  // each dual sample's own candidate (the sample as a guard)
+    std::vector<std::size_t> drawn;  // this round's candidates (options.view only)
     for (const Point& q : dual) {
       own.push_back(add_candidate(q));
+      if (options.view && own.back() != kNone) drawn.push_back(own.back());
       if (options.candidates == 0 || !index.contains(q)) continue;
       ++work.visibility_queries;
       const Region seen_from_q = Region::from_ring(index.visible(q, range));
-      for (const Point& g : seen_from_q.random_interior_points(rng, static_cast<std::size_t>(options.candidates)))
-        add_candidate(g);
+      for (const Point& g : seen_from_q.random_interior_points(rng, static_cast<std::size_t>(options.candidates))) {
+        const std::size_t c = add_candidate(g);
+        if (options.view && c != kNone) drawn.push_back(c);
+      }
     }
+    // With options.view a sample need not lie in its own candidate's view (a robust view can
+    // miss the point it was drawn at): a sample counts while some candidate of this round sees it.
+    std::vector<char> counts(dual.size(), 0);
+    if (options.view)
+      for (std::size_t i = 0; i < dual.size(); ++i)
+        for (const std::size_t c : drawn)
+          if (pool[c].view.locate(dual[i]) > 0) {
+            counts[i] = 1;
+            break;
+          }
     // Lazy greedy until every dual sample of this round is seen. A sample in U is seen by its
     // own candidate, which keeps a gain while its neighbourhood is uncovered; a sample whose own
     // candidate fell to ε_A lies in a sliver and no longer counts.
     auto unseen = [&] {
-      for (std::size_t i = 0; i < dual.size(); ++i)
-        if (own[i] != kNone && !pool[own[i]].discarded && uncovered.locate(dual[i]) > 0) return true;
+      for (std::size_t i = 0; i < dual.size(); ++i) {
+        if (options.view) {
+          if (counts[i] && uncovered.locate(dual[i]) > 0) return true;
+        } else if (own[i] != kNone && !pool[own[i]].discarded && uncovered.locate(dual[i]) > 0) {
+          return true;
+        }
+      }
       return false;
     };
     while (!heap.empty() && unseen()) {
@@ -162,6 +182,13 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
       if (++since_slivers % 64 == 0) drop_slivers(false);
     }
     drop_slivers(guards.size() == guards_before);
+    idle_rounds = guards.size() == guards_before ? idle_rounds + 1 : 0;
+    if (options.max_idle_rounds > 0 && idle_rounds >= options.max_idle_rounds &&
+        uncovered.area() > options.area_tolerance) {
+      cover.stopped_idle = true;
+      cover.left = std::move(uncovered);
+      break;
+    }
   }
   cover.candidates = pool.size();
   for (const std::size_t i : chosen) cover.views.push_back(std::move(pool[i].view));
@@ -464,8 +491,14 @@ class GreedyPlanner final : public GuardPlanner {
     WorkCounters work;
     Region uncovered = input.workspace.region;  // U ← W
     drop_slivers_by_subtraction(uncovered, tol);
-    GreedyCover cover = cover_greedily(input.index, input.range, std::move(uncovered),
-                                       {samples, per_sample, max_rounds, tol, "greedy", true}, rng, work);
+    GreedyOptions options;
+    options.samples = samples;
+    options.candidates = per_sample;
+    options.max_rounds = max_rounds;
+    options.area_tolerance = tol;
+    options.name = "greedy";
+    options.incremental = true;
+    GreedyCover cover = cover_greedily(input.index, input.range, std::move(uncovered), options, rng, work);
     std::vector<Point>& guards = cover.guards;
 
     // Pruning: a guard whose view the other guards see entirely adds nothing; the last chosen

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,11 +35,23 @@ struct GreedyOptions {
   // all of U and the log goes one entry at a time: the repair (planners/repair, whose U is small)
   // keeps the guards that the plans recorded so far hold.
   bool incremental = false;
+  // The region a candidate guard is scored and subtracted with; empty: visible(W, d, g). Robust
+  // placement (planners/robust) passes the robust view R(g), the part of W that g sees from every
+  // point of its ring. Must be a subset of W, computed from g alone (so a candidate's score is
+  // its own, whatever ran before).
+  std::function<geometry::Region(Point)> view;
+  // Stop (without an error) after this many consecutive rounds that placed no guard, leaving U
+  // in GreedyCover::left; 0: never (a stuck run ends at max_rounds, with an error). For views
+  // that not every point of U need lie in (robust views: a point behind a thin wall may be seen
+  // robustly by no candidate drawn).
+  int max_idle_rounds = 0;
 };
 struct GreedyCover {
   std::vector<Point> guards;           // in the order chosen
-  std::vector<geometry::Region> views;  // visible(W, d, guard), one per guard
+  std::vector<geometry::Region> views;  // visible(W, d, guard) (or options.view), one per guard
   std::uint64_t rounds = 0, candidates = 0, evaluations = 0;
+  bool stopped_idle = false;  // ended by max_idle_rounds, with `left` still unseen
+  geometry::Region left;      // what is left of U (empty unless stopped_idle)
 };
 // The greedy core: guards (points of W, by `index`) until `uncovered` (a subset of W, slivers
 // already dropped) is seen. Shared by the planner (U = W) and by planners/repair (U = what a
