@@ -372,6 +372,10 @@ TEST(Tables, Issue12TargetsMetAndNotMet) {
   };
   disturbed(add("m1", "BP-robust", 1, 15, 126, 1.5, "bp", {{"robust_sigma", 0.16125}}), 99.995);
   disturbed(add("m2", "BP-robust", 1, 14, 105, 1.5, "bp", {{"robust_sigma", 0.16125}}), 99.985);
+  // Robust to occlusion as well (robust_views): it costs against plain BP too, not against BP-robust.
+  disturbed(add("m1", "BP-views", 1, 18, 130, 3.0, "bp",
+                {{"robust_sigma", 0.16125}, {"robust_views", 8}, {"robust_k_views", 3.0}, {"robust_views_range", "nominal"}}),
+            99.999);
   disturbed(2, 99.9), disturbed(3, 99.8), disturbed(7, 99.7);
   const auto set = build(lines, "issue12");
   const Table* t = nullptr;
@@ -390,9 +394,11 @@ TEST(Tables, Issue12TargetsMetAndNotMet) {
   // Cost against BP (the same planner and parameters without robust_sigma): 15 / 12 guards, 126 / 105 m.
   EXPECT_EQ(cell(*t, {"§4 robust", "BP-robust", "m1"}, "against"), "BP 12.0 guards, 99.850 %; cost 25.0 % guards, 20.0 % length");
   EXPECT_EQ(cell(*t, {"§4 robust", "BP-robust", "m2"}, "met"), "not met");
+  EXPECT_EQ(cell(*t, {"§4 robust", "BP-views", "m1"}, "against"), "BP 12.0 guards, 99.850 %; cost 50.0 % guards, 23.8 % length");
+  EXPECT_EQ(cell(*t, {"§4 robust", "BP-views", "m1"}, "met"), "met");
   std::vector<std::string> notes(t->notes.begin(), t->notes.end());
   EXPECT_NE(std::find(notes.begin(), notes.end(), "§2 greedy: met on 1 of 2 (map, d) cells."), notes.end());
-  EXPECT_NE(std::find(notes.begin(), notes.end(), "§4 robust: met on 1 of 2 (map, d) cells."), notes.end());
+  EXPECT_NE(std::find(notes.begin(), notes.end(), "§4 robust: met on 2 of 3 (map, d) cells."), notes.end());
   // Without greedy, tour or robust records there is no such section.
   for (const auto& c : build(fixture(), "issue12_none").comparison) EXPECT_NE(c.id, "comparison_issue12");
 }

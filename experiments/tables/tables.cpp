@@ -640,9 +640,11 @@ double robust_sigma_of(const JobRecord& r) {
   const auto it = r.params.find("robust_sigma");
   return it != r.params.end() && it->is_number() ? it->get<double>() : 0.0;
 }
+// Every robust placement parameter (planners/registry.cpp): the shrink's and robust_views' (issue 12
+// §4), so that a robust_views variant too costs against the plain plan.
 nlohmann::json without_robust(nlohmann::json params) {
-  params.erase("robust_sigma");
-  params.erase("robust_k");
+  for (const char* key : {"robust_sigma", "robust_k", "robust_views", "robust_k_views", "robust_views_range"})
+    params.erase(key);
   return params;
 }
 bool table7_first_setting(const PositionDisturbance& p) {
