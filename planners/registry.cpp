@@ -111,6 +111,9 @@ ParamSpecs common_param_specs() {
        .choices = {"nominal", "planned"},
        .doc = "robust to occlusion: the range the ring points see at, the nominal d (the shrink already buys the range "
               "margin) or the planned d' (the range margin taken twice)"},
+      {.name = "robust_views_prune",
+       .default_value = true,
+       .doc = "robust to occlusion: afterwards drop every guard whose robust view the others' robust views cover"},
   };
 }
 
@@ -317,13 +320,15 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     options.centre_range = range;
     options.ring_range = harness.value("robust_views_range", std::string("nominal")) == "planned" ? range : input.range;
     start = std::chrono::steady_clock::now();
-    auto cover = cover_robustly(input.workspace, input.index, result.placement.guards, options, tolerance, input.seed);
+    auto cover = cover_robustly(input.workspace, input.index, result.placement.guards, options, tolerance, input.seed,
+                                harness.value("robust_views_prune", true));
     timing["robust"] = seconds_since(start);
     result.placement.guards = std::move(cover.guards);
     robust_views = {{"views", views},
                     {"radius", options.radius},
                     {"ring_range", range_to_json(options.ring_range.range)},
                     {"guards_added", cover.added},
+                    {"guards_pruned", cover.pruned},
                     {"uncovered_before", cover.uncovered_before},
                     {"uncovered_after", cover.uncovered_after},
                     {"stopped", cover.stopped},

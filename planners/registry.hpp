@@ -22,7 +22,7 @@ std::unique_ptr<GuardPlanner> make_planner(const std::string& name);
 // Parameters every run accepts on top of the planner's own, handled by plan_guards: Part IV
 // (reduce, reduce_rule0, reduce_passes, reduce_uncovered), the area tolerance ε_A and robust
 // placement (robust_sigma, robust_k: plan at a shrunk range, below; robust_views, robust_k_views,
-// robust_views_range: robust to occlusion as well, planners/robust/robust.hpp).
+// robust_views_range, robust_views_prune: robust to occlusion as well, planners/robust/robust.hpp).
 ParamSpecs common_param_specs();
 Params common_params();
 // What a planner accepts: its own declarations, then the common ones it does not redeclare (a
@@ -68,7 +68,7 @@ struct PlanResult {
 // with geometry::verify_coverage and throws PlannerError (naming the uncovered area) unless it
 // is complete. stats = {"planner": ..., "reduce": ..., "timing_s": {...}}, and with
 // robust_sigma > 0 "robust": {sigma, k, range (nominal d), planned_range (d')}, and with
-// robust_views = J > 0 "robust.views": {views, radius, ring_range, guards_added,
+// robust_views = J > 0 "robust.views": {views, radius, ring_range, guards_added, guards_pruned,
 // uncovered_before (|U_R|, m^2), uncovered_after, stopped, work} (planners/robust: after Part IV,
 // guards are added until the robust views cover W; the final verification stays the plain one at d').
 PlanResult plan_guards(const std::string& name, const PlannerInput& input);

@@ -71,12 +71,17 @@ TEST(RobustViews, EveryGuardAnywhereOnItsRingStillCoversW) {
   EXPECT_EQ(stats.at("ring_range"), kD);
   EXPECT_FALSE(stats.at("stopped").get<bool>());
   EXPECT_GT(stats.at("uncovered_before").get<double>(), 0.0);
-  // The step only adds: the plan before it is the shrink-only plan, guard for guard.
+  // The step starts from the shrink-only plan: what it keeps of it comes first, in its order, then
+  // the added guards that were not pruned.
   const auto& before = plain.placement.guards;
   const auto& after = robust.placement.guards;
-  ASSERT_EQ(after.size(), before.size() + stats.at("guards_added").get<std::size_t>());
-  EXPECT_GT(stats.at("guards_added").get<std::size_t>(), 0u);
-  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(after[i], before[i]) << "guard " << i;
+  const auto added = stats.at("guards_added").get<std::size_t>(), pruned = stats.at("guards_pruned").get<std::size_t>();
+  ASSERT_EQ(after.size() + pruned, before.size() + added);
+  EXPECT_GT(added, 0u);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < before.size() && kept < after.size(); ++i)
+    if (after[kept] == before[i]) ++kept;
+  EXPECT_GE(kept + added, after.size());  // the rest are added guards
   EXPECT_TRUE(robust.coverage.complete());  // the plain verification at d'
 
   const std::size_t robust_unseen = unseen_on_rings(env, o, after, radius, 8);
@@ -150,6 +155,7 @@ TEST(RobustViews, OffLeavesEveryPlannerUnchanged) {
       off["robust_views"] = 0;
       off["robust_k_views"] = 1.5;
       off["robust_views_range"] = "planned";
+      off["robust_views_prune"] = false;
       const auto a = planners::plan_guards(name, {env.workspace, *env.index, range, base, 1});
       const auto b = planners::plan_guards(name, {env.workspace, *env.index, range, off, 1});
       EXPECT_EQ(a.placement.guards, b.placement.guards) << name << " " << base.dump();
@@ -159,6 +165,28 @@ TEST(RobustViews, OffLeavesEveryPlannerUnchanged) {
       }
     }
   }
+}
+
+// Pruning only drops guards whose robust view the others cover: without it the same cover keeps
+// every guard, and the pruned set is a subset of it that still passes the ring check above.
+TEST(RobustViews, PruningKeepsASubsetThatIsStillRobust) {
+  const auto env = experiments::load_environment("generated:office:1", {}, {experiments::kPaperRelevance, 0});
+  const oracle::CoverageOracle o(oracle::parts_of(env.workspace));
+  const auto plain = planners::plan_guards("bp", {env.workspace, *env.index, {kD, 24}, {{"robust_sigma", kSigma}}, 1});
+  const double radius = planners::kRobustKViews * kSigma;
+  const planners::RobustViewOptions options{kViews, radius, plain.planned_range, {kD, 24}};
+  const auto all = planners::cover_robustly(env.workspace, *env.index, plain.placement.guards, options, 1e-6, 1, false);
+  const auto pruned = planners::cover_robustly(env.workspace, *env.index, plain.placement.guards, options, 1e-6, 1, true);
+  EXPECT_EQ(all.pruned, 0u);
+  EXPECT_EQ(all.guards.size(), plain.placement.guards.size() + all.added);
+  EXPECT_EQ(pruned.added, all.added);
+  EXPECT_GT(pruned.pruned, 0u);
+  ASSERT_EQ(pruned.guards.size() + pruned.pruned, all.guards.size());
+  std::size_t k = 0;
+  for (const auto& g : all.guards)
+    if (k < pruned.guards.size() && pruned.guards[k] == g) ++k;
+  EXPECT_EQ(k, pruned.guards.size());  // an order-preserving subset
+  EXPECT_EQ(unseen_on_rings(env, o, pruned.guards, radius, 4), 0u);
 }
 
 TEST(RobustViews, ViewsWithoutSigmaIsAParameterError) {

@@ -643,7 +643,7 @@ double robust_sigma_of(const JobRecord& r) {
 // Every robust placement parameter (planners/registry.cpp): the shrink's and robust_views' (issue 12
 // §4), so that a robust_views variant too costs against the plain plan.
 nlohmann::json without_robust(nlohmann::json params) {
-  for (const char* key : {"robust_sigma", "robust_k", "robust_views", "robust_k_views", "robust_views_range"})
+  for (const char* key : {"robust_sigma", "robust_k", "robust_views", "robust_k_views", "robust_views_range", "robust_views_prune"})
     params.erase(key);
   return params;
 }

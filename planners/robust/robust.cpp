@@ -1,5 +1,6 @@
 #include "planners/robust/robust.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/random.hpp"
@@ -39,9 +40,46 @@ Region robust_view(const geometry::Workspace& workspace, const geometry::Visibil
   return view;
 }
 
+namespace {
+
+double dist2(Point a, Point b) { return geometry::dot(a - b, a - b); }
+
+// Drops every guard whose robust view the other guards' robust views cover (up to ε_A), as the
+// greedy planner prunes with plain views: the guards of the plan were chosen for plain coverage,
+// and the added ones often make some of them redundant. Last first, as greedy prunes: the added
+// guards (last added, smallest gains, first), then the plan's, last placed first.
+std::vector<Point> prune_robustly(const std::vector<Point>& guards, const std::vector<Region>& views, double tol,
+                                  std::size_t& pruned, WorkCounters& work) {
+  std::vector<geometry::BBox> boxes;
+  for (const Region& v : views) boxes.push_back(v.bbox());
+  std::vector<bool> alive(guards.size(), true);
+  for (std::size_t i = guards.size(); i-- > 0;) {
+    Region rest = views[i];
+    geometry::BBox box = rest.bbox();
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t j = 0; j < guards.size(); ++j)
+      if (alive[j] && j != i && boxes[j].overlaps(box)) near.push_back({dist2(guards[j], guards[i]), j});
+    std::sort(near.begin(), near.end());
+    for (const auto& [d2, j] : near) {
+      if (rest.area() <= tol) break;
+      if (!boxes[j].overlaps(box)) continue;
+      ++work.boolean_ops;
+      rest.subtract(views[j]);
+      box = rest.bbox();
+    }
+    if (rest.area() <= tol) alive[i] = false, ++pruned;
+  }
+  std::vector<Point> kept;
+  for (std::size_t i = 0; i < guards.size(); ++i)
+    if (alive[i]) kept.push_back(guards[i]);
+  return kept;
+}
+
+}  // namespace
+
 RobustCover cover_robustly(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
                            std::span<const Point> guards, const RobustViewOptions& options, double area_tolerance,
-                           std::uint64_t seed, int max_idle_rounds) {
+                           std::uint64_t seed, bool prune, int max_idle_rounds) {
   RobustCover result;
   result.guards.assign(guards.begin(), guards.end());
   WorkCounters work;
@@ -51,10 +89,13 @@ RobustCover cover_robustly(const geometry::Workspace& workspace, const geometry:
     return robust_view(workspace, index, g, options, &queries);
   };
   Region uncovered = workspace.region;
+  std::vector<Region> views;  // R(g) of every guard of the result, in its order
+  views.reserve(guards.size());
   // One view at a time: each subtraction clips only the tiles of U that the view's box meets.
   for (const Point& g : guards) {
+    views.push_back(view_of(g));
     ++work.boolean_ops;
-    uncovered.subtract(view_of(g));
+    uncovered.subtract(views.back());
   }
   result.uncovered_before = uncovered.area();
   drop_slivers_by_subtraction(uncovered, area_tolerance);
@@ -75,6 +116,8 @@ RobustCover cover_robustly(const geometry::Workspace& workspace, const geometry:
   result.stopped = cover.stopped_idle;
   result.uncovered_after = cover.stopped_idle ? cover.left.area() : 0.0;
   result.guards.insert(result.guards.end(), cover.guards.begin(), cover.guards.end());
+  for (Region& v : cover.views) views.push_back(std::move(v));
+  if (prune) result.guards = prune_robustly(result.guards, views, area_tolerance, result.pruned, work);
   result.stats = work.to_json();
   // The greedy core counts one query per candidate and one per dual sample; the polygons behind
   // the robust views (1 + J per view) are counted apart.

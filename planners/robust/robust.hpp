@@ -36,8 +36,10 @@ geometry::Region robust_view(const geometry::Workspace& workspace, const geometr
                              const RobustViewOptions& options, std::uint64_t* queries = nullptr);
 
 struct RobustCover {
-  std::vector<Point> guards;     // the given guards in order, then the added ones
+  std::vector<Point> guards;     // the given guards in order, then the added ones (less the pruned)
   std::size_t added = 0;         // guards added so that the robust views cover W
+  std::size_t pruned = 0;        // guards (given or added) dropped afterwards: their robust view
+                                 // the others' robust views cover
   double uncovered_before = 0;   // |U_R| in m^2: W minus the union of the given guards' robust views
   // What the added guards left when the greedy core stopped for want of a candidate whose robust
   // view meets it (`stopped`), else 0 (slivers of at most ε_A each, dropped, are not counted).
@@ -51,10 +53,11 @@ struct RobustCover {
 // cover over dual samples (planners/greedy, the raw-map repair's defaults: 20 samples per round,
 // 10 candidates each), each candidate scored and subtracted with its own robust view; its own
 // random stream from `seed`. Stops after `max_idle_rounds` rounds in a row that placed no guard.
+// With `prune`, then drops every guard whose robust view the other guards' robust views cover.
 // Guarantee: every point of W outside `uncovered_after` is seen by some guard of the result from
 // wherever that guard stands among its centre and its J ring points, each guard independently.
 RobustCover cover_robustly(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
                            std::span<const Point> guards, const RobustViewOptions& options, double area_tolerance,
-                           std::uint64_t seed, int max_idle_rounds = 5);
+                           std::uint64_t seed, bool prune = true, int max_idle_rounds = 5);
 
 }  // namespace vigil::planners
