@@ -329,6 +329,7 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
                     {"ring_range", range_to_json(options.ring_range.range)},
                     {"guards_added", cover.added},
                     {"guards_pruned", cover.pruned},
+                    {"prune_fallback", cover.prune_fallback},
                     {"uncovered_before", cover.uncovered_before},
                     {"uncovered_after", cover.uncovered_after},
                     {"stopped", cover.stopped},

@@ -53,7 +53,7 @@ double robust_range(const geometry::RangeModel& range, double sigma, double k);
 inline constexpr double kRobustK = 3.0;
 // The default ring radius of robust_views in units of robust_sigma (README "Robust placement",
 // configs/robust-views.json).
-inline constexpr double kRobustKViews = 3.0;
+inline constexpr double kRobustKViews = 2.0;
 
 struct PlanResult {
   Placement placement;

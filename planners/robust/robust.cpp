@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/random.hpp"
+#include "geometry/visibility/coverage.hpp"
 #include "geometry/visibility/nearest_point.hpp"
 #include "planners/greedy/greedy.hpp"
 #include "planners/guard_planner.hpp"
@@ -48,11 +49,20 @@ double dist2(Point a, Point b) { return geometry::dot(a - b, a - b); }
 // greedy planner prunes with plain views: the guards of the plan were chosen for plain coverage,
 // and the added ones often make some of them redundant. Last first, as greedy prunes: the added
 // guards (last added, smallest gains, first), then the plan's, last placed first.
+// What a removal leaves unseen (at most ε_A) is kept in `residue`; a removal whose leftover would
+// join earlier ones into a piece above ε_A is refused, so that the slivers the removals leave
+// never add up to an uncovered piece (on dense at d = 4 m three removals' slivers did, 2.7e-6 m²,
+// and the final verification failed).
 std::vector<Point> prune_robustly(const std::vector<Point>& guards, const std::vector<Region>& views, double tol,
-                                  std::size_t& pruned, WorkCounters& work) {
+                                  Region residue, std::size_t& pruned, WorkCounters& work) {
   std::vector<geometry::BBox> boxes;
   for (const Region& v : views) boxes.push_back(v.bbox());
   std::vector<bool> alive(guards.size(), true);
+  auto no_piece_above_tol = [&](const Region& r) {
+    for (const auto& c : r.components())
+      if (geometry::area(c) > tol) return false;
+    return true;
+  };
   for (std::size_t i = guards.size(); i-- > 0;) {
     Region rest = views[i];
     geometry::BBox box = rest.bbox();
@@ -67,7 +77,14 @@ std::vector<Point> prune_robustly(const std::vector<Point>& guards, const std::v
       rest.subtract(views[j]);
       box = rest.bbox();
     }
-    if (rest.area() <= tol) alive[i] = false, ++pruned;
+    if (rest.area() > tol) continue;
+    if (!rest.empty()) {
+      ++work.boolean_ops;
+      Region joined = residue | rest;
+      if (!no_piece_above_tol(joined)) continue;
+      residue = std::move(joined);
+    }
+    alive[i] = false, ++pruned;
   }
   std::vector<Point> kept;
   for (std::size_t i = 0; i < guards.size(); ++i)
@@ -98,7 +115,7 @@ RobustCover cover_robustly(const geometry::Workspace& workspace, const geometry:
     uncovered.subtract(views.back());
   }
   result.uncovered_before = uncovered.area();
-  drop_slivers_by_subtraction(uncovered, area_tolerance);
+  Region slivers = drop_slivers_by_subtraction(uncovered, area_tolerance);
 
   GreedyCover cover;
   if (uncovered.area() > area_tolerance) {
@@ -117,7 +134,19 @@ RobustCover cover_robustly(const geometry::Workspace& workspace, const geometry:
   result.uncovered_after = cover.stopped_idle ? cover.left.area() : 0.0;
   result.guards.insert(result.guards.end(), cover.guards.begin(), cover.guards.end());
   for (Region& v : cover.views) views.push_back(std::move(v));
-  if (prune) result.guards = prune_robustly(result.guards, views, area_tolerance, result.pruned, work);
+  if (prune) {
+    auto kept = prune_robustly(result.guards, views, area_tolerance, std::move(slivers), result.pruned, work);
+    // The slivers the greedy core dropped while covering are not in the residue: the plain
+    // verification at the centre range decides (it is the one plan_guards makes next), and if it
+    // disagrees the unpruned set is kept.
+    if (result.pruned > 0 &&
+        !geometry::verify_coverage(workspace, index, kept, options.centre_range, area_tolerance).complete()) {
+      result.prune_fallback = true;
+    } else {
+      result.guards = std::move(kept);
+    }
+    if (result.prune_fallback) result.pruned = 0;
+  }
   result.stats = work.to_json();
   // The greedy core counts one query per candidate and one per dual sample; the polygons behind
   // the robust views (1 + J per view) are counted apart.

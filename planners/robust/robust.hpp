@@ -40,6 +40,7 @@ struct RobustCover {
   std::size_t added = 0;         // guards added so that the robust views cover W
   std::size_t pruned = 0;        // guards (given or added) dropped afterwards: their robust view
                                  // the others' robust views cover
+  bool prune_fallback = false;   // the pruned set failed the plain verification: not pruned
   double uncovered_before = 0;   // |U_R| in m^2: W minus the union of the given guards' robust views
   // What the added guards left when the greedy core stopped for want of a candidate whose robust
   // view meets it (`stopped`), else 0 (slivers of at most ε_A each, dropped, are not counted).
@@ -53,7 +54,9 @@ struct RobustCover {
 // cover over dual samples (planners/greedy, the raw-map repair's defaults: 20 samples per round,
 // 10 candidates each), each candidate scored and subtracted with its own robust view; its own
 // random stream from `seed`. Stops after `max_idle_rounds` rounds in a row that placed no guard.
-// With `prune`, then drops every guard whose robust view the other guards' robust views cover.
+// With `prune`, then drops every guard whose robust view the other guards' robust views cover
+// (what each removal leaves, at most ε_A, never joins earlier leftovers into a larger piece), and
+// keeps the unpruned set if the pruned one fails geometry::verify_coverage at centre_range.
 // Guarantee: every point of W outside `uncovered_after` is seen by some guard of the result from
 // wherever that guard stands among its centre and its J ring points, each guard independently.
 RobustCover cover_robustly(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
