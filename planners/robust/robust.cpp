@@ -20,8 +20,9 @@ std::vector<Point> ring_points(const geometry::Workspace& workspace, const geome
   ring.reserve(static_cast<std::size_t>(std::max(views, 0)));
   for (int j = 0; j < views; ++j) {
     const double angle = 2.0 * M_PI * j / views;
-    // Table 7's procedure: "a perturbed guard outside W is replaced by the nearest point of W"
-    // (experiments/disturbance, OutsidePolicy::nearest); the ring point stands for such a guard.
+    // As our Table 7 procedure moves a perturbed guard that left W (experiments/disturbance,
+    // OutsidePolicy::nearest, the default; the paper does not say what it did with such a guard):
+    // the ring point stands for such a guard.
     ring.push_back(geometry::nearest_point_in(workspace, index,
                                               {g.x + radius * std::cos(angle), g.y + radius * std::sin(angle)}));
   }
