@@ -51,8 +51,9 @@ double robust_range(const geometry::RangeModel& range, double sigma, double k);
 // integer k at which every BP and greedy run on potholes d = 2 m (3 seeds each) kept >= 99.99 %
 // under Table 7's sigma = (14, 8) cm; k = 2 left greedy and RDS at 99.978-99.995 %.
 inline constexpr double kRobustK = 3.0;
-// The default ring radius of robust_views in units of robust_sigma (README "Robust placement",
-// configs/robust-views.json).
+// The default ring radius of robust_views in units of robust_sigma: the pilot of README "Robust
+// placement" (configs/robust-views-pilot.json) found r = 1 sigma short of 99.99 % on dense d = 4 m
+// and J = 8, r = 2 sigma the cheapest (J, r) that kept all three of its cells above it.
 inline constexpr double kRobustKViews = 2.0;
 
 struct PlanResult {
@@ -70,7 +71,8 @@ struct PlanResult {
 // robust_sigma > 0 "robust": {sigma, k, range (nominal d), planned_range (d')}, and with
 // robust_views = J > 0 "robust.views": {views, radius, ring_range, guards_added, guards_pruned,
 // uncovered_before (|U_R|, m^2), uncovered_after, stopped, work} (planners/robust: after Part IV,
-// guards are added until the robust views cover W; the final verification stays the plain one at d').
+// guards are added until the robust views cover W, then those whose robust view the others cover
+// are pruned; the final verification stays the plain one at d').
 PlanResult plan_guards(const std::string& name, const PlannerInput& input);
 // The same with a planner object that need not be registered (tests, experiments); `name` is
 // used in messages and params are resolved against planner.default_params() (or passed as given
