@@ -586,6 +586,88 @@ double Region::area() const {
   return static_cast<double>(sum) / (2.0 * kGridUnitsPerMetre * kGridUnitsPerMetre);
 }
 
+namespace {
+
+// Twice the signed area of `ring` clipped to the convex polygon `clip` (counter-clockwise, both in
+// grid units relative to a common origin), by Sutherland-Hodgman against each edge of `clip` in
+// turn. For a closed ring and a convex clip the output's signed area is the integral of the ring's
+// winding number over the clip, so the outer rings and holes of a region add up to its area there.
+double twice_area_clipped(const std::vector<std::pair<double, double>>& clip, std::vector<std::pair<double, double>>& a,
+                          std::vector<std::pair<double, double>>& b) {
+  for (std::size_t e = 0; e < clip.size() && !a.empty(); ++e) {
+    const auto p = clip[e], q = clip[(e + 1) % clip.size()];
+    const auto side = [&](const std::pair<double, double>& v) {
+      return (q.first - p.first) * (v.second - p.second) - (q.second - p.second) * (v.first - p.first);
+    };
+    b.clear();
+    double su = side(a.back());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto& u = a[i == 0 ? a.size() - 1 : i - 1];
+      const auto& v = a[i];
+      const double sv = side(v);
+      if ((su >= 0) != (sv >= 0)) {
+        const double t = su / (su - sv);
+        b.emplace_back(u.first + t * (v.first - u.first), u.second + t * (v.second - u.second));
+      }
+      if (sv >= 0) b.push_back(v);
+      su = sv;
+    }
+    std::swap(a, b);
+  }
+  double sum = 0;
+  for (std::size_t i = 0, j = a.size() - 1; i < a.size(); j = i++)
+    sum += a[j].first * a[i].second - a[i].first * a[j].second;
+  return sum;
+}
+
+}  // namespace
+
+double Region::area_in_convex(const Ring& convex, double* border) const {
+  if (border) *border = 0;
+  if (convex.size() < 3 || pieces_.empty()) return 0;
+  BBox box;
+  for (const Point p : convex) box.add(p);
+  const GridBox q{static_cast<std::int64_t>(std::floor(box.xmin * kGridUnitsPerMetre)) - 2,
+                  static_cast<std::int64_t>(std::floor(box.ymin * kGridUnitsPerMetre)) - 2,
+                  static_cast<std::int64_t>(std::ceil(box.xmax * kGridUnitsPerMetre)) + 2,
+                  static_cast<std::int64_t>(std::ceil(box.ymax * kGridUnitsPerMetre)) + 2};
+  // Grid units relative to the box's corner, so that the products stay far inside a double's
+  // 53 bits for any polygon smaller than a few km.
+  std::vector<std::pair<double, double>> clip;
+  for (const Point p : convex)
+    clip.emplace_back(p.x * kGridUnitsPerMetre - static_cast<double>(q.xmin), p.y * kGridUnitsPerMetre - static_cast<double>(q.ymin));
+  const auto inside_clip = [&](double x, double y) {
+    for (std::size_t e = 0; e < clip.size(); ++e) {
+      const auto p = clip[e], r = clip[(e + 1) % clip.size()];
+      if ((r.first - p.first) * (y - p.second) - (r.second - p.second) * (x - p.first) < 0) return false;
+    }
+    return true;
+  };
+  __int128 exact = 0;
+  double clipped = 0, length = 0;
+  std::vector<std::pair<double, double>> a, b;
+  for (const auto& piece : pieces_) {
+    if (!piece.box.overlaps(q)) continue;
+    if (border)
+      for (const auto& r : piece.rings)
+        for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
+          length += std::hypot(static_cast<double>(r[i].x - r[j].x), static_cast<double>(r[i].y - r[j].y));
+    const double x0 = static_cast<double>(piece.box.xmin - q.xmin), y0 = static_cast<double>(piece.box.ymin - q.ymin);
+    const double x1 = static_cast<double>(piece.box.xmax - q.xmin), y1 = static_cast<double>(piece.box.ymax - q.ymin);
+    if (inside_clip(x0, y0) && inside_clip(x1, y0) && inside_clip(x1, y1) && inside_clip(x0, y1)) {
+      exact += piece.twice_area;
+      continue;
+    }
+    for (const auto& r : piece.rings) {
+      a.clear();
+      for (const auto& g : r) a.emplace_back(static_cast<double>(g.x - q.xmin), static_cast<double>(g.y - q.ymin));
+      clipped += twice_area_clipped(clip, a, b);
+    }
+  }
+  if (border) *border = length / kGridUnitsPerMetre;
+  return (static_cast<double>(exact) + clipped) / (2.0 * kGridUnitsPerMetre * kGridUnitsPerMetre);
+}
+
 BBox Region::bbox() const {
   BBox box;
   for (const auto& piece : pieces_) {

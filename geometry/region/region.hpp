@@ -54,6 +54,13 @@ class Region {
 
   bool empty() const { return pieces_.empty(); }
   double area() const;  // exact area of the grid polygons, in m^2
+  // The area of the region inside the convex polygon `convex` (counter-clockwise), in m^2, in
+  // floating point: each ring of the tiles whose boxes meet the polygon's box is clipped to it
+  // (Sutherland-Hodgman), a tile inside the polygon counts exactly. An upper bound, up to
+  // rounding, of |this ∩ X| for any X inside `convex`, never an exact answer (RDS's candidate
+  // bound, issue 11 §1). With `border`, also the total length (m) of the rings it looked at,
+  // which bounds the boundary of any such intersection inside the polygon together with X's.
+  double area_in_convex(const Ring& convex, double* border = nullptr) const;
   BBox bbox() const;
   std::size_t vertex_count() const;
 
