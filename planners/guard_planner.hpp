@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/free_space/workspace.hpp"
+#include "geometry/visibility/coverage.hpp"
 #include "geometry/visibility/range_model.hpp"
 #include "geometry/visibility/visibility.hpp"
 #include "planners/params.hpp"
@@ -30,6 +31,10 @@ struct PlannerInput {
   geometry::RangeModel range;
   Params params = Params::object();
   std::uint64_t seed = 0;
+  // The job's remembered verifications (geometry/visibility/coverage.hpp), for a planner that
+  // checks its own guards (BP's sliver check) so that plan_guards' final check of the same set
+  // reuses the union; null: check without it. plan_guards always passes one.
+  geometry::CoverageMemo* coverage_memo = nullptr;
 };
 
 struct Placement {

@@ -248,7 +248,11 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
   geometry::RangeModel range = input.range;
   range.range = robust_range(input.range, sigma, k);
   result.planned_range = range;
-  PlannerInput resolved{input.workspace, input.index, range, result.params, input.seed};
+  // The job's memo, or one for this call: the planner's own check, Part IV's and the final one
+  // below reuse each other's union when they check the same guards (geometry::CoverageMemo).
+  geometry::CoverageMemo own_memo;
+  geometry::CoverageMemo& memo = input.coverage_memo ? *input.coverage_memo : own_memo;
+  PlannerInput resolved{input.workspace, input.index, range, result.params, input.seed, &memo};
   if (sigma > 0) geometry::check_range("--param robust_sigma (the shrunk range)", range.range, diagonal, true);
   geometry::check_area_tolerance("--param area_tolerance", tolerance, input.workspace.area);
 
@@ -265,6 +269,7 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     options.area_tolerance = tolerance;
     options.rule0 = harness["reduce_rule0"].get<bool>();
     options.passes = harness["reduce_passes"].get<int>();
+    options.coverage_memo = &memo;
     try {
       options.uncovered = parse_reduce_uncovered(harness["reduce_uncovered"].get<std::string>());
     } catch (const std::invalid_argument& e) {
@@ -277,10 +282,11 @@ PlanResult plan_guards(const GuardPlanner& planner, const std::string& name, con
     result.placement.stats["reduce"] = std::move(reduced.stats);
   }
 
-  // The source of truth (ALGORITHMS.md §1, "check coverage independently at the end").
+  // The source of truth (ALGORITHMS.md §1, "check coverage independently at the end"): an exact
+  // check of exactly these guards, which the memo answers only when the planner or Part IV ran
+  // this very check last (same guards, W, range and ε_A).
   start = std::chrono::steady_clock::now();
-  result.coverage =
-      geometry::verify_coverage(input.workspace, input.index, result.placement.guards, range, tolerance);
+  result.coverage = memo.verify(input.workspace, input.index, result.placement.guards, range, tolerance);
   timing["verify"] = seconds_since(start);
   result.placement.stats["guards"] = result.placement.guards.size();
   if (sigma > 0) {

@@ -25,6 +25,86 @@ using geometry::RangeModel;
 using geometry::Region;
 using geometry::Ring;
 
+// Guards on a 2 m grid in the 10 m room, d = 1.5: every point of the room lies within 1.42 m of
+// one of them (and inside its 24-gon, whose inradius is 1.487 m).
+std::vector<Point> grid_guards() {
+  std::vector<Point> g;
+  for (double x = 1; x < 10; x += 2)
+    for (double y = 1; y < 10; y += 2) g.push_back({x, y});
+  return g;
+}
+
+void expect_same(const geometry::CoverageReport& a, const geometry::CoverageReport& b) {
+  EXPECT_EQ(a.uncovered_area, b.uncovered_area);
+  EXPECT_EQ(a.covered_fraction, b.covered_fraction);
+  EXPECT_EQ(a.uncovered_pieces.size(), b.uncovered_pieces.size());
+  EXPECT_EQ(a.complete(), b.complete());
+}
+
+TEST(CoverageMemo, ReusesOnlyTheSameGuardsRangeAndTolerance) {
+  const auto room = test::workspace_of(test::rect(0, 0, 10, 10));
+  const geometry::VisibilityIndex index(room.polygons);
+  const RangeModel range{1.5, 24};
+  std::vector<Point> guards = grid_guards();
+  CoverageMemo memo;
+
+  const auto first = memo.verify(room, index, guards, range);
+  EXPECT_TRUE(first.complete());
+  expect_same(first, geometry::verify_coverage(room, index, guards, range));
+  EXPECT_EQ(memo.computed(), 1u);
+  expect_same(memo.verify(room, index, guards, range), first);
+  EXPECT_EQ(memo.computed(), 1u);
+  EXPECT_EQ(memo.reused(), 1u);
+
+  // The guard at (1, 1) moved to (5, 5): the corner (0, 0) is now 1.41 m from no guard but
+  // farther than d = 1.5 m from every one (the nearest is (1, 3) at 3.16 m), so it is unseen. A
+  // stale memo would answer "complete" here.
+  guards[0] = {5, 5};
+  for (const Point& g : guards) ASSERT_GT(std::hypot(g.x, g.y), range.range);
+  const auto moved = memo.verify(room, index, guards, range);
+  EXPECT_FALSE(moved.complete());
+  EXPECT_GT(moved.uncovered_area, 0.1);
+  expect_same(moved, geometry::verify_coverage(room, index, guards, range));
+  EXPECT_EQ(memo.computed(), 2u);
+
+  // One guard fewer (the last), then the full set again with a shorter range: each recomputed.
+  guards = grid_guards();
+  guards.pop_back();
+  EXPECT_FALSE(memo.verify(room, index, guards, range).complete());
+  guards = grid_guards();
+  const RangeModel shorter{1.0, 24};
+  const auto short_range = memo.verify(room, index, guards, shorter);
+  EXPECT_FALSE(short_range.complete());  // (0, 0) is 1.41 m from (1, 1)
+  expect_same(short_range, geometry::verify_coverage(room, index, guards, shorter));
+  EXPECT_EQ(memo.computed(), 4u);
+
+  // The same union under another tolerance: the report is worked out again from it, and a
+  // tolerance above the uncovered area calls the same guards complete.
+  const auto loose = memo.verify(room, index, guards, shorter, 100.0);
+  EXPECT_TRUE(loose.complete());
+  EXPECT_EQ(memo.computed(), 4u);
+  expect_same(loose, geometry::verify_coverage(room, index, guards, shorter, 100.0));
+
+  // Another workspace object with other walls: not the remembered one.
+  const auto smaller = test::workspace_of(test::rect(0, 0, 9, 9));
+  const geometry::VisibilityIndex smaller_index(smaller.polygons);
+  expect_same(memo.verify(smaller, smaller_index, guards, range),
+              geometry::verify_coverage(smaller, smaller_index, guards, range));
+  EXPECT_EQ(memo.computed(), 5u);
+}
+
+TEST(CoverageMemo, UncoveredRegionIsTheVerifiersRegion) {
+  const auto room = test::workspace_of(test::rect(0, 0, 10, 10), {test::rect(4, 4, 6, 6)});
+  const geometry::VisibilityIndex index(room.polygons);
+  const RangeModel range{3, 24};
+  const std::vector<Point> guards{{1, 1}, {9, 9}, {1, 9}};
+  CoverageMemo memo;
+  const Region& u = memo.uncovered(room, index, guards, range);
+  EXPECT_EQ(u.area(), geometry::uncovered_region(room, index, guards, range).area());
+  EXPECT_EQ(u.area(), geometry::verify_coverage(room, index, guards, range).uncovered_area);
+  EXPECT_THROW(memo.verify(room, index, std::vector<Point>{{5, 5}}, range), std::invalid_argument);  // in the hole
+}
+
 TEST(RegionAreaInConvex, MatchesHandAreas) {
   // A 10 x 10 square with a 2 x 2 hole at (4, 4)-(6, 6).
   const Region region = Region::from_polygon({test::rect(0, 0, 10, 10), {test::reversed(test::rect(4, 4, 6, 6))}});

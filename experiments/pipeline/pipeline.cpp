@@ -74,9 +74,13 @@ planners::PlanResult plan_external(const Environment& env, const PlacementSpec& 
 nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   const auto start = std::chrono::steady_clock::now();
   std::string log;
-  const auto result = spec.command
-                          ? plan_external(env, spec, log)
-                          : planners::plan_guards(spec.algorithm, {env.workspace, *env.index, spec.range, spec.overrides, spec.seed});
+  // One memo for the job's verifications: the planner's, Part IV's and the final check in W, the
+  // raw-map check and the repair in the raw W (geometry::CoverageMemo reuses only identical ones).
+  geometry::CoverageMemo memo;
+  const auto result =
+      spec.command ? plan_external(env, spec, log)
+                   : planners::plan_guards(spec.algorithm,
+                                           {env.workspace, *env.index, spec.range, spec.overrides, spec.seed, &memo});
   const double plan_s = seconds_since(start);
   std::vector<geometry::Point> final_guards = result.placement.guards;
   // "coverage" describes "guards" in the W the tour runs in: the planner's own verification in
@@ -92,14 +96,14 @@ nlohmann::json place_guards(const Environment& env, const PlacementSpec& spec) {
   if (env.filtered()) {
     const auto raw_start = std::chrono::steady_clock::now();
     const double tol = result.params.value("area_tolerance", geometry::kDefaultAreaTolerance);
-    const auto planned = planners::raw_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, tol);
+    const auto planned = planners::raw_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, tol, &memo);
     raw_map = {{"area", env.raw().area},
                {"repaired", spec.repair},
                {"planned", planned.to_json()}};
     planners::RawCoverage final_coverage = planned;  // without a repair, the guards are the planned ones
     if (spec.repair) {
       const auto repair =
-          planners::repair_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, spec.seed, tol);
+          planners::repair_coverage(env.raw(), env.raw_visibility(), final_guards, spec.range, spec.seed, tol, &memo);
       final_guards = repair.guards;
       raw_map["guards_planned"] = result.placement.guards.size();
       raw_map["guards_moved"] = repair.moved;

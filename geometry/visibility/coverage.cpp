@@ -1,13 +1,26 @@
 #include "geometry/visibility/coverage.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace vigil::geometry {
 
-CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex& index,
-                               std::span<const Point> guards, const RangeModel& range,
-                               double sliver_tolerance) {
+namespace {
+
+CoverageReport report_of(const Workspace& workspace, Region uncovered, double sliver_tolerance) {
+  CoverageReport report;
+  report.workspace_area = workspace.area;
+  report.uncovered_area = uncovered.area();
+  report.covered_fraction = workspace.area > 0 ? 1.0 - report.uncovered_area / workspace.area : 1.0;
+  report.uncovered_pieces = uncovered.drop_slivers(sliver_tolerance).components();
+  return report;
+}
+
+}  // namespace
+
+Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
+                        const RangeModel& range) {
   std::vector<Ring> regions;
   regions.reserve(guards.size());
   for (std::size_t g = 0; g < guards.size(); ++g) {
@@ -18,12 +31,42 @@ CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex
   }
   Region uncovered = workspace.region;
   uncovered.subtract(Region::union_of(regions));
-  CoverageReport report;
-  report.workspace_area = workspace.area;
-  report.uncovered_area = uncovered.area();
-  report.covered_fraction = workspace.area > 0 ? 1.0 - report.uncovered_area / workspace.area : 1.0;
-  report.uncovered_pieces = uncovered.drop_slivers(sliver_tolerance).components();
-  return report;
+  return uncovered;
+}
+
+CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex& index,
+                               std::span<const Point> guards, const RangeModel& range,
+                               double sliver_tolerance) {
+  return report_of(workspace, uncovered_region(workspace, index, guards, range), sliver_tolerance);
+}
+
+CoverageMemo::Entry& CoverageMemo::entry(const Workspace& workspace, const VisibilityIndex& index,
+                                         std::span<const Point> guards, const RangeModel& range) {
+  for (Entry& e : entries_)
+    if (e.workspace == &workspace && e.index == &index && e.range.range == range.range &&
+        e.range.disk_vertices == range.disk_vertices && std::equal(e.guards.begin(), e.guards.end(), guards.begin(), guards.end())) {
+      ++reused_;
+      return e;
+    }
+  Entry fresh{&workspace, &index, range, {guards.begin(), guards.end()}, uncovered_region(workspace, index, guards, range), {}};
+  ++computed_;
+  if (entries_.size() == kEntries) entries_.erase(entries_.begin());
+  entries_.push_back(std::move(fresh));
+  return entries_.back();
+}
+
+const Region& CoverageMemo::uncovered(const Workspace& workspace, const VisibilityIndex& index,
+                                      std::span<const Point> guards, const RangeModel& range) {
+  return entry(workspace, index, guards, range).uncovered;
+}
+
+CoverageReport CoverageMemo::verify(const Workspace& workspace, const VisibilityIndex& index,
+                                    std::span<const Point> guards, const RangeModel& range, double sliver_tolerance) {
+  Entry& e = entry(workspace, index, guards, range);
+  for (const auto& [tolerance, report] : e.reports)
+    if (tolerance == sliver_tolerance) return report;
+  e.reports.emplace_back(sliver_tolerance, report_of(workspace, e.uncovered, sliver_tolerance));
+  return e.reports.back().second;
 }
 
 }  // namespace vigil::geometry

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/free_space/workspace.hpp"
+#include "geometry/region/region.hpp"
 #include "geometry/visibility/visibility.hpp"
 
 namespace vigil::geometry {
@@ -24,5 +25,43 @@ struct CoverageReport {
 CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex& index,
                                std::span<const Point> guards, const RangeModel& range,
                                double sliver_tolerance = kDefaultAreaTolerance);
+
+// W minus the union of the guards' visibility regions, before any sliver drop: the region that
+// verify_coverage measures (the same operations, so the same region to the last grid unit).
+// Throws std::invalid_argument naming the guard when a guard lies outside W.
+Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
+                        const RangeModel& range);
+
+// The verifications of one job, remembered (issue 11 §1): a job checks the same guard set more
+// than once (BP's sliver check or Part IV's, then plan_guards' final check; the raw-map check,
+// then the repair's union of the same guards, then its final check when it added and moved
+// nothing), and each check unites a thousand views. A result is reused only when everything it
+// depends on is the same: the workspace and index objects (by address: the memo must not outlive
+// them), the range model, the guards in order and, for a report, the tolerance; anything else is
+// computed. It keeps the last few guard sets.
+class CoverageMemo {
+ public:
+  CoverageReport verify(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
+                        const RangeModel& range, double sliver_tolerance = kDefaultAreaTolerance);
+  const Region& uncovered(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
+                          const RangeModel& range);
+  std::size_t reused() const { return reused_; }      // answers given from a remembered union
+  std::size_t computed() const { return computed_; }  // unions computed
+
+ private:
+  struct Entry {
+    const Workspace* workspace = nullptr;
+    const VisibilityIndex* index = nullptr;
+    RangeModel range;
+    std::vector<Point> guards;
+    Region uncovered;
+    std::vector<std::pair<double, CoverageReport>> reports;  // by tolerance
+  };
+  Entry& entry(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
+               const RangeModel& range);
+  static constexpr std::size_t kEntries = 4;
+  std::vector<Entry> entries_;  // oldest first
+  std::size_t reused_ = 0, computed_ = 0;
+};
 
 }  // namespace vigil::geometry

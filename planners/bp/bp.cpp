@@ -496,7 +496,8 @@ class BpRun {
         if (group_size[group[i]] > 1 && group_area[group[i]] > tolerance_) guard_at_border(pieces[i]);
     }
     for (int round = 0; round < 8 && uncovered_.area() > tolerance_; ++round) {
-      const auto report = geometry::verify_coverage(in_.workspace, in_.index, guards_, in_.range, tolerance_);
+      const auto report = in_.coverage_memo ? in_.coverage_memo->verify(in_.workspace, in_.index, guards_, in_.range, tolerance_)
+                                            : geometry::verify_coverage(in_.workspace, in_.index, guards_, in_.range, tolerance_);
       if (report.complete()) break;
       for (const auto& piece : report.uncovered_pieces) guard_at_border(piece);
     }

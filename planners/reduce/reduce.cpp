@@ -276,7 +276,8 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
     // no larger than ε_A here (or rounded apart) can form one piece above it (BP at d = 1 m on
     // rus02, seed 1: one such piece). Asked only when U holds more than ε_A.
     for (int round = 0; round < 8 && uncovered.area() > tol; ++round) {
-      const auto report = geometry::verify_coverage(workspace, index, kept, range, tol);
+      const auto report = options.coverage_memo ? options.coverage_memo->verify(workspace, index, kept, range, tol)
+                                                : geometry::verify_coverage(workspace, index, kept, range, tol);
       if (report.complete()) break;
       bool any = false;
       for (const auto& piece : report.uncovered_pieces) any = restore_for(piece) || any;

@@ -9,6 +9,7 @@
 
 #include "geometry/kernel.hpp"
 #include "geometry/free_space/workspace.hpp"
+#include "geometry/visibility/coverage.hpp"
 #include "geometry/visibility/visibility.hpp"
 
 namespace vigil::planners {
@@ -30,6 +31,9 @@ struct ReduceOptions {
   //              pair not judged yet).
   enum class Uncovered { kUnpaired, kOthers };
   Uncovered uncovered = Uncovered::kUnpaired;
+  // The job's remembered verifications: Part IV's own check of the set it returns is then the
+  // final check's too (plan_guards passes its memo). Null: checked without it.
+  geometry::CoverageMemo* coverage_memo = nullptr;
 };
 
 // "unpaired" / "others" (the reduce_uncovered parameter); throws std::invalid_argument otherwise.

@@ -52,7 +52,8 @@ nlohmann::json RawCoverage::to_json() const {
 }
 
 RawCoverage raw_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
-                         std::span<const Point> guards, const geometry::RangeModel& range, double area_tolerance) {
+                         std::span<const Point> guards, const geometry::RangeModel& range, double area_tolerance,
+                         geometry::CoverageMemo* memo) {
   RawCoverage result;
   std::vector<Point> inside;
   for (const Point& g : guards)
@@ -60,7 +61,8 @@ RawCoverage raw_coverage(const geometry::Workspace& raw, const geometry::Visibil
       inside.push_back(g);
     else
       ++result.guards_outside;
-  const auto report = geometry::verify_coverage(raw, raw_index, inside, range, area_tolerance);
+  const auto report = memo ? memo->verify(raw, raw_index, inside, range, area_tolerance)
+                           : geometry::verify_coverage(raw, raw_index, inside, range, area_tolerance);
   result.workspace_area = report.workspace_area;
   result.uncovered_area = report.uncovered_area;
   result.covered_fraction = report.covered_fraction;
@@ -70,7 +72,7 @@ RawCoverage raw_coverage(const geometry::Workspace& raw, const geometry::Visibil
 
 Repair repair_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
                        std::span<const Point> guards, const geometry::RangeModel& range, std::uint64_t seed,
-                       double area_tolerance) {
+                       double area_tolerance, geometry::CoverageMemo* memo) {
   Repair repair;
   std::size_t dropped = 0;
   for (const Point& g : guards) {
@@ -88,14 +90,12 @@ Repair repair_coverage(const geometry::Workspace& raw, const geometry::Visibilit
   }
 
   WorkCounters work;
-  std::vector<geometry::Ring> views;
-  for (const Point& g : repair.guards) {
-    ++work.visibility_queries;
-    views.push_back(raw_index.visible(g, range));
-  }
-  Region uncovered = raw.region;
+  // W minus the views of the (moved) guards: the raw-map check's union when no guard moved or
+  // was dropped (the same guards in the same order, so the same region), else computed here.
+  work.visibility_queries += repair.guards.size();
   ++work.boolean_ops;
-  uncovered.subtract(Region::union_of(views));
+  Region uncovered = memo ? memo->uncovered(raw, raw_index, repair.guards, range)
+                          : geometry::uncovered_region(raw, raw_index, repair.guards, range);
   repair.uncovered_before = uncovered.area();
   drop_slivers_by_subtraction(uncovered, area_tolerance);
 
@@ -112,7 +112,9 @@ Repair repair_coverage(const geometry::Workspace& raw, const geometry::Visibilit
   repair.added = cover.guards.size();
   repair.guards.insert(repair.guards.end(), cover.guards.begin(), cover.guards.end());
 
-  const auto check = geometry::verify_coverage(raw, raw_index, repair.guards, range, area_tolerance);
+  // The final exact check of the set returned (remembered only when it is the one checked above).
+  const auto check = memo ? memo->verify(raw, raw_index, repair.guards, range, area_tolerance)
+                          : geometry::verify_coverage(raw, raw_index, repair.guards, range, area_tolerance);
   repair.stats = work.to_json();
   repair.stats["rounds"] = cover.rounds;
   repair.stats["candidates"] = cover.candidates;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/free_space/workspace.hpp"
+#include "geometry/visibility/coverage.hpp"
 #include "geometry/visibility/range_model.hpp"
 #include "geometry/visibility/visibility.hpp"
 
@@ -29,9 +30,12 @@ struct RawCoverage {
   bool complete() const { return uncovered_pieces == 0 && guards_outside == 0; }
   nlohmann::json to_json() const;
 };
+// With `memo`, the union is remembered for repair_coverage (the same memo): when no guard lies
+// outside the raw W, the repair starts from the same guards and reuses it.
 RawCoverage raw_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
                          std::span<const Point> guards, const geometry::RangeModel& range,
-                         double area_tolerance = geometry::kDefaultAreaTolerance);
+                         double area_tolerance = geometry::kDefaultAreaTolerance,
+                         geometry::CoverageMemo* memo = nullptr);
 
 struct Repair {
   std::vector<Point> guards;  // the repaired set: the moved originals in order, then the added ones
@@ -45,9 +49,13 @@ struct Repair {
 // Moves every guard outside the raw W to the nearest point of its boundary, then covers what is
 // still unseen of the raw W by the greedy set cover over dual samples (planners/greedy; its
 // defaults: 20 samples per round, 10 candidates each), seeded from `seed`. The result is verified
-// exactly in the raw W (geometry::verify_coverage); a failure there throws PlannerError.
+// exactly in the raw W (geometry::verify_coverage); a failure there throws PlannerError. With
+// `memo`, what raw_coverage computed for the same guards is reused (the union of the views the
+// repair starts from, and the final check when it moved and added no guard); the stats count
+// the views and operations the result rests on either way.
 Repair repair_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
                        std::span<const Point> guards, const geometry::RangeModel& range, std::uint64_t seed,
-                       double area_tolerance = geometry::kDefaultAreaTolerance);
+                       double area_tolerance = geometry::kDefaultAreaTolerance,
+                       geometry::CoverageMemo* memo = nullptr);
 
 }  // namespace vigil::planners
