@@ -439,7 +439,11 @@ Improvement improve(const PlannerInput& input, GreedyCover& cover, bool prune, i
   // The swaps' own check is the pruning's; the verifier decides (a residue of one change that
   // touched a sliver left by another could in principle exceed ε_A together): if it disagrees,
   // the pruned set is returned.
-  if (!geometry::verify_coverage(input.workspace, input.index, out.guards, input.range, tol).complete())
+  // The job's memo (if any) lets plan_guards' final check of the same set reuse this one.
+  const auto report = input.coverage_memo
+                          ? input.coverage_memo->verify(input.workspace, input.index, out.guards, input.range, tol)
+                          : geometry::verify_coverage(input.workspace, input.index, out.guards, input.range, tol);
+  if (!report.complete())
     out.guards = pruned_guards, out.fallback = true;
   out.verify_s = seconds_since(phase);
   return out;
