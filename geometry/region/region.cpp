@@ -688,6 +688,7 @@ bool Region::interiors_disjoint(const Region& other) const {
   // has a boundary point of their intersection nearby, on one boundary and inside the other).
   auto some_ring_inside = [](const Piece& piece, const Piece& of) {
     for (const auto& ring : piece.rings) {
+      if (ring.empty()) continue;
       const GridPoint& v = ring.front();
       if (v.x < of.box.xmin || v.x > of.box.xmax || v.y < of.box.ymin || v.y > of.box.ymax) continue;
       if (winding_at(of.rings, v) != 0) return true;
