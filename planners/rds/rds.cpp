@@ -120,11 +120,9 @@ class RdsRun {
   // (§5 [ambiguity] ties). Nothing when no candidate gains any area.
   //
   // The argmax needs the exact gain of the winner only: a candidate whose upper bound lies below
-  // a gain already computed cannot win (issue 11 §1; about three quarters of the candidates on the
-  // Iron Harvest maps at 1,000 guards, stats "candidates_bounded").
-  // The bound is |U ∩ hull(V)| in floating point (Region::area_in_convex; V lies in its convex
-  // hull), from the visibility polygon as the query returns it, plus a slack for what the grid can
-  // move (|V| itself would add little: 36.9 % against 36.1 % of the candidates left): the
+  // a gain already computed cannot win (issue 11 §1; on pol02 at d = 10, 64 % of the candidates).
+  // The bound is min(|V|, |U ∩ hull(V)|) in floating point (Region::area_in_convex), from the
+  // visibility polygon as the query returns it, plus a slack for what the grid can move: the
   // query's vertices snap to the 1 nm grid (each by at most 0.71 nm) and Clipper rounds each new
   // intersection point to it, so the exact |U ∩ V| differs from the bound's by at most a band of a
   // few nm along the boundaries involved, V's and U's rings near it: the slack is 100 nm times
@@ -153,7 +151,8 @@ class RdsRun {
       if (bound_gains_) {
         const auto start = Clock::now();
         double border = 0;
-        q.bound = uncovered_.area_in_convex(convex_hull(q.view), &border);
+        const double whole = std::abs(geometry::signed_area(q.view));
+        q.bound = std::min(whole, uncovered_.area_in_convex(convex_hull(q.view), &border));
         q.slack = 1e-4 + 1e-7 * (geometry::perimeter(q.view) + border);
         bound_s_ += seconds_since(start);
       }
