@@ -142,23 +142,5 @@ TEST(RegionAreaInConvex, SameOnATiledRegion) {
   EXPECT_NEAR(whole.area_in_convex(diamond), expected + 1.0, 1e-6);  // the 1 m² subtracted lies in the diamond
 }
 
-TEST(RdsGainBound, SameGuardsAsEveryGain) {
-  for (const std::string spec : {"generated:office:1", "generated:hall:2"}) {
-    const auto w = geometry::make_workspace(geometry::resolve_map(spec), {0.05, 0});
-    const geometry::VisibilityIndex index(w.polygons);
-    for (const double d : {5.0, 2.0}) {
-      const planners::Params params = planners::resolve_params("rds", {});
-      const planners::PlannerInput input{w, index, RangeModel{d, 24}, params, 3};
-      const auto bounded = planners::rds_place(input, true);
-      const auto every = planners::rds_place(input, false);
-      EXPECT_EQ(bounded.guards, every.guards) << spec << " d = " << d;
-      EXPECT_GT(bounded.stats["candidates_bounded"].get<std::uint64_t>(), 0u) << spec << " d = " << d;
-      EXPECT_EQ(every.stats["candidates_bounded"].get<std::uint64_t>(), 0u);
-      EXPECT_LT(bounded.stats["boolean_ops"].get<std::uint64_t>(), every.stats["boolean_ops"].get<std::uint64_t>());
-      EXPECT_EQ(bounded.stats["visibility_queries"], every.stats["visibility_queries"]);
-    }
-  }
-}
-
 }  // namespace
 }  // namespace vigil

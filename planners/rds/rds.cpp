@@ -1,7 +1,6 @@
 #include "planners/rds/rds.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -24,9 +23,8 @@ using geometry::Region;
 // counters reported in stats.
 class RdsRun {
  public:
-  RdsRun(const PlannerInput& input, bool bound_gains)
+  explicit RdsRun(const PlannerInput& input)
       : in_(input),
-        bound_gains_(bound_gains),
         m_(input.params["samples"].get<int>()),
         with_border_point_(input.params["include_border_point"].get<bool>()),
         by_component_area_(input.params["border_sampling"].get<std::string>() == "component_area"),
@@ -118,57 +116,14 @@ class RdsRun {
 
   // "p* ← argmax_{p_i} |U ∩ visible(W, d, p_i)|"; ties: the first maximum in sampling order wins
   // (§5 [ambiguity] ties). Nothing when no candidate gains any area.
-  //
-  // The argmax needs the exact gain of the winner only: a candidate whose upper bound lies below
-  // a gain already computed cannot win (issue 11 §1; on pol02 at d = 10, 64 % of the candidates).
-  // The bound is min(|V|, |U ∩ hull(V)|) in floating point (Region::area_in_convex), from the
-  // visibility polygon as the query returns it, plus a slack for what the grid can move: the
-  // query's vertices snap to the 1 nm grid (each by at most 0.71 nm) and Clipper rounds each new
-  // intersection point to it, so the exact |U ∩ V| differs from the bound's by at most a band of a
-  // few nm along the boundaries involved, V's and U's rings near it: the slack is 100 nm times
-  // their length plus 1e-4 m², some 25 times that band. Exact gains are computed in the order of
-  // decreasing bound + slack and stop at the first below the best gain so far; ties
-  // keep the first in sampling order, as above. So the winner and its gain are those of the full
-  // loop (rds_place(input, false), tested), only the skipped intersections are not computed.
   std::optional<Candidate> best_candidate(const std::vector<geometry::Point>& candidates) {
-    struct Query {
-      std::size_t index;  // in sampling order
-      geometry::Ring view;
-      double bound = 0, slack = 0;
-    };
-    std::vector<Query> queries;
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      if (!in_.index.contains(candidates[i])) {
+    std::optional<Candidate> best;
+    for (const auto& candidate : candidates) {
+      if (!in_.index.contains(candidate)) {
         ++samples_outside_;
         continue;
       }
-      auto view = visible_ring(candidates[i]);
-      if (!view) {
-        ++geometry_failures_;
-        continue;
-      }
-      Query q{i, std::move(*view)};
-      if (bound_gains_) {
-        const auto start = Clock::now();
-        double border = 0;
-        const double whole = std::abs(geometry::signed_area(q.view));
-        q.bound = std::min(whole, uncovered_.area_in_convex(convex_hull(q.view), &border));
-        q.slack = 1e-4 + 1e-7 * (geometry::perimeter(q.view) + border);
-        bound_s_ += seconds_since(start);
-      }
-      queries.push_back(std::move(q));
-    }
-    if (bound_gains_)
-      std::stable_sort(queries.begin(), queries.end(),
-                       [](const Query& a, const Query& b) { return a.bound + a.slack > b.bound + b.slack; });
-    std::optional<Candidate> best;
-    std::size_t best_index = 0;
-    for (Query& q : queries) {
-      if (bound_gains_ && best && q.bound + q.slack < best->gain) {
-        bounded_ += 1 + static_cast<std::uint64_t>(&queries.back() - &q);
-        break;  // bound + slack only falls from here on
-      }
-      auto seen = region_of(q.view);
+      auto seen = visible(candidate);
       if (!seen) {
         ++geometry_failures_;
         continue;
@@ -177,35 +132,9 @@ class RdsRun {
       ++work_.boolean_ops;
       const double gain = (*seen & uncovered_).area();  // copies the small operand, not U
       boolean_s_ += seconds_since(start);
-      const double to_beat = best ? best->gain : 0.0;
-      if (gain > to_beat || (best && gain == to_beat && q.index < best_index)) {
-        best = Candidate{candidates[q.index], std::move(*seen), gain};
-        best_index = q.index;
-      }
+      if (gain > (best ? best->gain : 0.0)) best = Candidate{candidate, std::move(*seen), gain};
     }
     return best;
-  }
-
-  // The convex hull of a ring (Andrew's monotone chain), counter-clockwise.
-  static geometry::Ring convex_hull(geometry::Ring points) {
-    std::sort(points.begin(), points.end(), [](geometry::Point a, geometry::Point b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
-    points.erase(std::unique(points.begin(), points.end()), points.end());
-    if (points.size() < 3) return points;
-    const auto cross = [](geometry::Point o, geometry::Point a, geometry::Point b) {
-      return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-    };
-    geometry::Ring hull(2 * points.size());
-    std::size_t k = 0;
-    for (const auto p : points) {
-      while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
-      hull[k++] = p;
-    }
-    for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
-      while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-      hull[k++] = points[i];
-    }
-    hull.resize(k - 1);
-    return hull;
   }
 
   // "G ← G ∪ {p*}; U ← U \ visible(W, d, p*)". Slivers (≤ ε_A) are dropped at 64 guards and then
@@ -254,24 +183,13 @@ class RdsRun {
   // visible(W, d, p) as a region; nothing when the query fails on a point the mesh puts outside W
   // (the typed error VisibilityIndex::visible documents), which Sect. 5.2 answers with a new draw.
   std::optional<Region> visible(geometry::Point p) {
-    auto ring = visible_ring(p);
-    return ring ? region_of(*ring) : std::nullopt;
-  }
-  // The query alone, and its region (the candidates' bound needs only the ring).
-  std::optional<geometry::Ring> visible_ring(geometry::Point p) {
     const auto start = Clock::now();
     ++work_.visibility_queries;
-    std::optional<geometry::Ring> r;
+    std::optional<Region> r;
     try {
-      r = in_.index.visible(p, in_.range);
+      r = Region::from_ring(in_.index.visible(p, in_.range));
     } catch (const geometry::OutsideWorkspace&) {
     }
-    visibility_s_ += seconds_since(start);
-    return r;
-  }
-  std::optional<Region> region_of(const geometry::Ring& ring) {
-    const auto start = Clock::now();
-    std::optional<Region> r = Region::from_ring(ring);
     visibility_s_ += seconds_since(start);
     return r;
   }
@@ -314,12 +232,10 @@ class RdsRun {
             {"max_retries", max_retries_},
             {"visibility_queries", work_.visibility_queries},
             {"boolean_ops", work_.boolean_ops},
-            {"candidates_bounded", bounded_},  // skipped by the gain bound (best_candidate)
-            {"timing_s", {{"visibility", visibility_s_}, {"boolean", boolean_s_}, {"bound", bound_s_}}}};
+            {"timing_s", {{"visibility", visibility_s_}, {"boolean", boolean_s_}}}};
   }
 
   const PlannerInput& in_;
-  const bool bound_gains_;
   const int m_;
   const bool with_border_point_, by_component_area_;
   const int max_retries_, fallback_after_;
@@ -329,8 +245,7 @@ class RdsRun {
   std::vector<geometry::Point> guards_;  // G
   std::size_t next_sliver_drop_ = 64;
   WorkCounters work_;
-  double visibility_s_ = 0, boolean_s_ = 0, bound_s_ = 0;
-  std::uint64_t bounded_ = 0;
+  double visibility_s_ = 0, boolean_s_ = 0;
   std::uint64_t iterations_ = 0, border_outside_ = 0, border_nudged_ = 0, samples_outside_ = 0,
                 geometry_failures_ = 0, no_gain_ = 0, interior_fallbacks_ = 0, ended_on_slivers_ = 0, retries_ = 0,
                 consecutive_ = 0, max_consecutive_ = 0;
@@ -368,12 +283,10 @@ class RdsPlanner final : public GuardPlanner {
     };
   }
 
-  Placement place(const PlannerInput& input) const override { return RdsRun(input, true).run(); }
+  Placement place(const PlannerInput& input) const override { return RdsRun(input).run(); }
 };
 
 }  // namespace
-
-Placement rds_place(const PlannerInput& input, bool bound_gains) { return RdsRun(input, bound_gains).run(); }
 
 std::unique_ptr<GuardPlanner> make_rds_planner() { return std::make_unique<RdsPlanner>(); }
 

@@ -12,9 +12,4 @@ namespace vigil::planners {
 // Parameters: samples (m = 25), max_retries (consecutive failed iterations before giving up).
 std::unique_ptr<GuardPlanner> make_rds_planner();
 
-// The planner's place() with the candidates' gain bound on (what make_rds_planner runs) or off
-// (every candidate's |U ∩ V| computed, as before issue 11 §1): the same guards either way, only
-// fewer exact intersections with it; for the test that says so.
-Placement rds_place(const PlannerInput& input, bool bound_gains);
-
 }  // namespace vigil::planners
