@@ -394,6 +394,13 @@ bool on_segment(const Region::GridPoint& a, const Region::GridPoint& b, const Re
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
          p.y <= std::max(a.y, b.y);
 }
+// Segment ab's bounding box misses the closed box (any struct with xmin, ymin, xmax, ymax): then
+// the segment misses it too. window_ring and interiors_disjoint both filter edges by it.
+template <class Box>
+bool edge_off_box(const Box& box, const Region::GridPoint& a, const Region::GridPoint& b) {
+  return std::max(a.x, b.x) < box.xmin || std::min(a.x, b.x) > box.xmax || std::max(a.y, b.y) < box.ymin ||
+         std::min(a.y, b.y) > box.ymax;
+}
 // Closed segments ab and cd share a point (touching and collinear overlap included), exactly.
 bool segments_meet(const Region::GridPoint& a, const Region::GridPoint& b, const Region::GridPoint& c,
                    const Region::GridPoint& d) {
@@ -444,10 +451,7 @@ struct Window {
 void window_ring(const Region::GridRing& ring, const Window& box, std::vector<Region::GridRing>& out) {
   const std::size_t n = ring.size();
   if (n < 3) return;
-  auto off = [&](const Region::GridPoint& a, const Region::GridPoint& b) {
-    return std::max(a.x, b.x) < box.xmin || std::min(a.x, b.x) > box.xmax || std::max(a.y, b.y) < box.ymin ||
-           std::min(a.y, b.y) > box.ymax;
-  };
+  auto off = [&](const Region::GridPoint& a, const Region::GridPoint& b) { return edge_off_box(box, a, b); };
   const Region::GridPoint corner{box.xmin, box.ymin};
   std::size_t start = n;
   for (std::size_t i = 0; i < n && start == n; ++i)
@@ -678,10 +682,7 @@ bool Region::interiors_disjoint(const Region& other) const {
   struct Edge {
     GridPoint a, b;
   };
-  auto meets = [](const GridBox& box, const GridPoint& a, const GridPoint& b) {
-    return !(std::max(a.x, b.x) < box.xmin || std::min(a.x, b.x) > box.xmax || std::max(a.y, b.y) < box.ymin ||
-             std::min(a.y, b.y) > box.ymax);
-  };
+  auto meets = [](const GridBox& box, const GridPoint& a, const GridPoint& b) { return !edge_off_box(box, a, b); };
   std::vector<Edge> near_p;  // the edges of a piece of this region in the common box
   // With the boundaries apart, each ring of one piece lies wholly inside or wholly outside the
   // other, and the interiors meet iff some ring lies inside (a point common to both interiors
