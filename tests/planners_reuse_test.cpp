@@ -105,6 +105,48 @@ TEST(CoverageMemo, UncoveredRegionIsTheVerifiersRegion) {
   EXPECT_THROW(memo.verify(room, index, std::vector<Point>{{5, 5}}, range), std::invalid_argument);  // in the hole
 }
 
+// The raw-map repair grows the raw-map check's region by the moved and added guards
+// (geometry::subtract_views) instead of uniting all views again: the same set as
+// uncovered_region of the whole guard set, up to the rounding of new intersection points, and
+// a point the hand geometry says is unseen (or seen) is so in both.
+TEST(SubtractViews, SameSetAsUnitingAllViews) {
+  const auto room = test::workspace_of(test::rect(0, 0, 10, 10), {test::rect(4, 4, 6, 6), test::rect(7, 1, 8, 2)});
+  const geometry::VisibilityIndex index(room.polygons);
+  const RangeModel range{3, 24};
+  const std::vector<Point> first{{1, 1}, {9, 9}, {1, 9}, {3, 5}};
+  const std::vector<Point> then{{9, 1}, {5, 2.5}, {6.5, 6.5}};
+  std::vector<Point> all = first;
+  all.insert(all.end(), then.begin(), then.end());
+
+  const Region grown = geometry::subtract_views(geometry::uncovered_region(room, index, first, range), index, then, range);
+  const Region whole = geometry::uncovered_region(room, index, all, range);
+  EXPECT_GT(whole.area(), 1.0);  // (9.9, 5) is 3.6 m from (9, 9) and (6.5, 6.5): unseen
+  EXPECT_NEAR(grown.area(), whole.area(), 1e-9);
+  EXPECT_LT((grown - whole).area(), 1e-9);
+  EXPECT_LT((whole - grown).area(), 1e-9);
+  for (const Region* u : {&grown, &whole}) {
+    EXPECT_EQ(u->locate({9.9, 5}), 1);
+    EXPECT_EQ(u->locate({9, 1.5}), -1);  // 0.5 m from the added guard (9, 1)
+    EXPECT_EQ(u->locate({1, 1}), -1);
+  }
+  const auto a = geometry::coverage_report(room, grown), b = geometry::verify_coverage(room, index, all, range);
+  EXPECT_EQ(a.uncovered_pieces.size(), b.uncovered_pieces.size());
+  EXPECT_NEAR(a.uncovered_area, b.uncovered_area, 1e-9);
+  EXPECT_FALSE(a.complete());
+
+  // Nothing added: the region as it was; a guard outside W (in a hole): an error naming it.
+  const Region base = geometry::uncovered_region(room, index, first, range);
+  EXPECT_EQ(geometry::subtract_views(base, index, {}, range).area(), base.area());
+  EXPECT_THROW(geometry::subtract_views(base, index, std::vector<Point>{{5, 5}}, range), std::invalid_argument);
+  // Guards that see the rest complete it.
+  std::vector<Point> rest;
+  for (double x = 1; x < 10; x += 2)
+    for (double y = 1; y < 10; y += 2)
+      if (index.contains({x, y})) rest.push_back({x, y});
+  rest.push_back({5, 3}), rest.push_back({5, 7}), rest.push_back({3, 5}), rest.push_back({7, 5});
+  EXPECT_TRUE(geometry::coverage_report(room, geometry::subtract_views(base, index, rest, range)).complete());
+}
+
 TEST(RegionAreaInConvex, MatchesHandAreas) {
   // A 10 x 10 square with a 2 x 2 hole at (4, 4)-(6, 6).
   const Region region = Region::from_polygon({test::rect(0, 0, 10, 10), {test::reversed(test::rect(4, 4, 6, 6))}});

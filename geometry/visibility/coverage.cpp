@@ -8,19 +8,8 @@ namespace vigil::geometry {
 
 namespace {
 
-CoverageReport report_of(const Workspace& workspace, Region uncovered, double sliver_tolerance) {
-  CoverageReport report;
-  report.workspace_area = workspace.area;
-  report.uncovered_area = uncovered.area();
-  report.covered_fraction = workspace.area > 0 ? 1.0 - report.uncovered_area / workspace.area : 1.0;
-  report.uncovered_pieces = uncovered.drop_slivers(sliver_tolerance).components();
-  return report;
-}
-
-}  // namespace
-
-Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
-                        const RangeModel& range) {
+// visible(W, d, g) for each guard, in order; a guard outside W is an input error naming it.
+std::vector<Ring> views_of(const VisibilityIndex& index, std::span<const Point> guards, const RangeModel& range) {
   std::vector<Ring> regions;
   regions.reserve(guards.size());
   for (std::size_t g = 0; g < guards.size(); ++g) {
@@ -29,15 +18,38 @@ Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index
                                   std::to_string(guards[g].y) + ") lies outside the workspace");
     regions.push_back(index.visible(guards[g], range));
   }
+  return regions;
+}
+
+}  // namespace
+
+CoverageReport coverage_report(const Workspace& workspace, Region uncovered, double sliver_tolerance) {
+  CoverageReport report;
+  report.workspace_area = workspace.area;
+  report.uncovered_area = uncovered.area();
+  report.covered_fraction = workspace.area > 0 ? 1.0 - report.uncovered_area / workspace.area : 1.0;
+  report.uncovered_pieces = uncovered.drop_slivers(sliver_tolerance).components();
+  return report;
+}
+
+Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
+                        const RangeModel& range) {
   Region uncovered = workspace.region;
-  uncovered.subtract(Region::union_of(regions));
+  uncovered.subtract(Region::union_of(views_of(index, guards, range)));
+  return uncovered;
+}
+
+Region subtract_views(Region uncovered, const VisibilityIndex& index, std::span<const Point> guards,
+                      const RangeModel& range) {
+  if (guards.empty()) return uncovered;
+  uncovered.subtract(Region::union_of(views_of(index, guards, range)));
   return uncovered;
 }
 
 CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex& index,
                                std::span<const Point> guards, const RangeModel& range,
                                double sliver_tolerance) {
-  return report_of(workspace, uncovered_region(workspace, index, guards, range), sliver_tolerance);
+  return coverage_report(workspace, uncovered_region(workspace, index, guards, range), sliver_tolerance);
 }
 
 CoverageMemo::Entry& CoverageMemo::entry(const Workspace& workspace, const VisibilityIndex& index,
@@ -65,7 +77,7 @@ CoverageReport CoverageMemo::verify(const Workspace& workspace, const Visibility
   Entry& e = entry(workspace, index, guards, range);
   for (const auto& [tolerance, report] : e.reports)
     if (tolerance == sliver_tolerance) return report;
-  e.reports.emplace_back(sliver_tolerance, report_of(workspace, e.uncovered, sliver_tolerance));
+  e.reports.emplace_back(sliver_tolerance, coverage_report(workspace, e.uncovered, sliver_tolerance));
   return e.reports.back().second;
 }
 

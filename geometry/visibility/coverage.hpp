@@ -32,6 +32,20 @@ CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex
 Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
                         const RangeModel& range);
 
+// `uncovered` minus the union of the guards' visibility regions: uncovered_region(W, index, A ++ B)
+// grown from uncovered_region(W, index, A) by the guards B, for a caller that adds a few guards to
+// a thousand (the raw-map repair: 1-13 moved and 0-50 added guards, where a second union of all
+// views was half of CPP's process, issue 11 §1). The same set; each step rounds its own new
+// intersection points to the grid, so the region equals uncovered_region's up to that rounding
+// (areas agree to ~1e-11 m^2, far below any ε_A). Throws as uncovered_region does.
+Region subtract_views(Region uncovered, const VisibilityIndex& index, std::span<const Point> guards,
+                      const RangeModel& range);
+
+// The report verify_coverage makes of an uncovered region of `workspace` (its area, and the
+// components above the sliver tolerance as the uncovered pieces).
+CoverageReport coverage_report(const Workspace& workspace, Region uncovered,
+                               double sliver_tolerance = kDefaultAreaTolerance);
+
 // The verifications of one job, remembered (issue 11 §1): a job checks the same guard set more
 // than once (BP's sliver check or Part IV's, then plan_guards' final check; the raw-map check,
 // then the repair's union of the same guards, then its final check when it added and moved

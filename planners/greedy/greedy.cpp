@@ -76,8 +76,10 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
     Candidate c{g, options.view ? options.view(g) : Region::from_ring(index.visible(g, range)), {}, left_u.size(), 0};
     ++work.boolean_ops;
     c.in_u = c.view;
-    if (options.incremental) c.in_u.intersect_near(uncovered);  // U windowed to the view's box
-    else c.in_u.intersect(uncovered);
+    // U windowed to the view's box (Region::intersect_near): the repair's U starts untiled, one
+    // region of thousands of vertices in hundreds of components, and its first round intersected
+    // every candidate's view with all of it (19 % of BP's process on rus06 at d = 20, issue 11 §1).
+    c.in_u.intersect_near(uncovered);
     c.gain = c.in_u.area();
     if (c.gain <= options.area_tolerance) return kNone;
     pool.push_back(std::move(c));
@@ -151,8 +153,7 @@ GreedyCover cover_greedily(const geometry::VisibilityIndex& index, const geometr
         if (left_box[t].overlaps(box)) pending += left_vertices[t];
       ++work.boolean_ops;
       if (pending > uncovered.vertex_count()) {
-        if (options.incremental) c.in_u.intersect_near(uncovered);
-        else c.in_u.intersect(uncovered);
+        c.in_u.intersect_near(uncovered);
       } else if (!options.incremental) {
         for (std::size_t t = c.seen; t < left_u.size(); ++t)
           if (left_box[t].overlaps(box)) c.in_u.subtract(left_u[t]);

@@ -32,8 +32,9 @@ struct GreedyOptions {
   std::string name = "greedy";  // names the caller in the PlannerError of a stuck run
   // Drop slivers only near U's changes and subtract the log of what left U in one operation (the
   // planner: its time on large maps, issue 12 §2). Off, the sliver drop takes the components of
-  // all of U and the log goes one entry at a time: the repair (planners/repair, whose U is small)
-  // keeps the guards that the plans recorded so far hold.
+  // all of U and the log goes one entry at a time (the repair, planners/repair, whose U is small
+  // in area). Either way a candidate's gain intersects its view with U windowed to the view
+  // (Region::intersect_near).
   bool incremental = false;
   // The region a candidate guard is scored and subtracted with; empty: visible(W, d, g). Robust
   // placement (planners/robust) passes the robust view R(g), the part of W that g sees from every

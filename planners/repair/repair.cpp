@@ -75,28 +75,36 @@ Repair repair_coverage(const geometry::Workspace& raw, const geometry::Visibilit
                        double area_tolerance, geometry::CoverageMemo* memo) {
   Repair repair;
   std::size_t dropped = 0;
+  std::vector<Point> inside, moved;  // the guards the raw-map check counted, and the moved ones
   for (const Point& g : guards) {
     if (raw_index.contains(g)) {
       repair.guards.push_back(g);
+      inside.push_back(g);
       continue;
     }
-    if (const auto moved = nearest_point_of(raw, raw_index, g)) {
-      repair.guards.push_back(*moved);
+    if (const auto to = nearest_point_of(raw, raw_index, g)) {
+      repair.guards.push_back(*to);
+      moved.push_back(*to);
       ++repair.moved;
-      repair.max_move = std::max(repair.max_move, std::hypot(moved->x - g.x, moved->y - g.y));
+      repair.max_move = std::max(repair.max_move, std::hypot(to->x - g.x, to->y - g.y));
     } else {
       ++dropped;  // no point of W found next to it; what it would have seen is covered below
     }
   }
 
   WorkCounters work;
-  // W minus the views of the (moved) guards: the raw-map check's union when no guard moved or
-  // was dropped (the same guards in the same order, so the same region), else computed here.
+  // W minus the views of the (moved) guards, grown from the raw-map check's region: W minus the
+  // views of the guards inside the raw W (raw_coverage's guards in the same order, so the memo's
+  // region), then minus the views of the moved guards (geometry::subtract_views). That is one
+  // union of all views instead of a second one with a dozen guards changed, which was a quarter
+  // of CPP's process on rus06 at d = 20 (issue 11 §1).
   work.visibility_queries += repair.guards.size();
   ++work.boolean_ops;
-  Region uncovered = memo ? memo->uncovered(raw, raw_index, repair.guards, range)
-                          : geometry::uncovered_region(raw, raw_index, repair.guards, range);
-  repair.uncovered_before = uncovered.area();
+  Region unseen = memo ? memo->uncovered(raw, raw_index, inside, range)
+                       : geometry::uncovered_region(raw, raw_index, inside, range);
+  unseen = geometry::subtract_views(std::move(unseen), raw_index, moved, range);
+  repair.uncovered_before = unseen.area();
+  Region uncovered = unseen;
   drop_slivers_by_subtraction(uncovered, area_tolerance);
 
   GreedyCover cover;
@@ -112,9 +120,11 @@ Repair repair_coverage(const geometry::Workspace& raw, const geometry::Visibilit
   repair.added = cover.guards.size();
   repair.guards.insert(repair.guards.end(), cover.guards.begin(), cover.guards.end());
 
-  // The final exact check of the set returned (remembered only when it is the one checked above).
-  const auto check = memo ? memo->verify(raw, raw_index, repair.guards, range, area_tolerance)
-                          : geometry::verify_coverage(raw, raw_index, repair.guards, range, area_tolerance);
+  // The final exact check of the set returned: the region above minus the added guards' views
+  // (the same set as W minus the union of all, up to the grid rounding of each step's new points;
+  // tests/planners_repair_test.cpp compares it with verify_coverage of the whole set).
+  const auto check =
+      geometry::coverage_report(raw, geometry::subtract_views(std::move(unseen), raw_index, cover.guards, range), area_tolerance);
   repair.stats = work.to_json();
   repair.stats["rounds"] = cover.rounds;
   repair.stats["candidates"] = cover.candidates;

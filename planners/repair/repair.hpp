@@ -30,8 +30,7 @@ struct RawCoverage {
   bool complete() const { return uncovered_pieces == 0 && guards_outside == 0; }
   nlohmann::json to_json() const;
 };
-// With `memo`, the union is remembered for repair_coverage (the same memo): when no guard lies
-// outside the raw W, the repair starts from the same guards and reuses it.
+// With `memo`, the union is remembered for repair_coverage (the same memo), which starts from it.
 RawCoverage raw_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
                          std::span<const Point> guards, const geometry::RangeModel& range,
                          double area_tolerance = geometry::kDefaultAreaTolerance,
@@ -49,10 +48,11 @@ struct Repair {
 // Moves every guard outside the raw W to the nearest point of its boundary, then covers what is
 // still unseen of the raw W by the greedy set cover over dual samples (planners/greedy; its
 // defaults: 20 samples per round, 10 candidates each), seeded from `seed`. The result is verified
-// exactly in the raw W (geometry::verify_coverage); a failure there throws PlannerError. With
-// `memo`, what raw_coverage computed for the same guards is reused (the union of the views the
-// repair starts from, and the final check when it moved and added no guard); the stats count
-// the views and operations the result rests on either way.
+// exactly in the raw W: W minus the views of the guards inside it (raw_coverage's region, from
+// `memo` when given), minus those of the moved and then of the added guards
+// (geometry::subtract_views), so that the job unites all views in the raw W once; a failure there
+// throws PlannerError. The stats count the views and operations the result rests on, whether or
+// not the memo answered.
 Repair repair_coverage(const geometry::Workspace& raw, const geometry::VisibilityIndex& raw_index,
                        std::span<const Point> guards, const geometry::RangeModel& range, std::uint64_t seed,
                        double area_tolerance = geometry::kDefaultAreaTolerance,
