@@ -130,7 +130,11 @@ class RdsRun {
       }
       const auto start = Clock::now();
       ++work_.boolean_ops;
-      const double gain = (*seen & uncovered_).area();  // copies the small operand, not U
+      // U's rings windowed to the view's box (Region::intersect_near): the tiles of U near a view
+      // hold up to a thousand vertices each, and Clipper's cost grows with every vertex it is
+      // given; the gains were 55 % of RDS's process on pol02 at d = 10 (issue 11 §1). The same
+      // set, up to the grid rounding of new intersection points.
+      const double gain = Region(*seen).intersect_near(uncovered_).area();  // copies the small operand, not U
       boolean_s_ += seconds_since(start);
       if (gain > (best ? best->gain : 0.0)) best = Candidate{candidate, std::move(*seen), gain};
     }
