@@ -519,6 +519,63 @@ TEST(RegionChanges, DropSmallPartsNearChangesTakesOnlyWholeSmallComponents) {
 // squares at once. Oracle: point membership decided by coordinates alone (in the room, not in its
 // hole, in none of the squares) at points off every edge (edges on multiples of 0.1 m, points at
 // 0.05 + 0.1 k), and the area against the same squares subtracted one at a time.
+// components_at_most answers "no component above the limit" only when that is so (the oracle:
+// components() and their areas), and does answer it for spread slivers, the verifier's case.
+double largest_component(const Region& r) {
+  double largest = 0;
+  for (const auto& c : r.components()) largest = std::max(largest, geometry::area(c));
+  return largest;
+}
+
+TEST(RegionComponentsAtMost, ProvenOnlyWhenEveryComponentIsSmall) {
+  // 400 squares of 1e-7 m^2, 0.5 m apart: 4e-5 m^2 in all, each component far below 1e-6.
+  std::vector<Ring> specks;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const double x = 0.5 * i, y = 0.5 * j, h = std::sqrt(1e-7);
+      specks.push_back(rect(x, y, x + h, y + h));
+    }
+  const Region spread = Region::union_of(specks);
+  EXPECT_GT(spread.area(), 1e-6);
+  EXPECT_LT(largest_component(spread), 1e-6);
+  EXPECT_TRUE(spread.components_at_most(1e-6));
+  EXPECT_FALSE(spread.components_at_most(1e-8));  // each speck is above that
+
+  // Two slivers of 6e-7 m^2 that share an edge: one component of 1.2e-6 m^2.
+  const Region joined = Region::union_of({rect(0, 0, 0.0006, 0.001), rect(0.0006, 0, 0.0012, 0.001)});
+  ASSERT_EQ(joined.components().size(), 1u);
+  EXPECT_FALSE(joined.components_at_most(1e-6));
+  // The same two a grid step apart are two components of 6e-7 m^2, but their boxes nearly meet:
+  // grouped by boxes that touch, they are not proven small (a safe "no").
+  const Region apart = Region::union_of({rect(0, 0, 0.0006, 0.001), rect(0.0006005, 0, 0.0012, 0.001)});
+  ASSERT_EQ(apart.components().size(), 2u);
+  EXPECT_LT(largest_component(apart), 1e-6);
+  // A frame whose outer square is 1 m^2 but whose area is 3.96e-7 m^2: small, proven with its hole.
+  const Region frame = Region::from_polygon({rect(0, 0, 1, 1), {reversed(rect(1e-7, 1e-7, 1 - 1e-7, 1 - 1e-7))}});
+  EXPECT_LT(frame.area(), 1e-6);
+  EXPECT_TRUE(frame.components_at_most(1e-6));
+  EXPECT_TRUE(Region().components_at_most(0.0));
+
+  // The lattice room (tiled by its first subtraction) cut down to strips 0.1 mm wide at every
+  // whole x, some of them cut by the holes: a strip crosses tile cuts, so its parts lie in
+  // several tiles and are grouped to bound its area; the oracle is components().
+  // (The cells reach past the room: cut along its wall, Clipper may keep zero-width bridges on
+  // the wall that join the strips into one ring, which the bound then cannot split.)
+  std::vector<Ring> cells;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) cells.push_back(rect(i + 1e-4, j == 0 ? -1 : j, i + 1, j == 29 ? 31 : j + 1));
+  Region strips = lattice_room();
+  strips.subtract(Region::from_ring(rect(1, 1, 1.01, 1.01)));  // a small first cut tiles the room
+  ASSERT_GT(strips.tile_count(), 1u);
+  strips.subtract(Region::union_of(cells));
+  ASSERT_GT(strips.tile_count(), 1u);
+  EXPECT_GT(strips.components().size(), 30u);
+  const double largest = largest_component(strips);  // a whole strip, 3e-3 m^2
+  EXPECT_NEAR(largest, 3e-3, 1e-9);
+  EXPECT_TRUE(strips.components_at_most(largest * (1 + 1e-9)));
+  EXPECT_FALSE(strips.components_at_most(0.5 * largest));
+}
+
 TEST(RegionSubtractAll, ManyOverlappingSquaresAtOnce) {
   Rng rng(5);
   for (bool tiled : {false, true}) {

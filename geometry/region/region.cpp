@@ -1185,6 +1185,56 @@ std::size_t Region::drop_small_parts_near_changes(double max_area, Region* dropp
   return dropped.size();
 }
 
+bool Region::components_at_most(double max_area) const {
+  const double limit = 2.0 * max_area * kGridUnitsPerMetre * kGridUnitsPerMetre;  // as drop_slivers compares
+  struct Item {
+    GridBox box;
+    __int128 twice_area = 0;
+  };
+  std::vector<Item> items;
+  __int128 total = 0;
+  for (const auto& piece : pieces_)
+    for (const auto& ring : piece.rings) {
+      Item item;
+      for (const auto& v : ring) {
+        item.box.xmin = std::min(item.box.xmin, v.x), item.box.xmax = std::max(item.box.xmax, v.x);
+        item.box.ymin = std::min(item.box.ymin, v.y), item.box.ymax = std::max(item.box.ymax, v.y);
+      }
+      item.twice_area = twice_area(ring);
+      total += item.twice_area;
+      items.push_back(item);
+    }
+  if (static_cast<double>(total) <= limit) return true;  // every component is part of the total
+  // Union-find over rings whose boxes meet (closed boxes: rings that touch at a point or along a
+  // cut are grouped), by a sweep in x over the boxes sorted by their left side.
+  std::vector<std::size_t> order(items.size()), parent(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) order[i] = parent[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return items[a].box.xmin != items[b].box.xmin ? items[a].box.xmin < items[b].box.xmin : a < b;
+  });
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::size_t> active;
+  for (const std::size_t i : order) {
+    const GridBox& b = items[i].box;
+    std::size_t kept = 0;
+    for (const std::size_t j : active) {
+      if (items[j].box.xmax < b.xmin) continue;  // ends left of every box still to come
+      active[kept++] = j;
+      if (items[j].box.overlaps(b)) parent[root(i)] = root(j);
+    }
+    active.resize(kept);
+    active.push_back(i);
+  }
+  std::vector<__int128> group(items.size(), 0);
+  for (std::size_t i = 0; i < items.size(); ++i) group[root(i)] += items[i].twice_area;
+  for (const __int128 a : group)
+    if (static_cast<double>(a) > limit) return false;
+  return true;
+}
+
 Region& Region::drop_slivers(double min_area) {
   std::vector<GridRing> kept;
   const double limit = 2.0 * min_area * kGridUnitsPerMetre * kGridUnitsPerMetre;

@@ -71,6 +71,15 @@ class Region {
   // not meet the part (issue 12 §2). Cost: the edges of both near their pieces' common boxes.
   bool interiors_disjoint(const Region& other) const;
 
+  // True only when no connected component of the region can have an area above `max_area`:
+  // rings are grouped by meeting bounding boxes (all rings of a component, holes and the parts of
+  // several tiles included, fall in one group, as a hole lies in its outer ring's box and tile
+  // parts meet along their cut), and a group's area bounds that of every component in it. Exact
+  // on the grid; false means "not proven". The verifier's U after a complete plan is thousands
+  // of slivers, whose components it then need not compute (issue 11 §1). Cost: sorting the
+  // rings' boxes.
+  bool components_at_most(double max_area) const;
+
   bool empty() const { return pieces_.empty(); }
   double area() const;  // exact area of the grid polygons, in m^2
   // The area of the region inside the convex polygon `convex` (counter-clockwise), in m^2, in

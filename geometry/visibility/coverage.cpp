@@ -28,7 +28,11 @@ CoverageReport coverage_report(const Workspace& workspace, Region uncovered, dou
   report.workspace_area = workspace.area;
   report.uncovered_area = uncovered.area();
   report.covered_fraction = workspace.area > 0 ? 1.0 - report.uncovered_area / workspace.area : 1.0;
-  report.uncovered_pieces = uncovered.drop_slivers(sliver_tolerance).components();
+  // The components above the tolerance; none when a bound on the areas proves it (the usual
+  // answer for a complete plan, whose U is slivers: their components were 2-3 % of a BP job per
+  // check), the same empty list that dropping the slivers would leave.
+  if (!uncovered.components_at_most(sliver_tolerance))
+    report.uncovered_pieces = uncovered.drop_slivers(sliver_tolerance).components();
   return report;
 }
 
