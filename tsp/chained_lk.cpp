@@ -97,7 +97,11 @@ class SearchCost {
   double operator()(int i, int j) const {
     if (points_ != nullptr) {
       const double dx = points_[i].x - points_[j].x, dy = points_[i].y - points_[j].y;
-      return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
+      // floor(r + 0.5) by truncation to an integer: the same value for r >= 0 (solve_tsp has
+      // refused costs above 2^53 / n before a search starts, so the cast cannot overflow), one
+      // conversion instead of the bit masks std::floor compiles to without SSE4.1 (3 % of the
+      // search's CPU on rw1621, fnl4461, u2000, c2000; tours identical).
+      return static_cast<double>(static_cast<long long>(std::sqrt(dx * dx + dy * dy) + 0.5));
     }
     return cost_(i, j);
   }
