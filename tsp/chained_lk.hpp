@@ -35,10 +35,11 @@ struct LkOptions {
   int two_level_from = 0;
 };
 
-// Where the two-level list starts to pay, measured in CPU seconds of the search (seed 1, n kicks,
-// one pair of runs each at load 10 on the 2 shared cores; array / list): rat783 0.24 / 0.35,
-// rw1621 1.15 / 1.54, u2000 1.04 / 1.35, fnl4461 2.12-2.71 / 2.53-3.08, u5000 3.14-3.46 /
-// 3.34-3.91, c5000 3.42-3.63 / 3.67-4.24, u10000 7.25 / 6.40, c10000 6.94-7.54 / 7.83-10.6.
+// Where the two-level list starts to pay: CPU seconds of the search, median of seeds 1-3, n kicks,
+// array / list, remeasured at 628bf13 (after the list's orientation fix 7fbe5e1; scratch driver,
+// the two alternating, load 3.3-4.9): u2000 0.59 / 0.74, c2000 0.72 / 1.03, fnl4461 1.51 / 1.74,
+// u5000 2.04 / 2.21, c5000 2.43 / 2.74, u10000 5.42 / 4.60, c10000 4.88 / 5.16. The array is
+// ahead up to 5,000 nodes, the two level at 10,000 (list ahead on u10000, behind on c10000).
 inline constexpr int kTwoLevelFrom = 10000;
 
 struct TspResult {
