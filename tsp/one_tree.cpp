@@ -79,10 +79,10 @@ struct SparseGraph {
 };
 
 // Prim's frontier as an indexed 4-ary min-heap on (key, node) with decrease-key: each node is in
-// it at most once, instead of once per key decrease as in a lazy std::priority_queue. Its pops come in the same order as the lazy heap's accepted pops: an older
-// entry of a node always has a strictly larger key, so the lazy heap's live entries are exactly
-// these, and both take the least (key, node) pair; so the tree, the degrees and the bound are the
-// same.
+// it at most once, instead of once per key decrease as in a lazy std::priority_queue. Its pops
+// come in the same order as the lazy heap's accepted pops: an older entry of a node always has a
+// strictly larger key, so the lazy heap's live entries are exactly these, and both take the least
+// (key, node) pair; so the tree, the degrees and the bound are the same.
 class FrontierHeap {
  public:
   explicit FrontierHeap(int n) : slot_(static_cast<std::size_t>(n), -1) { heap_.reserve(static_cast<std::size_t>(n)); }
