@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <tuple>
 
 #include "common/clock.hpp"
+#include "tsp/frontier_heap.hpp"
 #include "tsp/neighbours.hpp"
 #include "tsp/planar_grid.hpp"
 
@@ -85,16 +85,14 @@ TreeValue sparse_one_tree(const SparseGraph& g, const std::vector<double>& pi, s
   std::vector<double> key(static_cast<std::size_t>(n), kInf);
   std::vector<int> parent(static_cast<std::size_t>(n), -1);
   std::vector<char> in_tree(static_cast<std::size_t>(n), 0);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  FrontierHeap heap(n);
   key[1] = 0;
-  heap.push({0.0, 1});
+  heap.push_or_decrease(1, 0.0, key);
   double total = 0, largest = 0;
   int count = 0;
   while (!heap.empty()) {
-    const auto [k, u] = heap.top();
-    heap.pop();
-    if (in_tree[u] || k > key[u]) continue;
+    const int u = heap.pop(key);
+    const double k = key[u];
     in_tree[u] = 1;
     ++count;
     if (parent[u] >= 0) {
@@ -110,7 +108,7 @@ TreeValue sparse_one_tree(const SparseGraph& g, const std::vector<double>& pi, s
       if (c < key[v]) {
         key[v] = c;
         parent[v] = u;
-        heap.push({c, v});
+        heap.push_or_decrease(v, c, key);
       }
     }
   }
