@@ -10,6 +10,7 @@
 #include "common/random.hpp"
 #include "distance/guard_distances.hpp"
 #include "distance/tour.hpp"
+#include "distance/tour_check.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/visibility/visibility.hpp"
 #include "geometry_fixtures.hpp"
@@ -223,6 +224,33 @@ TEST(InspectionTour, OneAndTwoGuards) {
   EXPECT_NEAR(t2.length, 2 * (2 * std::sqrt(5.0) + 2), 1e-12);
   expect_valid_tour(w, two, t2);
   EXPECT_EQ(t2.path.size(), 7u);  // there and back around the pillar
+}
+
+// The raw-map tour check cuts the path into one leg per guard, also where guards share a
+// position (CPP places such duplicates: the path does not repeat the point, and the cut used to
+// wait for it, so the rest of the tour became one leg: 283 legs for 59,813 guards on 2p04).
+TEST(TourCheckIn, CountsOneLegPerGuardWithDuplicatePositions) {
+  const auto w = workspace_of(rect(0, 0, 10, 4), {rect(4, 1, 6, 3)});
+  const geometry::VisibilityIndex index(w.polygons);
+  // Four guards, the second and the last at the first one's position; the tour goes round the
+  // pillar by its corners.
+  const std::vector<Point> guards{{2, 2}, {2, 2}, {8, 2}, {2, 2}};
+  const std::vector<int> order{0, 1, 2, 3};
+  const std::vector<Point> path{{2, 2}, {4, 1}, {6, 1}, {8, 2}, {6, 3}, {4, 3}, {2, 2}};
+  const auto check = distance::check_tour_in(w, index.mesh(), path, guards, order);
+  EXPECT_EQ(check.legs, 4u);  // 0-1 (empty), 1-2, 2-3, 3-0 (empty)
+  EXPECT_TRUE(check.valid());
+  // The same with the way back through the pillar: one leg outside, 2 m of it in the pillar.
+  const std::vector<Point> through{{2, 2}, {4, 1}, {6, 1}, {8, 2}, {2, 2}};
+  const auto bad = distance::check_tour_in(w, index.mesh(), through, guards, order);
+  EXPECT_EQ(bad.legs, 4u);
+  EXPECT_EQ(bad.legs_outside, 1u);
+  EXPECT_NEAR(bad.length_outside, 2.0, 1e-6);
+  // All guards at one point: every leg is empty.
+  const std::vector<Point> same{{2, 2}, {2, 2}, {2, 2}};
+  const auto one = distance::check_tour_in(w, index.mesh(), std::vector<Point>{{2, 2}, {2, 2}}, same, {0, 1, 2});
+  EXPECT_EQ(one.legs, 3u);
+  EXPECT_TRUE(one.valid());
 }
 
 TEST(InspectionTour, ManyGuardsOnMaze) {
