@@ -36,18 +36,16 @@ CoverageReport coverage_report(const Workspace& workspace, Region uncovered, dou
   return report;
 }
 
-Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
-                        const RangeModel& range) {
-  Region uncovered = workspace.region;
-  uncovered.subtract(Region::union_of(views_of(index, guards, range)));
-  return uncovered;
-}
-
 Region subtract_views(Region uncovered, const VisibilityIndex& index, std::span<const Point> guards,
                       const RangeModel& range) {
   if (guards.empty()) return uncovered;
   uncovered.subtract(Region::union_of(views_of(index, guards, range)));
   return uncovered;
+}
+
+Region uncovered_region(const Workspace& workspace, const VisibilityIndex& index, std::span<const Point> guards,
+                        const RangeModel& range) {
+  return subtract_views(workspace.region, index, guards, range);
 }
 
 CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex& index,

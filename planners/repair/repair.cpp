@@ -122,7 +122,7 @@ Repair repair_coverage(const geometry::Workspace& raw, const geometry::Visibilit
 
   // The final exact check of the set returned: the region above minus the added guards' views
   // (the same set as W minus the union of all, up to the grid rounding of each step's new points;
-  // tests/planners_repair_test.cpp compares it with verify_coverage of the whole set).
+  // SubtractViews in tests/planners_reuse_test.cpp compares the two).
   const auto check =
       geometry::coverage_report(raw, geometry::subtract_views(std::move(unseen), raw_index, cover.guards, range), area_tolerance);
   repair.stats = work.to_json();
