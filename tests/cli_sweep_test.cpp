@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -445,6 +446,23 @@ TEST(CliSweep, KeptSolutionsMatchTheirRecords) {
     EXPECT_EQ(solution["tour"]["order"].size(), solution["guards"].size());
   }
   EXPECT_TRUE(fs::exists(out / "solutions" / "hall-1_d=5_CPP_seed=1.json"));
+
+  // vigil merge carries the kept solutions over byte for byte, through the atomic writer (no
+  // temporary file left beside them).
+  const auto merged = scratch() / "keep-merged";
+  const auto m = vigil::test::run_vigil("merge " + q(merged) + " " + q(out));
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (const auto& [id, rec] : recs) {
+    const std::string rel = rec["solution_file"].get<std::string>();
+    ASSERT_TRUE(fs::exists(merged / rel)) << id;
+    EXPECT_EQ(bytes(merged / rel), bytes(out / rel)) << id;
+  }
+  for (const auto& entry : fs::directory_iterator(merged / "solutions"))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
 TEST(CliSweep, ShippedConfigsAreValid) {

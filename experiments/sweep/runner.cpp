@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 #include "experiments/pipeline/pipeline.hpp"
 #include "experiments/sweep/record.hpp"
 #include "experiments/sweep/runs_file.hpp"
@@ -491,7 +492,9 @@ MergeSummary merge_outputs(const std::filesystem::path& out, const std::vector<s
       const auto from = entry.second / rel, to = out / rel;
       if (std::filesystem::exists(from)) {
         std::filesystem::create_directories(to.parent_path());
-        std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing);
+        // Through the atomic writer, as every other output: a merge killed mid-copy leaves the
+        // old file or none, never a truncated solution that a rerun would not notice.
+        write_file_atomically(to, read_input_file(from));
       }
     }
   }
