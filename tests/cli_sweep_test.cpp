@@ -105,8 +105,19 @@ TEST(CliSweep, SmokeConfigGivesEveryRecordCompleteAndTheOutputFiles) {
     }
   }
   const auto manifest = json::parse(std::ifstream(out / "manifest.json"));
-  for (const char* key : {"version", "git_commit", "compiler", "dependencies", "host", "start_time"})
+  for (const char* key : {"version", "git_commit", "git_dirty", "checkout_commit", "checkout_dirty", "compiler",
+                          "dependencies", "host", "start_time"})
     EXPECT_TRUE(manifest.contains(key)) << key;
+  // git_commit is the build's (a commit id, or "unknown" outside a git tree); checkout_commit is
+  // the source tree's now, which `git rev-parse` here gives independently.
+  const std::string built = manifest["git_commit"];
+  EXPECT_TRUE(built == "unknown" || (built.size() == 40 && built.find_first_not_of("0123456789abcdef") == std::string::npos))
+      << built;
+  const auto head = vigil::test::run_vigil_in_shell("git -C " + q(kRepo) + " rev-parse HEAD 2>/dev/null");
+  if (head.exit_code == 0 && !head.output.empty()) {
+    EXPECT_EQ(manifest["checkout_commit"].get<std::string>() + "\n", head.output);
+    EXPECT_NE(built, "unknown");
+  }
   const auto resolved = json::parse(std::ifstream(out / "config.json"));
   EXPECT_EQ(resolved["disturbance"]["position"]["sigmas"][0]["sigma_a"], 0.14);
   // The resolved config is itself a config of the same jobs.

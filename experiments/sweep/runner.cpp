@@ -24,6 +24,7 @@
 #include <set>
 #include <sstream>
 
+#include "build_commit.hpp"
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
 #include "experiments/pipeline/pipeline.hpp"
@@ -320,15 +321,19 @@ std::filesystem::path default_maps_dir() {
 json manifest_base() {
   char host[256] = {0};
   if (::gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "unknown");
-  std::string commit = command_output("git -C '" VIGIL_SOURCE_DIR "' rev-parse HEAD 2>/dev/null");
+  // git_commit is the commit the binary was built from (cmake/build_commit.cmake), which is what
+  // made the records; checkout_commit is the source tree's at run time, which may have moved on.
+  std::string checkout = command_output("git -C '" VIGIL_SOURCE_DIR "' rev-parse HEAD 2>/dev/null");
   std::string dirty;
-  if (commit.empty())
-    commit = "unknown";
+  if (checkout.empty())
+    checkout = "unknown";
   else
     dirty = command_output("git -C '" VIGIL_SOURCE_DIR "' status --porcelain --untracked-files=no 2>/dev/null");
   return {{"version", experiments::version()},
-          {"git_commit", commit},
-          {"git_dirty", commit != "unknown" && !dirty.empty()},
+          {"git_commit", VIGIL_BUILD_COMMIT},
+          {"git_dirty", VIGIL_BUILD_DIRTY != 0},
+          {"checkout_commit", checkout},
+          {"checkout_dirty", checkout != "unknown" && !dirty.empty()},
           {"compiler", __VERSION__},
           {"dependencies",
            {{"cgal", CGAL_VERSION_STR},
@@ -338,6 +343,16 @@ json manifest_base() {
                                   std::to_string(NLOHMANN_JSON_VERSION_PATCH)}}},
           {"host", host},
           {"start_time", utc_now()}};
+}
+
+// Says so when the binary and the source tree it came from are at different commits: the
+// manifest then names the binary's, and the tree's code is not what ran.
+void warn_if_checkout_moved(const json& manifest) {
+  const std::string built = manifest["git_commit"], checkout = manifest["checkout_commit"];
+  if (built != "unknown" && checkout != "unknown" && built != checkout)
+    std::cerr << "vigil: note: this binary was built at " << built.substr(0, 12) << ", the source tree "
+              << VIGIL_SOURCE_DIR << " is at " << checkout.substr(0, 12)
+              << " now; manifest.json records both (git_commit, checkout_commit)\n";
 }
 
 SweepSummary run_sweep(const SweepOptions& options) {
@@ -393,6 +408,7 @@ SweepSummary run_sweep(const SweepOptions& options) {
 
   write_file_atomically(config_path, config_text);
   json manifest = manifest_base();
+  if (options.progress) warn_if_checkout_moved(manifest);
   manifest["config"] = options.config.string();
   manifest["maps_dir"] = options.maps_dir.empty() ? "" : std::filesystem::absolute(options.maps_dir).string();
   manifest["command"] = options.command_line;
