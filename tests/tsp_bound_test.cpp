@@ -95,7 +95,9 @@ void expect_exact_final_tree(Metric metric, const std::vector<Point>& p, const s
   const double w = all_pairs_one_tree(c, b.pi);
   const double expected = c.integral() ? std::ceil(w - 1e-6) : w;
   EXPECT_NEAR(b.bound, expected, 1e-7 * std::abs(expected)) << what;
-  if (planar) EXPECT_TRUE(b.planar_final) << what << ": the grid search fell back to all pairs";
+  if (planar) {
+    EXPECT_TRUE(b.planar_final) << what << ": the grid search fell back to all pairs";
+  }
 }
 
 }  // namespace

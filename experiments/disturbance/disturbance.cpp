@@ -68,6 +68,17 @@ std::vector<Point> perturb(std::span<const Point> guards, double sigma_a, double
   return moved;
 }
 
+// 100 |W ∩ ⋃ visible| / |W|: verify_coverage's covered_fraction, computed the same way from the
+// same exact region (geometry::uncovered_region), without the list of uncovered pieces that the
+// report also makes. A disturbed plan leaves U in many pieces above the sliver tolerance, and
+// listing them (drop_slivers, components) is work whose result nothing here reads.
+static double covered_pct(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
+                          std::span<const Point> guards, const geometry::RangeModel& range) {
+  const double uncovered = geometry::uncovered_region(workspace, index, guards, range).area();
+  const double fraction = workspace.area > 0 ? 1.0 - uncovered / workspace.area : 1.0;
+  return 100.0 * fraction;
+}
+
 std::uint64_t repetition_seed(std::uint64_t job_seed, std::uint64_t set, std::uint64_t repetition) {
   return splitmix(splitmix(splitmix(job_seed) ^ (set + 1)) ^ (repetition + 1));
 }
@@ -111,8 +122,7 @@ RepetitionResult perturbed_coverage(const geometry::Workspace& workspace, const 
     kept.push_back(nearest_point_in(workspace, index, moved[i]));
     ++result.moved_into_w;
   }
-  const auto report = geometry::verify_coverage(workspace, index, kept, range);
-  result.coverage_pct = 100.0 * report.covered_fraction;
+  result.coverage_pct = covered_pct(workspace, index, kept, range);
   return result;
 }
 
@@ -150,8 +160,7 @@ RangeResult range_reduction(const geometry::Workspace& workspace, const geometry
   if (!(fraction > 0) || !std::isfinite(fraction)) throw std::invalid_argument("range fraction must be positive");
   geometry::RangeModel reduced = range;
   reduced.range = range.range * fraction;
-  const auto report = geometry::verify_coverage(workspace, index, guards, reduced);
-  return {fraction, reduced.range, 100.0 * report.covered_fraction};
+  return {fraction, reduced.range, covered_pct(workspace, index, guards, reduced)};
 }
 
 }  // namespace vigil::disturbance
