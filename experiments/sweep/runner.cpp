@@ -347,7 +347,7 @@ json manifest_base() {
 
 // Says so when the binary and the source tree it came from are at different commits: the
 // manifest then names the binary's, and the tree's code is not what ran.
-void warn_if_checkout_moved(const json& manifest) {
+static void warn_if_checkout_moved(const json& manifest) {
   const std::string built = manifest["git_commit"], checkout = manifest["checkout_commit"];
   if (built != "unknown" && checkout != "unknown" && built != checkout)
     std::cerr << "vigil: note: this binary was built at " << built.substr(0, 12) << ", the source tree "
