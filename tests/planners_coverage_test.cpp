@@ -70,5 +70,15 @@ TEST(PlannersCoverage, IronHarvestMaps) {
   }
 }
 
+// BP's last step gives a guard to each piece of a group of sliver pieces above ε_A; on 2p04 at
+// d = 1 m (seed 7, no Part IV: 46,000 guards, about 30 s) such a group held pieces that are empty
+// on the grid, and drawing a border point of one threw ("random_border_point on an empty
+// region"), so the job failed (two of 20 BP-notopt seeds of the paper grid).
+TEST(PlannersCoverage, BpSliverGroupWithPiecesEmptyOnTheGrid) {
+  VIGIL_REQUIRE_SHARED(shared);
+  const auto w = workspace((shared / "maps/ironharvest/2p04_smoothed.txt").string());
+  expect_complete(w, "bp", 1.0, 7, false);
+}
+
 }  // namespace
 }  // namespace vigil::planners

@@ -477,7 +477,12 @@ class BpRun {
     // slivers; counted as part3_sliver_pieces (present only when some were covered).
     std::uint64_t sliver_pieces = 0;
     auto guard_at_border = [&](const geometry::PolygonWithHoles& piece) {
-      const auto g = in_.index.nudge_into(Region::from_polygon(piece).random_border_point(rng_));
+      // A piece of three nearly collinear vertices (area ~1e-11 m²; two such in a group on 2p04
+      // at d = 1 m, seeds 7 and 8) is empty once normalised on the grid: nothing of it is left to
+      // cover, and it has no border point to draw (which threw, failing the job).
+      const Region region = Region::from_polygon(piece);
+      if (region.empty()) return;
+      const auto g = in_.index.nudge_into(region.random_border_point(rng_));
       if (!g) {
         fail("a border point of a sliver piece outside W");
         return;
