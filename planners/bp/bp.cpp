@@ -463,7 +463,14 @@ class BpRun {
       add_guard(chosen->first, chosen->second);
       ++part_guards_[2];
     };
-    while (!exterior.empty()) exterior_guard(exterior);
+    // Part III may stall on a component above ε_A from whose border points p every view holds
+    // at most ε_A of it (2p04 at d = 1 m, seed 14: 0.006 m² left in thin pieces). Where it would
+    // give up (max_failures in a row), what is left goes to the sliver step below instead, whose
+    // guards stand on the pieces' borders and whose rounds end in the verifier's own pieces; so
+    // only runs that failed before can change.
+    stall_instead_of_failing_ = true;
+    while (!exterior.empty() && !stalled_) exterior_guard(exterior);
+    stall_instead_of_failing_ = false;
     // The verifier drops the slivers of W minus all views by the components of that region as
     // it recomputes it (verify_coverage), and there slivers that Parts II-III dropped one by one,
     // each no larger than ε_A, can form one piece above it: at d = 1 m on 2p04 (seed 1), 22 pairs
@@ -527,6 +534,7 @@ class BpRun {
                        {"visibility_queries", queries_},
                        {"boolean_ops", boolean_ops_},
                        {"timing_s", timing_}};
+    if (stalls_ > 0) placement.stats["part3_stalled"] = stalls_;  // only when Part III stalled
     if (sliver_pieces > 0) placement.stats["part3_sliver_pieces"] = sliver_pieces;  // only when there were any
     if (trace_) placement.stats["trace"] = trace_log_;
     return placement;
@@ -548,7 +556,13 @@ class BpRun {
 
   void fail(const std::string& why) {
     ++failures_;
-    if (++failures_in_a_row_ > max_failures_)
+    if (++failures_in_a_row_ > max_failures_ && stall_instead_of_failing_) {
+      stalled_ = true;
+      ++stalls_;
+      failures_in_a_row_ = 0;
+      return;
+    }
+    if (failures_in_a_row_ > max_failures_)
       throw PlannerError("bp: " + std::to_string(max_failures_) + " failed iterations in a row (last: " + why +
                              "), " + std::to_string(uncovered_.area()) + " m^2 uncovered",
                          {{"guards", guards_.size()}, {"failures", failures_}});
@@ -741,6 +755,8 @@ class BpRun {
   std::uint64_t large_ = 0, large_fallbacks_ = 0, small_at_p_ = 0, small_shifted_ = 0, no_frontier_ = 0;
   std::uint64_t failures_ = 0, queries_ = 0, boolean_ops_ = 0;
   int failures_in_a_row_ = 0, max_failures_ = 1000;
+  bool stall_instead_of_failing_ = false, stalled_ = false;
+  std::uint64_t stalls_ = 0;
   int samples_ = 1;
   bool exact_arc_ = false, target_part_ = false;
   nlohmann::json timing_ = nlohmann::json::object();
@@ -774,7 +790,7 @@ class BpPlanner final : public GuardPlanner {
          .default_value = 1000,
          .min = 1,
          .max = 10000000,
-         .doc = "consecutive strategy attempts without gain before BP gives up"},
+         .doc = "consecutive strategy attempts without gain before BP gives up (in Part III: hands what is left to its sliver step)"},
         {.name = "trace", .default_value = false, .doc = "record every strategy decision in stats.planner.trace"},
         {.name = "samples",
          .default_value = 1,
