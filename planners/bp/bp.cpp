@@ -534,7 +534,7 @@ class BpRun {
                        {"visibility_queries", queries_},
                        {"boolean_ops", boolean_ops_},
                        {"timing_s", timing_}};
-    if (stalls_ > 0) placement.stats["part3_stalled"] = stalls_;  // only when Part III stalled
+    if (stalled_) placement.stats["part3_stalled"] = true;  // only when Part III stalled (it then stops)
     if (sliver_pieces > 0) placement.stats["part3_sliver_pieces"] = sliver_pieces;  // only when there were any
     if (trace_) placement.stats["trace"] = trace_log_;
     return placement;
@@ -556,16 +556,15 @@ class BpRun {
 
   void fail(const std::string& why) {
     ++failures_;
-    if (++failures_in_a_row_ > max_failures_ && stall_instead_of_failing_) {
+    if (++failures_in_a_row_ <= max_failures_) return;
+    if (stall_instead_of_failing_) {  // Part III: what is left goes to the sliver step
       stalled_ = true;
-      ++stalls_;
       failures_in_a_row_ = 0;
       return;
     }
-    if (failures_in_a_row_ > max_failures_)
-      throw PlannerError("bp: " + std::to_string(max_failures_) + " failed iterations in a row (last: " + why +
-                             "), " + std::to_string(uncovered_.area()) + " m^2 uncovered",
-                         {{"guards", guards_.size()}, {"failures", failures_}});
+    throw PlannerError("bp: " + std::to_string(max_failures_) + " failed iterations in a row (last: " + why +
+                           "), " + std::to_string(uncovered_.area()) + " m^2 uncovered",
+                       {{"guards", guards_.size()}, {"failures", failures_}});
   }
 
   template <class Weight>
@@ -756,7 +755,6 @@ class BpRun {
   std::uint64_t failures_ = 0, queries_ = 0, boolean_ops_ = 0;
   int failures_in_a_row_ = 0, max_failures_ = 1000;
   bool stall_instead_of_failing_ = false, stalled_ = false;
-  std::uint64_t stalls_ = 0;
   int samples_ = 1;
   bool exact_arc_ = false, target_part_ = false;
   nlohmann::json timing_ = nlohmann::json::object();
