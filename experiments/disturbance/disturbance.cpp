@@ -68,15 +68,12 @@ std::vector<Point> perturb(std::span<const Point> guards, double sigma_a, double
   return moved;
 }
 
-// 100 |W ∩ ⋃ visible| / |W|: verify_coverage's covered_fraction, computed the same way from the
-// same exact region (geometry::uncovered_region), without the list of uncovered pieces that the
-// report also makes. A disturbed plan leaves U in many pieces above the sliver tolerance, and
+// 100 |W ∩ ⋃ visible| / |W|: verify_coverage's covered_fraction of the same exact region
+// (geometry::uncovered_region), without the list of uncovered pieces that the report also makes. A disturbed plan leaves U in many pieces above the sliver tolerance, and
 // listing them (drop_slivers, components) is work whose result nothing here reads.
 static double covered_pct(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
                           std::span<const Point> guards, const geometry::RangeModel& range) {
-  const double uncovered = geometry::uncovered_region(workspace, index, guards, range).area();
-  const double fraction = workspace.area > 0 ? 1.0 - uncovered / workspace.area : 1.0;
-  return 100.0 * fraction;
+  return 100.0 * geometry::covered_fraction(workspace, geometry::uncovered_region(workspace, index, guards, range).area());
 }
 
 std::uint64_t repetition_seed(std::uint64_t job_seed, std::uint64_t set, std::uint64_t repetition) {

@@ -23,11 +23,15 @@ std::vector<Ring> views_of(const VisibilityIndex& index, std::span<const Point> 
 
 }  // namespace
 
+double covered_fraction(const Workspace& workspace, double uncovered_area) {
+  return workspace.area > 0 ? 1.0 - uncovered_area / workspace.area : 1.0;
+}
+
 CoverageReport coverage_report(const Workspace& workspace, Region uncovered, double sliver_tolerance) {
   CoverageReport report;
   report.workspace_area = workspace.area;
   report.uncovered_area = uncovered.area();
-  report.covered_fraction = workspace.area > 0 ? 1.0 - report.uncovered_area / workspace.area : 1.0;
+  report.covered_fraction = covered_fraction(workspace, report.uncovered_area);
   // The components above the tolerance; none when a bound on the areas proves it (the usual
   // answer for a complete plan, whose U is slivers: their components were 2-3 % of a BP job per
   // check), the same empty list that dropping the slivers would leave.

@@ -21,6 +21,10 @@ struct CoverageReport {
   bool complete() const { return uncovered_pieces.empty(); }
 };
 
+// The covered part of W that a report states, 1 - uncovered_area / |W| (1 for a W of no area):
+// the one formula for every fraction of coverage (reports, the disturbance experiments).
+double covered_fraction(const Workspace& workspace, double uncovered_area);
+
 // Throws std::invalid_argument naming the guard when a guard lies outside W.
 CoverageReport verify_coverage(const Workspace& workspace, const VisibilityIndex& index,
                                std::span<const Point> guards, const RangeModel& range,
