@@ -20,18 +20,27 @@ int run_tsp(const Args& args) {
         "cpu-clock", "--time-limit counts this process's CPU seconds (as linkern's -t), not wall seconds")(
         "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern)")(
         "mak-morton", "also grow LK moves from the other end (slower, better tours)")(
+        "neighbours", po::value<int>()->default_value(tsp::LkOptions{}.neighbours),
+        "candidate list size: the nearest per quadrant filled up to this many nearest")(
+        "quadrant", po::value<int>()->default_value(tsp::LkOptions{}.quadrant), "candidates per quadrant")(
+        "one-way", "keep the candidate lists one-way instead of closing them under symmetry (before 8 and 2 "
+                   "became the defaults the lists were 10, 2 and one-way)")(
         "no-bound", "skip the 1-tree lower bound")("json", "print JSON (includes the tour)")(
         "output,o", po::value<std::string>(), "write the tour as a TSPLIB .tour file");
     po::positional_options_description positional;
     positional.add("file", 1);
     po::variables_map vm;
-    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--json] [-o TOUR]", options,
+    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--neighbours K] [--quadrant Q] [--one-way] [--json] [-o TOUR]", options,
                     positional, vm))
       return 0;
     const double time_limit = vm["time-limit"].as<double>();
     if (!(time_limit >= 0)) throw UsageError("--time-limit: must be >= 0 seconds");
     const long long kicks = vm["kicks"].as<long long>();
     if (kicks < -1) throw UsageError("--kicks: must be >= 0 (or -1 for n)");
+
+    const int neighbours = vm["neighbours"].as<int>(), quadrant = vm["quadrant"].as<int>();
+    if (neighbours < 1) throw UsageError("--neighbours: must be >= 1");
+    if (quadrant < 0) throw UsageError("--quadrant: must be >= 0");
 
     const std::string file = vm["file"].as<std::string>();
     const tsp::TsplibInstance inst = tsp::read_tsplib(file);
@@ -44,6 +53,9 @@ int run_tsp(const Args& args) {
     lk.time_limit = lk.lower_bound ? 0.8 * time_limit : time_limit;
     lk.bound_time_limit = lk.lower_bound ? 0.2 * time_limit : 0;
     lk.mak_morton = vm.count("mak-morton") > 0;
+    lk.neighbours = neighbours;
+    lk.quadrant = quadrant;
+    lk.symmetric_candidates = vm.count("one-way") == 0;
     lk.cpu_clock = vm.count("cpu-clock") > 0;
     const tsp::TspResult r = tsp::solve_tsp(inst.cost, lk);
     if (vm.count("output"))

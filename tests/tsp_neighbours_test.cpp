@@ -1,6 +1,7 @@
 // The candidate lists of the solver (tsp/neighbours, searched on a bucket grid) against a brute
 // force over all pairs written here: the same k nearest and quadrant nearest and the same ties,
-// on spread, clustered, collinear, duplicated and integer-lattice points.
+// on spread, clustered, collinear, duplicated and integer-lattice points; and their closure under
+// symmetry against the undirected edge set of the brute-force lists.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -114,6 +115,53 @@ TEST(CandidateLists, EqualBruteForceOnDegenerateLayouts) {
   expect_lists_match(lattice, Metric::Euc2D, 10, 2, "lattice (ties)");
   expect_lists_match(lattice, Metric::Att, 6, 1, "lattice, ATT");
   expect_lists_match(dup, Metric::Ceil2D, 10, 2, "coincident points");
+}
+
+// symmetric_closure(candidate_lists(...)) against the lists written out from the brute force:
+// node j is in i's closed list iff j is in i's brute-force list or i in j's, ordered by
+// (cost(i, j), j), each node once.
+void expect_closure_matches(const std::vector<Point>& p, Metric metric, int k, int quadrant, const std::string& what) {
+  const CostFunction cost(metric, p);
+  const int n = static_cast<int>(p.size());
+  std::vector<std::set<int>> undirected(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    for (int j : brute_list(p, cost, i, k, quadrant)) undirected[i].insert(j), undirected[j].insert(i);
+  const auto closed = symmetric_closure(candidate_lists(cost, k, quadrant));
+  ASSERT_EQ(closed.size(), p.size());
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::pair<double, int>> want;
+    for (int j : undirected[i]) want.push_back({cost(i, j), j});
+    std::sort(want.begin(), want.end());
+    std::vector<std::pair<double, int>> got;
+    for (const Neighbour& nb : closed[i]) got.push_back({nb.cost, nb.node});
+    ASSERT_EQ(got, want) << what << ", node " << i;
+  }
+}
+
+TEST(CandidateLists, SymmetricClosureIsTheUndirectedEdgeSet) {
+  vigil::Rng rng(5);
+  const auto spread = uniform(300, 1000, rng);
+  expect_closure_matches(spread, Metric::Euc2D, 8, 2, "uniform");
+  expect_closure_matches(spread, Metric::Euclidean, 5, 0, "uniform, no quadrants");
+  std::vector<Point> clusters;
+  for (int c = 0; c < 4; ++c) {
+    const double cx = rng.uniform(0, 1e6), cy = rng.uniform(0, 1e6);
+    for (int m = 0; m < 50; ++m) clusters.push_back({cx + rng.uniform(-50, 50), cy + rng.uniform(-50, 50)});
+  }
+  clusters.push_back({-5e6, 3e6});  // an outlier: in many lists, its own list short of them
+  expect_closure_matches(clusters, Metric::Euclidean, 8, 2, "clusters and an outlier");
+  std::vector<Point> lattice, dup;
+  for (int x = 0; x < 10; ++x)
+    for (int y = 0; y < 10; ++y) lattice.push_back({10.0 * x, 10.0 * y});
+  for (int i = 0; i < 30; ++i) dup.push_back({static_cast<double>(i % 3), static_cast<double>(i % 2)});
+  expect_closure_matches(lattice, Metric::Euc2D, 8, 2, "lattice (ties)");
+  expect_closure_matches(dup, Metric::Ceil2D, 8, 2, "coincident points (zero costs)");
+  expect_closure_matches({{0, 0}, {3, 4}}, Metric::Euclidean, 8, 2, "two nodes");
+  // An undirected list may be longer than k: the closure keeps every reverse entry.
+  std::size_t longest = 0;
+  for (const auto& list : symmetric_closure(candidate_lists(CostFunction(Metric::Euclidean, clusters), 8, 2)))
+    longest = std::max(longest, list.size());
+  EXPECT_GT(longest, 8u);
 }
 
 }  // namespace

@@ -512,7 +512,9 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     result.seconds = seconds_since(start);
     return result;
   }
-  return chained_lk(cost, candidate_lists(cost, options.neighbours, options.quadrant), options, budget);
+  auto candidates = candidate_lists(cost, options.neighbours, options.quadrant);
+  if (options.symmetric_candidates) candidates = symmetric_closure(candidates);
+  return chained_lk(cost, candidates, options, budget);
 }
 
 TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,

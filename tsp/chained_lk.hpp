@@ -18,8 +18,13 @@ struct LkOptions {
   // The time limits (time_limit, bound_time_limit) count this process's CPU seconds, as linkern's
   // -t does, instead of wall seconds: for budgets compared on a loaded machine.
   bool cpu_clock = false;
-  int neighbours = 10;        // candidate list size
-  int quadrant = 2;           // quadrant neighbours per quadrant (only with coordinates)
+  // The candidate lists of solve_tsp(cost, options): the `quadrant` nearest per quadrant (only
+  // with coordinates) filled up to `neighbours` nearest, then closed under symmetry
+  // (symmetric_closure, neighbours.hpp) as linkern's quadrant set is. Measured against the lists
+  // of before (10, one-way): README, "Symmetric candidate lists".
+  int neighbours = 8;
+  int quadrant = 2;
+  bool symmetric_candidates = true;
   int max_depth = 50;         // LK search depth (number of flips in one move)
   // Also grow LK chains from the t1 end (Mak-Morton moves). Better tours (e.g. rat195 hits the
   // optimum 7/10 seeds instead of 3/10) at about twice the time, hence off by default.

@@ -137,6 +137,23 @@ std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, in
   return lists;
 }
 
+std::vector<std::vector<Neighbour>> symmetric_closure(const std::vector<std::vector<Neighbour>>& lists) {
+  std::vector<std::vector<Neighbour>> closed = lists;
+  for (std::size_t i = 0; i < lists.size(); ++i)
+    for (const Neighbour& nb : lists[i]) closed[static_cast<std::size_t>(nb.node)].push_back({static_cast<int>(i), nb.cost});
+  const auto by_cost = [](const Neighbour& a, const Neighbour& b) { return std::tie(a.cost, a.node) < std::tie(b.cost, b.node); };
+  // Repeats are found by node, not as neighbours in cost order, so that a cost that differed in
+  // its last bit between the two directions could not keep both copies.
+  const auto by_node = [](const Neighbour& a, const Neighbour& b) { return a.node < b.node; };
+  const auto same_node = [](const Neighbour& a, const Neighbour& b) { return a.node == b.node; };
+  for (auto& list : closed) {
+    std::stable_sort(list.begin(), list.end(), by_node);
+    list.erase(std::unique(list.begin(), list.end(), same_node), list.end());
+    std::sort(list.begin(), list.end(), by_cost);
+  }
+  return closed;
+}
+
 std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates) {
   const int n = cost.size();
   std::vector<int> order;
