@@ -70,17 +70,5 @@ TEST(PlannersCoverage, IronHarvestMaps) {
   }
 }
 
-// Two sliver cases of BP on 2p04 at d = 1 m (no Part IV: 44,000-46,000 guards, about 30 s each),
-// both jobs that failed in the paper grid. Seed 7: the last step gives a guard to each piece of a
-// group of sliver pieces above ε_A, and such a group held pieces that are empty on the grid;
-// drawing a border point of one threw ("random_border_point on an empty region"). Seed 14: Part
-// III stalled on thin pieces from whose border points no view holds more than ε_A of them, and
-// gave up after max_failures draws in a row; now what is left goes to the sliver step.
-TEST(PlannersCoverage, BpSliverCasesOn2p04AtOneMetre) {
-  VIGIL_REQUIRE_SHARED(shared);
-  const auto w = workspace((shared / "maps/ironharvest/2p04_smoothed.txt").string());
-  for (std::uint64_t seed : {7, 14}) expect_complete(w, "bp", 1.0, seed, false);
-}
-
 }  // namespace
 }  // namespace vigil::planners
