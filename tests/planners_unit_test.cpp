@@ -115,6 +115,41 @@ TEST(PlannersReduce, RemovesOneOfTwoCoincidentGuards) {
   EXPECT_TRUE(geometry::verify_coverage(room, index, reduced.guards, RangeModel{}).complete());
 }
 
+// Step 2's candidate pairs (mutually visible, |g g'| <= d) against a count over all pairs written
+// here, in a convex room where every pair sees each other: random guards, a lattice of spacing d
+// (pairs at exactly d, the sweep's boundary case), columns of equal x and coincident guards.
+TEST(PlannersReduce, CandidatePairsAreEveryPairWithinTheRange) {
+  const auto room = test::workspace_of(rect(0, 0, 60, 40));
+  const geometry::VisibilityIndex index(room.polygons);
+  const double d = 3.0;
+  std::vector<Point> guards;
+  std::uint64_t state = 12345;
+  auto next = [&state] {  // splitmix64, uniform in [0, 1)
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 150; ++i) guards.push_back({0.5 + 59 * next(), 0.5 + 39 * next()});
+  for (int x = 1; x <= 6; ++x)
+    for (int y = 1; y <= 4; ++y) guards.push_back({3.0 * x, 3.0 * y});
+  for (int y = 0; y < 12; ++y) guards.push_back({45.0, 1.0 + 3.1 * y});
+  guards.push_back({45.0, 1.0});  // coincident with a column guard
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < guards.size(); ++i)
+    for (std::size_t j = i + 1; j < guards.size(); ++j) {
+      const double dx = guards[i].x - guards[j].x, dy = guards[i].y - guards[j].y;
+      if (std::sqrt(dx * dx + dy * dy) <= d) ++expected;
+    }
+  ASSERT_GT(expected, 40u);
+  const auto reduced = reduce_guards(room, index, RangeModel{d, 24}, guards);
+  EXPECT_EQ(reduced.stats["passes"][0]["candidate_pairs"].get<std::size_t>(), expected);
+  // With d = inf every pair is a candidate.
+  const std::vector<Point> few(guards.begin(), guards.begin() + 30);
+  const auto all = reduce_guards(room, index, RangeModel{}, few);
+  EXPECT_EQ(all.stats["passes"][0]["candidate_pairs"].get<std::size_t>(), 30u * 29u / 2u);
+}
+
 TEST(PlannersReduce, NeverIncreasesTheCountAndKeepsCoverage) {
   const auto w = geometry::make_workspace(geometry::resolve_map("generated:office:2"), {0.05, 0});
   const geometry::VisibilityIndex index(w.polygons);

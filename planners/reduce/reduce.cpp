@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "geometry/region/region.hpp"
 #include "geometry/visibility/coverage.hpp"
@@ -181,6 +183,34 @@ ReduceOptions::Uncovered parse_reduce_uncovered(const std::string& name) {
   throw std::invalid_argument("reduce_uncovered must be 'unpaired' or 'others', got '" + name + "'");
 }
 
+// Calls visit(i, j) for every i < j whose guards may lie within distance d, in the order of a
+// double loop over i then j: a superset of the pairs with distance(g_i, g_j) <= d, which step 2
+// then tests exactly as before. For a finite d a sweep over the guards sorted by x looks only at
+// those whose x lies within d (1 + 1e-9) (a margin far above the rounding of |x_j - x_i| against
+// the distance), about n times a strip's guards instead of n^2 / 2 distances (1e9 for BP's 45,000
+// guards on 2p04 at d = 1 m); for d = inf every pair.
+template <class Visit>
+void for_pairs_within(const std::vector<Point>& guards, double d, Visit visit) {
+  const std::size_t n = guards.size();
+  if (!std::isfinite(d)) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) visit(i, j);
+    return;
+  }
+  std::vector<std::size_t> by_x(n);
+  for (std::size_t i = 0; i < n; ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) {
+    return guards[a].x != guards[b].x ? guards[a].x < guards[b].x : a < b;
+  });
+  const double reach = d * (1 + 1e-9);
+  std::vector<std::pair<std::size_t, std::size_t>> near;
+  for (std::size_t s = 0; s < n; ++s)
+    for (std::size_t t = s + 1; t < n && guards[by_x[t]].x - guards[by_x[s]].x <= reach; ++t)
+      near.push_back(std::minmax(by_x[s], by_x[t]));
+  std::sort(near.begin(), near.end());
+  for (const auto& [i, j] : near) visit(i, j);
+}
+
 bool segment_in_workspace(const geometry::VisibilityIndex& index, Point p, Point q) {
   if (!index.contains(p) || !index.contains(q)) return false;
   // vis(p) is exactly the set of points whose segment to p lies in W (closed, §1 boundary semantics).
@@ -201,20 +231,19 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
     std::vector<geometry::Ring> sight(n);
     std::vector<bool> have_sight(n, false);
     std::vector<Pair> pairs;
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const double dist = geometry::distance(guards[i], guards[j]);
-        if (!(dist <= range.range)) continue;
-        if (guards[i] != guards[j]) {
-          if (!have_sight[i]) {
-            ++ctx.visibility_queries;
-            sight[i] = index.visible(guards[i], kUnlimited);
-            have_sight[i] = true;
-          }
-          if (geometry::locate_in_ring(sight[i], guards[j]) < 0) continue;
+    for_pairs_within(guards, range.range, [&](std::size_t i, std::size_t j) {
+      const double dist = geometry::distance(guards[i], guards[j]);
+      if (!(dist <= range.range)) return;
+      if (guards[i] != guards[j]) {
+        if (!have_sight[i]) {
+          ++ctx.visibility_queries;
+          sight[i] = index.visible(guards[i], kUnlimited);
+          have_sight[i] = true;
         }
-        pairs.push_back({i, j, dist});
+        if (geometry::locate_in_ring(sight[i], guards[j]) < 0) return;
       }
+      pairs.push_back({i, j, dist});
+    });
     // Step 3: greedy matching, shortest first (ties: lower indices first, for determinism).
     std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.distance < y.distance; });
     std::vector<bool> paired(n, false);
