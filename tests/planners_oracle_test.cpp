@@ -371,35 +371,44 @@ TEST(OracleCoverage, IronHarvestRus02D5) {
   check_map(shared, {"ironharvest/rus02_smoothed.txt", {5.0}});
 }
 
-// BP's two sliver cases on 2p04 at d = 1 m (no Part IV: 44,000-46,000 guards, about 30 s each),
-// both jobs that failed in the paper grid. Seed 7: the last step gave a guard to each piece of a
+// BP's sliver cases at d = 1 m, jobs that failed in the paper grid, all with 26,000-46,000 guards
+// (about 30 s each). 2p04, seed 7 (no Part IV): the last step gave a guard to each piece of a
 // group of sliver pieces above ε_A, and such a group held pieces that are empty on the grid;
 // drawing a border point of one threw ("random_border_point on an empty region", fixed in
-// d126103). Seed 14: Part III stalled on thin pieces from whose border points no view holds more
-// than ε_A of them, and gave up after max_failures draws in a row; what is left now goes to the
-// sliver step (793955c). Both must now finish, and the oracle checks their guards: 40,000
-// samples (one per 1.3 m^2 of W, about one per guard) and every guard in W.
-TEST(OracleCoverage, IronHarvest2p04BpSliverCasesD1) {
+// d126103). 2p04, seed 14: Part III stalled on thin pieces from whose border points no view holds
+// more than ε_A of them, and gave up after max_failures draws in a row; what is left now goes to
+// the sliver step (793955c). rus02, seed 17 (with Part IV): two touching slivers, apart in the
+// planned set's U, formed one piece above ε_A in the reduced set's, with no removed guard near
+// to put back; Part IV now gives it a guard. Each must now finish, and the oracle checks the
+// guards: 40,000 samples (one per 0.8-1.3 m^2 of W) and every guard in W.
+TEST(OracleCoverage, IronHarvestBpSliverCasesD1) {
   VIGIL_REQUIRE_SHARED(shared);
-  const auto env = experiments::load_environment((shared / "maps/ironharvest/2p04_smoothed.txt").string(), {},
-                                                 {experiments::kPaperRelevance, 0});
-  const CoverageOracle oracle(parts_of(env.workspace));
-  EXPECT_NEAR(oracle.area(), env.workspace.area, 1e-6 * env.workspace.area);
-  for (const std::uint64_t seed : {7, 14}) {
+  struct Case {
+    const char* map;
+    std::uint64_t seed;
+    bool reduce;
+  };
+  for (const Case c : {Case{"2p04_smoothed.txt", 7, false}, Case{"2p04_smoothed.txt", 14, false},
+                       Case{"rus02_smoothed.txt", 17, true}}) {
+    const auto env = experiments::load_environment((shared / "maps/ironharvest" / c.map).string(), {},
+                                                   {experiments::kPaperRelevance, 0});
+    const CoverageOracle oracle(parts_of(env.workspace));
+    EXPECT_NEAR(oracle.area(), env.workspace.area, 1e-6 * env.workspace.area) << c.map;
     // The planner alone (as the grid's jobs ran it before their raw-map check, which would add
-    // a union of 45,000 views per seed here).
+    // a union of all views per case here).
     planners::PlanResult result;
-    ASSERT_NO_THROW(result = planners::plan_guards("bp", {env.workspace, *env.index, {1.0, 24}, {{"reduce", false}}, seed}))
-        << "bp seed " << seed;
+    ASSERT_NO_THROW(result = planners::plan_guards("bp", {env.workspace, *env.index, {1.0, 24}, {{"reduce", c.reduce}}, c.seed}))
+        << c.map << " bp seed " << c.seed;
     std::vector<P> guards;
     for (const auto& g : result.placement.guards) guards.push_back({g.x, g.y});
-    EXPECT_GT(guards.size(), 40000u) << "seed " << seed;
+    EXPECT_GT(guards.size(), 20000u) << c.map << " seed " << c.seed;
     const auto report = oracle.check(guards, {1.0, 24}, 40000, 42);
-    std::printf("oracle 2p04 d=1 bp seed %llu: %zu guards, %zu/%zu unseen, %zu outside W\n",
-                static_cast<unsigned long long>(seed), guards.size(), report.unseen.size(), report.samples,
+    std::printf("oracle %s d=1 bp seed %llu reduce=%d: %zu guards, %zu/%zu unseen, %zu outside W\n", c.map,
+                static_cast<unsigned long long>(c.seed), c.reduce, guards.size(), report.unseen.size(), report.samples,
                 report.guards_outside.size());
-    EXPECT_TRUE(report.unseen.empty()) << "seed " << seed << ": " << report.unseen.size() << " unseen:" << describe(report.unseen);
-    EXPECT_TRUE(report.guards_outside.empty()) << "seed " << seed << ":" << describe(report.guards_outside);
+    EXPECT_TRUE(report.unseen.empty()) << c.map << " seed " << c.seed << ": " << report.unseen.size()
+                                       << " unseen:" << describe(report.unseen);
+    EXPECT_TRUE(report.guards_outside.empty()) << c.map << " seed " << c.seed << ":" << describe(report.guards_outside);
   }
 }
 

@@ -304,12 +304,30 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
     // groups its slivers by the components of all of that region, where leftovers that are each
     // no larger than ε_A here (or rounded apart) can form one piece above it (BP at d = 1 m on
     // rus02, seed 1: one such piece). Asked only when U holds more than ε_A.
+    // A reported piece that no removed guard sees is not this pass's leftover but a regrouping:
+    // slivers of the input set's U, each no larger than ε_A and apart there, that touch in the
+    // recomputed region (rus02 at d = 1 m, seed 17: two triangles of 6.6e-7 and 8.8e-7 m² with no
+    // removed guard within d, as one piece of 1.5e-6 m²; the job failed). Such a piece gets a
+    // guard of its own at a vertex, as BP's sliver step gives one at a border point (the pieces
+    // are far smaller than d). Only runs that failed before change; counted as
+    // added_for_slivers (present only when some were added).
+    std::uint64_t added = 0;
+    auto guard_for = [&](const geometry::PolygonWithHoles& piece) {
+      if (piece.outer.empty() || Region::from_polygon(piece).empty()) return false;
+      const auto g = index.nudge_into(piece.outer.front(), 16, 1e-8);
+      if (!g) return false;
+      kept.push_back(*g);
+      uncovered.subtract(ctx.visible_region(*g));
+      ++added;
+      ++ctx.boolean_ops;
+      return true;
+    };
     for (int round = 0; round < 8 && uncovered.area() > tol; ++round) {
       const auto report = options.coverage_memo ? options.coverage_memo->verify(workspace, index, kept, range, tol)
                                                 : geometry::verify_coverage(workspace, index, kept, range, tol);
       if (report.complete()) break;
       bool any = false;
-      for (const auto& piece : report.uncovered_pieces) any = restore_for(piece) || any;
+      for (const auto& piece : report.uncovered_pieces) any = (restore_for(piece) || guard_for(piece)) || any;
       if (!any) break;
     }
     result.stats["passes"].push_back({{"guards_before", n},
@@ -323,6 +341,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
                                       {"case_0", cases.zero},
                                       {"restored_for_slivers", restored},
                                       {"midpoints_outside_w", cases.midpoint_outside}});
+    if (added > 0) result.stats["passes"].back()["added_for_slivers"] = added;
     const bool improved = kept.size() < n;
     guards = std::move(kept);
     if (!improved) break;
