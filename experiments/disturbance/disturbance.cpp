@@ -69,8 +69,9 @@ std::vector<Point> perturb(std::span<const Point> guards, double sigma_a, double
 }
 
 // 100 |W ∩ ⋃ visible| / |W|: verify_coverage's covered_fraction of the same exact region
-// (geometry::uncovered_region), without the list of uncovered pieces that the report also makes. A disturbed plan leaves U in many pieces above the sliver tolerance, and
-// listing them (drop_slivers, components) is work whose result nothing here reads.
+// (geometry::uncovered_region), without the list of uncovered pieces that the report also makes.
+// A disturbed plan leaves U in many pieces above the sliver tolerance, and listing them
+// (drop_slivers, components) is work whose result nothing here reads.
 static double covered_pct(const geometry::Workspace& workspace, const geometry::VisibilityIndex& index,
                           std::span<const Point> guards, const geometry::RangeModel& range) {
   return 100.0 * geometry::covered_fraction(workspace, geometry::uncovered_region(workspace, index, guards, range).area());
