@@ -309,8 +309,8 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
     // recomputed region (rus02 at d = 1 m, seed 17: two triangles of 6.6e-7 and 8.8e-7 m² with no
     // removed guard within d, as one piece of 1.5e-6 m²; the job failed). Such a piece gets a
     // guard of its own at a vertex, as BP's sliver step gives one at a border point (the pieces
-    // are far smaller than d). Only runs that failed before change; counted as
-    // added_for_slivers (present only when some were added).
+    // are far smaller than d), in a round that restored nothing, where the pass gave up before; so
+    // only runs that failed before change. Counted as added_for_slivers (present when non-zero).
     std::uint64_t added = 0;
     auto guard_for = [&](const geometry::PolygonWithHoles& piece) {
       if (piece.outer.empty() || Region::from_polygon(piece).empty()) return false;
@@ -327,7 +327,14 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
                                                 : geometry::verify_coverage(workspace, index, kept, range, tol);
       if (report.complete()) break;
       bool any = false;
-      for (const auto& piece : report.uncovered_pieces) any = (restore_for(piece) || guard_for(piece)) || any;
+      std::vector<const geometry::PolygonWithHoles*> unrestored;
+      for (const auto& piece : report.uncovered_pieces)
+        if (restore_for(piece)) any = true;
+        else unrestored.push_back(&piece);
+      // Guards of their own only in a round that restored nothing, where the pass gave up before:
+      // after a restore the next round asks the verifier again (a restored guard may see them).
+      if (!any)
+        for (const auto* piece : unrestored) any = guard_for(*piece) || any;
       if (!any) break;
     }
     result.stats["passes"].push_back({{"guards_before", n},
