@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "common/clock.hpp"
 #include "common/random.hpp"
@@ -513,7 +514,7 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     return result;
   }
   auto candidates = candidate_lists(cost, options.neighbours, options.quadrant);
-  if (options.symmetric_candidates) candidates = symmetric_closure(candidates);
+  if (options.symmetric_candidates) candidates = symmetric_closure(std::move(candidates));
   return chained_lk(cost, candidates, options, budget);
 }
 

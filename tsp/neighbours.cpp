@@ -39,6 +39,9 @@ int quadrant_of(const Point& a, const Point& b) {
   return 0;  // coincident points
 }
 
+// The order of every candidate list: by cost, ties by node.
+bool by_cost(const Neighbour& a, const Neighbour& b) { return std::tie(a.cost, a.node) < std::tie(b.cost, b.node); }
+
 struct UnionFind {
   std::vector<int> parent;
   explicit UnionFind(int n) : parent(static_cast<std::size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
@@ -55,7 +58,6 @@ std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, in
   std::vector<std::vector<Neighbour>> lists(static_cast<std::size_t>(n));
   k = std::min(k, n - 1);
   if (k <= 0) return lists;
-  const auto by_cost = [](const Neighbour& a, const Neighbour& b) { return std::tie(a.cost, a.node) < std::tie(b.cost, b.node); };
   if (!cost.has_coordinates()) {
     std::vector<Ranked> nearest;
     for (int i = 0; i < n; ++i) {
@@ -137,21 +139,25 @@ std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, in
   return lists;
 }
 
-std::vector<std::vector<Neighbour>> symmetric_closure(const std::vector<std::vector<Neighbour>>& lists) {
-  std::vector<std::vector<Neighbour>> closed = lists;
+std::vector<std::vector<Neighbour>> symmetric_closure(std::vector<std::vector<Neighbour>> lists) {
+  // The reverse entries are appended in place; each list's own entries are the first `own[i]`.
+  std::vector<std::size_t> own(lists.size());
+  for (std::size_t i = 0; i < lists.size(); ++i) own[i] = lists[i].size();
   for (std::size_t i = 0; i < lists.size(); ++i)
-    for (const Neighbour& nb : lists[i]) closed[static_cast<std::size_t>(nb.node)].push_back({static_cast<int>(i), nb.cost});
-  const auto by_cost = [](const Neighbour& a, const Neighbour& b) { return std::tie(a.cost, a.node) < std::tie(b.cost, b.node); };
+    for (std::size_t s = 0; s < own[i]; ++s) {
+      const Neighbour nb = lists[i][s];  // a copy: the push below may reallocate another list only
+      lists[static_cast<std::size_t>(nb.node)].push_back({static_cast<int>(i), nb.cost});
+    }
   // Repeats are found by node, not as neighbours in cost order, so that a cost that differed in
   // its last bit between the two directions could not keep both copies.
   const auto by_node = [](const Neighbour& a, const Neighbour& b) { return a.node < b.node; };
   const auto same_node = [](const Neighbour& a, const Neighbour& b) { return a.node == b.node; };
-  for (auto& list : closed) {
+  for (auto& list : lists) {
     std::stable_sort(list.begin(), list.end(), by_node);
     list.erase(std::unique(list.begin(), list.end(), same_node), list.end());
     std::sort(list.begin(), list.end(), by_cost);
   }
-  return closed;
+  return lists;
 }
 
 std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates) {

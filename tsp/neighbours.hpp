@@ -24,7 +24,7 @@ std::vector<std::vector<Neighbour>> candidate_lists(const CostFunction& cost, in
 // (costs are symmetric), each list then sorted by (cost, node) and free of repeats. linkern's
 // candidate set is of this kind (`LINKERN/lk_main.c`: the quadrant neighbours taken as undirected
 // edges); an edge of the tour that only one of its ends lists is then a move from both ends.
-std::vector<std::vector<Neighbour>> symmetric_closure(const std::vector<std::vector<Neighbour>>& lists);
+std::vector<std::vector<Neighbour>> symmetric_closure(std::vector<std::vector<Neighbour>> lists);
 
 // Greedy edge tour (shortest feasible edges first among the candidate edges, then fragments
 // joined end to end by nearest free endpoint). Returns a node order.
