@@ -10,6 +10,7 @@
 
 #include "common/clock.hpp"
 #include "common/random.hpp"
+#include "tsp/coincident.hpp"
 #include "tsp/held_karp.hpp"
 #include "tsp/neighbours.hpp"
 #include "tsp/one_tree.hpp"
@@ -491,6 +492,8 @@ std::vector<int> rotate_to_zero(std::vector<int> order) {
 
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                      const LkOptions& options, Budget budget);
+TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& groups, const LkOptions& options,
+                           const Budget& budget);
 
 }  // namespace
 
@@ -513,6 +516,8 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     result.seconds = seconds_since(start);
     return result;
   }
+  const CoincidentNodes groups = coincident_nodes(cost);
+  if (groups.reduced()) return solve_coincident(cost, groups, options, budget);
   auto candidates = candidate_lists(cost, options.neighbours, options.quadrant);
   if (options.symmetric_candidates) candidates = symmetric_closure(std::move(candidates));
   return chained_lk(cost, candidates, options, budget);
@@ -535,6 +540,19 @@ TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neig
 }
 
 namespace {
+
+// The 1-tree bound of `cost` for the tour in `result` (its length the upper bound), with its time.
+void add_bound(const CostFunction& cost, const LkOptions& options, TspResult& result) {
+  OneTreeOptions bo;
+  bo.upper_bound = result.length;
+  bo.tour = result.order;
+  bo.time_limit = options.bound_time_limit;
+  bo.cpu_clock = options.cpu_clock;
+  const OneTreeBound b = one_tree_bound(cost, bo);
+  result.lower_bound = std::min(b.bound, result.length);
+  result.bound_seconds = b.seconds;
+  if (result.lower_bound > 0) result.gap = 100.0 * (result.length - result.lower_bound) / result.lower_bound;
+}
 
 // The kicks loop over one tour representation; returns the final order and counts the kicks.
 template <class Tour>
@@ -569,17 +587,43 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
   if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);
   result.seconds = seconds_since(budget.wall_start);
-  if (options.lower_bound) {
-    OneTreeOptions bo;
-    bo.upper_bound = result.length;
-    bo.tour = result.order;
-    bo.time_limit = options.bound_time_limit;
-    bo.cpu_clock = options.cpu_clock;
-    const OneTreeBound b = one_tree_bound(cost, bo);
-    result.lower_bound = std::min(b.bound, result.length);
-    result.bound_seconds = b.seconds;
-    if (result.lower_bound > 0) result.gap = 100.0 * (result.length - result.lower_bound) / result.lower_bound;
+  if (options.lower_bound) add_bound(cost, options, result);
+  return result;
+}
+
+// The search on one node per point (tsp/coincident.hpp), its tour expanded to all nodes. Every
+// tour of the nodes that keeps each point's nodes together is such an expansion with the same
+// length, so the search loses nothing among those and no longer spends its moves on the zero-cost
+// edges between copies, which it tried again and again: on rw1621 (866 points for 1,621 nodes),
+// 35 flips per queue pop against 15-20 on instances without copies. Tours that split a point's
+// nodes are not searched: with exact distances, moving a copy next to its twin never lengthens a
+// tour (triangle inequality), but TSPLIB's rounded costs can break that by at most 1 per copy.
+// The kicks default to one per point (linkern's n of the instance searched); the bound is the
+// full instance's.
+TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& groups, const LkOptions& options,
+                           const Budget& budget) {
+  const int n = cost.size();
+  const CostFunction reduced(cost.metric(), groups.points);
+  LkOptions o = options;
+  o.lower_bound = false;
+  o.initial_tour = is_permutation_of(options.initial_tour, n) ? reduce_tour(groups, options.initial_tour) : std::vector<int>{};
+  TspResult inner;
+  if (reduced.size() <= 12) {
+    inner.order = held_karp(reduced).order;
+    inner.search_length = tour_length(reduced, inner.order);
+  } else {
+    auto candidates = candidate_lists(reduced, o.neighbours, o.quadrant);
+    if (o.symmetric_candidates) candidates = symmetric_closure(std::move(candidates));
+    inner = chained_lk(reduced, candidates, o, budget);
   }
+  TspResult result;
+  result.order = rotate_to_zero(expand_tour(groups, inner.order));
+  if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: the expanded tour is not a tour");
+  result.length = tour_length(cost, result.order);
+  result.search_length = inner.search_length;
+  result.kicks = inner.kicks;
+  result.seconds = seconds_since(budget.wall_start);
+  if (options.lower_bound) add_bound(cost, options, result);
   return result;
 }
 
