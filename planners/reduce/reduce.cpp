@@ -225,7 +225,9 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
   result.stats = {{"guards_before", guards.size()}, {"passes", nlohmann::json::array()}};
   Context ctx{index, range, tol, options.rule0};
 
+  const auto seconds_from = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   for (int pass = 0; pass < options.passes; ++pass) {
+    const auto start_pass = Clock::now();
     const std::size_t n = guards.size();
     // Step 2: candidate pairs, mutually visible in W and |g g'| <= d.
     std::vector<geometry::Ring> sight(n);
@@ -254,6 +256,9 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
         matching.push_back(p);
       }
 
+    const double pairs_s = seconds_from(start_pass);
+    const auto start_judge = Clock::now();
+
     // Steps 4-7 under one of the two readings of U; both fill kept/dropped and the case counts.
     std::vector<Point> kept;
     std::vector<Point> dropped;  // guards of the input set that this pass removed
@@ -268,6 +273,8 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
     // paper's Nef polyhedra) has no leftovers. U is exactly W minus the kept guards' views, so
     // put back, for each such piece, the removed guard that sees most of it until it is gone.
     // The input set covered W, so this ends; it is not in the paper and counted in the stats.
+    const double judge_s = seconds_from(start_judge);
+    const auto start_restore = Clock::now();
     std::uint64_t restored = 0;
     // Puts back the removed guard that sees most of `piece`; false when no removed guard sees it.
     auto restore_for = [&](const geometry::PolygonWithHoles& piece) {
@@ -347,7 +354,11 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
                                       {"case_d", cases.d},
                                       {"case_0", cases.zero},
                                       {"restored_for_slivers", restored},
-                                      {"midpoints_outside_w", cases.midpoint_outside}});
+                                      {"midpoints_outside_w", cases.midpoint_outside},
+                                      // Wall seconds of step 2 (pairs, with their mutual visibility),
+                                      // steps 3-7 and the restores and verifier rounds after them.
+                                      {"timing_s",
+                                       {{"pairs", pairs_s}, {"judge", judge_s}, {"restore", seconds_from(start_restore)}}}});
     if (added > 0) result.stats["passes"].back()["added_for_slivers"] = added;
     const bool improved = kept.size() < n;
     guards = std::move(kept);
