@@ -136,14 +136,6 @@ TEST(RobustViews, RobustViewIsInEveryViewOfTheRing) {
   }
 }
 
-nlohmann::json without_timing(nlohmann::json j) {
-  if (j.is_object()) {
-    j.erase("timing_s");
-    for (auto& [key, value] : j.items()) value = without_timing(value);
-  }
-  return j;
-}
-
 // Off (robust_views = 0, the default) changes no planner's guards or stats, whatever the other
 // robust_views parameters say; with robust_sigma alone the plan is the shrink-only one.
 TEST(RobustViews, OffLeavesEveryPlannerUnchanged) {
@@ -159,7 +151,7 @@ TEST(RobustViews, OffLeavesEveryPlannerUnchanged) {
       const auto a = planners::plan_guards(name, {env.workspace, *env.index, range, base, 1});
       const auto b = planners::plan_guards(name, {env.workspace, *env.index, range, off, 1});
       EXPECT_EQ(a.placement.guards, b.placement.guards) << name << " " << base.dump();
-      EXPECT_EQ(without_timing(a.placement.stats), without_timing(b.placement.stats)) << name << " " << base.dump();
+      EXPECT_EQ(experiments::without_timings(a.placement.stats), experiments::without_timings(b.placement.stats)) << name << " " << base.dump();
       if (base.contains("robust_sigma")) {
         EXPECT_FALSE(a.placement.stats.at("robust").contains("views")) << name;
       }
