@@ -8,6 +8,7 @@
 #include "tsp/chained_lk.hpp"
 #include "tsp/held_karp.hpp"
 #include "tsp/neighbours.hpp"
+#include "tsp/one_tree.hpp"
 #include "tsp/tsplib.hpp"
 
 namespace {
@@ -250,5 +251,53 @@ INSTANTIATE_TEST_SUITE_P(Tsplib, TsplibEverySeed,
                          ::testing::Values(TsplibCase{"berlin52", 7542.0, 0.0}, TsplibCase{"eil101", 629.0, 0.0},
                                            TsplibCase{"rat195", 2323.0, 0.5}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+
+namespace {
+
+// The bound beside the kicks (no time limit): its value is the 1-tree bound steered by the first
+// LK pass's tour, which a solve with no kicks returns (same seed, same lists); computed here by
+// one_tree_bound directly, after the solve. The same with coincident nodes, where the first-pass
+// tour is of the points and the bound of all nodes. With a time limit it is steered by the final
+// tour instead.
+TEST(ChainedLk, BoundBesideTheKicksIsTheFirstPassTourSteeredBound) {
+  vigil::Rng rng(41);
+  std::vector<Point> p;
+  for (int i = 0; i < 400; ++i) p.push_back({std::floor(rng.uniform(0, 5000)), std::floor(rng.uniform(0, 5000))});
+  std::vector<Point> doubled = p;
+  doubled.insert(doubled.end(), p.begin(), p.begin() + 150);
+  for (const auto& points : {p, doubled}) {
+    const CostFunction cost(Metric::Euc2D, points);
+    LkOptions o;
+    o.seed = 3;
+    const TspResult full = solve_tsp(cost, o), again = solve_tsp(cost, o);
+    LkOptions first = o;
+    first.kicks = 0;
+    first.lower_bound = false;
+    const TspResult pass = solve_tsp(cost, first);
+    OneTreeOptions bo;
+    bo.upper_bound = pass.length;
+    bo.tour = pass.order;
+    const double expected = std::min(one_tree_bound(cost, bo).bound, full.length);
+    EXPECT_EQ(full.lower_bound, expected) << points.size();
+    EXPECT_EQ(again.lower_bound, full.lower_bound);
+    EXPECT_EQ(again.order, full.order);
+    EXPECT_LE(full.lower_bound, full.length);
+    EXPECT_GT(full.kicks, 0);
+    EXPECT_GT(full.bound_seconds, 0.0);
+    // With a time limit (long enough not to cut the kicks): after the search, on the final tour.
+    LkOptions limited = o;
+    limited.time_limit = 1000;
+    const TspResult late = solve_tsp(cost, limited);
+    ASSERT_EQ(late.order, full.order);
+    OneTreeOptions fo;
+    fo.upper_bound = late.length;
+    fo.tour = late.order;
+    EXPECT_EQ(late.lower_bound, std::min(one_tree_bound(cost, fo).bound, late.length)) << points.size();
+    // The two steerings give different bounds here, so the checks above tell them apart.
+    EXPECT_NE(late.lower_bound, full.lower_bound) << points.size();
+  }
+}
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <future>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -490,8 +492,13 @@ std::vector<int> rotate_to_zero(std::vector<int> order) {
   return order;
 }
 
+// Called once with the tour after the first LK pass, before the first kick (order, length).
+using FirstPass = std::function<void(const std::vector<int>&, double)>;
+
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                      const LkOptions& options, Budget budget);
+TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
+                     const LkOptions& options, Budget budget, const FirstPass& first_pass);
 TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& groups, const LkOptions& options,
                            const Budget& budget);
 
@@ -541,29 +548,65 @@ TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neig
 
 namespace {
 
-// The 1-tree bound of `cost` for the tour in `result` (its length the upper bound), with its time.
-void add_bound(const CostFunction& cost, const LkOptions& options, TspResult& result) {
+OneTreeBound bound_for(const CostFunction& cost, const LkOptions& options, std::vector<int> tour, double length) {
   OneTreeOptions bo;
-  bo.upper_bound = result.length;
-  bo.tour = result.order;
+  bo.upper_bound = length;
+  bo.tour = std::move(tour);
   bo.time_limit = options.bound_time_limit;
   bo.cpu_clock = options.cpu_clock;
-  const OneTreeBound b = one_tree_bound(cost, bo);
-  result.lower_bound = std::min(b.bound, result.length);
-  result.bound_seconds = b.seconds;
-  if (result.lower_bound > 0) result.gap = 100.0 * (result.length - result.lower_bound) / result.lower_bound;
+  return one_tree_bound(cost, bo);
 }
+
+// The 1-tree bound of a solve (LkOptions::lower_bound). Without a time limit it runs on a second
+// thread beside the kicks, steered by the tour of the first LK pass (its length the upper bound of
+// the subgradient steps, its edges in the sparse graph), so that the bound costs no wall time on a
+// machine with a core to spare; its value depends on that tour only, so it is as deterministic as
+// before. With a time limit (whose clock may be the process's CPU time, which a second thread
+// would spend as well) it runs after the search on the final tour, within bound_time_limit.
+// Steering by the first pass's tour instead of the final one moved the bound by -0.02 to +0.02 %
+// on rat575, rat783, lin318, fnl4461, u2000, c2000, u5000, c5000 and u10000, and lowered it by
+// 0.13 % (lu980) and 0.20 % (rw1621) where nodes coincide (README, "The bound beside the kicks").
+// Callback costs stay sequential: a caller's callback need not be safe to call from two threads.
+class Bound {
+ public:
+  Bound(const CostFunction& cost, const LkOptions& options)
+      : cost_(cost),
+        options_(options),
+        beside_(options.lower_bound && options.time_limit <= 0 && cost.metric() != Metric::Callback) {}
+  // The first pass's tour (of the nodes of `cost`): starts the thread when the bound runs beside.
+  void first_pass(std::vector<int> order, double length) {
+    if (!beside_ || task_.valid()) return;
+    task_ = std::async(std::launch::async, [this, order = std::move(order), length]() mutable {
+      return bound_for(cost_, options_, std::move(order), length);
+    });
+  }
+  // Fills the bound of `result` (its final tour): from the thread if one ran, else computed now.
+  void finish(TspResult& result) {
+    if (!options_.lower_bound) return;
+    const OneTreeBound b = task_.valid() ? task_.get() : bound_for(cost_, options_, result.order, result.length);
+    result.lower_bound = std::min(b.bound, result.length);
+    result.bound_seconds = b.seconds;
+    if (result.lower_bound > 0) result.gap = 100.0 * (result.length - result.lower_bound) / result.lower_bound;
+  }
+
+ private:
+  const CostFunction& cost_;
+  const LkOptions& options_;
+  bool beside_;
+  std::future<OneTreeBound> task_;
+};
 
 // The kicks loop over one tour representation; returns the final order and counts the kicks.
 template <class Tour>
 std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                            const std::vector<int>& initial, const LkOptions& options, const Budget& budget,
-                           long long& kicks_done, double& search_length) {
+                           const FirstPass& first_pass, long long& kicks_done, double& search_length) {
   ChainedLk<Tour> lk(cost, cand, initial, options);
   // The time limit counts from the solve's start, so it covers the candidate lists and the start
   // tour as well as the search.
   lk.set_budget(budget);
   lk.optimise_all();
+  if (first_pass) first_pass(lk.order(), lk.length());
   const long long kicks = options.kicks < 0 ? cost.size() : options.kicks;
   for (long long k = 0; k < kicks; ++k) {
     if (budget.over()) break;
@@ -577,17 +620,29 @@ std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vect
 // Chained LK from the greedy tour (or the caller's) over candidate lists `cand`, then the bound.
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                      const LkOptions& options, Budget budget) {
+  Bound bound(cost, options);
+  LkOptions search = options;
+  search.lower_bound = false;
+  TspResult result =
+      chained_lk(cost, cand, search, budget, [&](const std::vector<int>& order, double length) { bound.first_pass(order, length); });
+  bound.finish(result);
+  return result;
+}
+
+// The search alone (options.lower_bound is not looked at), telling `first_pass` its first tour.
+TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
+                     const LkOptions& options, Budget budget, const FirstPass& first_pass) {
   const int n = cost.size();
   TspResult result;
   std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
   const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;
-  const std::vector<int> order = n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, budget, result.kicks, result.search_length)
-                                           : run_chain<ArrayTour>(cost, cand, initial, options, budget, result.kicks, result.search_length);
+  const std::vector<int> order =
+      n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, budget, first_pass, result.kicks, result.search_length)
+                : run_chain<ArrayTour>(cost, cand, initial, options, budget, first_pass, result.kicks, result.search_length);
   result.order = rotate_to_zero(order);
   if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);
   result.seconds = seconds_since(budget.wall_start);
-  if (options.lower_bound) add_bound(cost, options, result);
   return result;
 }
 
@@ -607,6 +662,7 @@ TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& grou
   LkOptions o = options;
   o.lower_bound = false;
   o.initial_tour = is_permutation_of(options.initial_tour, n) ? reduce_tour(groups, options.initial_tour) : std::vector<int>{};
+  Bound bound(cost, options);  // of all nodes, steered by the expanded first-pass tour (same length)
   TspResult inner;
   if (reduced.size() <= 12) {
     inner.order = held_karp(reduced).order;
@@ -614,7 +670,9 @@ TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& grou
   } else {
     auto candidates = candidate_lists(reduced, o.neighbours, o.quadrant);
     if (o.symmetric_candidates) candidates = symmetric_closure(std::move(candidates));
-    inner = chained_lk(reduced, candidates, o, budget);
+    inner = chained_lk(reduced, candidates, o, budget, [&](const std::vector<int>& order, double length) {
+      bound.first_pass(expand_tour(groups, order), length);
+    });
   }
   TspResult result;
   result.order = rotate_to_zero(expand_tour(groups, inner.order));
@@ -623,7 +681,7 @@ TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& grou
   result.search_length = inner.search_length;
   result.kicks = inner.kicks;
   result.seconds = seconds_since(budget.wall_start);
-  if (options.lower_bound) add_bound(cost, options, result);
+  bound.finish(result);
   return result;
 }
 

@@ -32,7 +32,9 @@ struct LkOptions {
   // Also try Or-opt moves (segments of 1-3 nodes moved elsewhere, tsp/or_opt.hpp) from a node
   // where LK found no improving move.
   bool or_opt = false;
-  bool lower_bound = true;    // also compute the 1-tree bound (not part of `seconds`)
+  // Also compute the 1-tree bound (not part of `seconds`). Without a time limit it runs on a second
+  // thread beside the kicks, steered by the first LK pass's tour; with one, after the search.
+  bool lower_bound = true;
   double bound_time_limit = 0;  // <= 0: the bound's deterministic iteration budget only
   std::vector<int> initial_tour;  // optional start tour (a permutation); greedy otherwise
   // The tour is an array below this many nodes and a two-level list (tsp/two_level_tour.hpp) from
@@ -56,7 +58,7 @@ struct TspResult {
   double lower_bound = 0;    // 1-tree bound, or the length itself when solved exactly; 0 if off
   double gap = 0;            // 100 * (length - lower_bound) / lower_bound, in percent
   double seconds = 0;        // wall time of the tour search (candidates, start tour, LK, kicks)
-  double bound_seconds = 0;  // wall time of the lower bound
+  double bound_seconds = 0;  // wall time of the lower bound (beside the search when it ran beside it)
   long long kicks = 0;       // kicks performed
   bool exact = false;        // solved by Held-Karp (n <= 12): the tour is optimal
 };
