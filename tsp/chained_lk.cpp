@@ -563,9 +563,10 @@ OneTreeBound bound_for(const CostFunction& cost, const LkOptions& options, std::
 // machine with a core to spare; its value depends on that tour only, so it is as deterministic as
 // before. With a time limit (whose clock may be the process's CPU time, which a second thread
 // would spend as well) it runs after the search on the final tour, within bound_time_limit.
-// Steering by the first pass's tour instead of the final one moved the bound by -0.02 to +0.02 %
-// on rat575, rat783, lin318, fnl4461, u2000, c2000, u5000, c5000 and u10000, and lowered it by
-// 0.13 % (lu980) and 0.20 % (rw1621) where nodes coincide (README, "The bound beside the kicks").
+// Steering by the first pass's tour instead of the final one changed the bound by less than 0.04 %
+// on rat575, rat783, lin318, fnl4461, u2000, c2000, u5000, c5000 and u10000 (higher on six), and
+// lowered it by 0.13 % (lu980) and 0.20 % (rw1621), where nodes coincide (README, "The bound
+// beside the kicks").
 // Callback costs stay sequential: a caller's callback need not be safe to call from two threads.
 class Bound {
  public:
