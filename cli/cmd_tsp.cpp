@@ -71,6 +71,7 @@ int run_tsp(const Args& args) {
       j["gap_percent"] = r.gap;
       j["seconds"] = r.seconds;
       j["bound_seconds"] = r.bound_seconds;
+      j["bound_wait_seconds"] = r.bound_wait_seconds;
       j["kicks"] = r.kicks;
       j["exact"] = r.exact;
       j["seed"] = lk.seed;

@@ -286,11 +286,13 @@ TEST(ChainedLk, BoundBesideTheKicksIsTheFirstPassTourSteeredBound) {
     EXPECT_LE(full.lower_bound, full.length);
     EXPECT_GT(full.kicks, 0);
     EXPECT_GT(full.bound_seconds, 0.0);
+    EXPECT_LE(full.bound_wait_seconds, full.bound_seconds);  // only the wait for the thread
     // With a time limit (long enough not to cut the kicks): after the search, on the final tour.
     LkOptions limited = o;
     limited.time_limit = 1000;
     const TspResult late = solve_tsp(cost, limited);
     ASSERT_EQ(late.order, full.order);
+    EXPECT_GE(late.bound_wait_seconds, late.bound_seconds);  // all of it, after the search
     OneTreeOptions fo;
     fo.upper_bound = late.length;
     fo.tour = late.order;

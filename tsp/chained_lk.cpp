@@ -584,7 +584,9 @@ class Bound {
   // Fills the bound of `result` (its final tour): from the thread if one ran, else computed now.
   void finish(TspResult& result) {
     if (!options_.lower_bound) return;
+    const auto start = Clock::now();
     const OneTreeBound b = task_.valid() ? task_.get() : bound_for(cost_, options_, result.order, result.length);
+    result.bound_wait_seconds = seconds_since(start);
     result.lower_bound = std::min(b.bound, result.length);
     result.bound_seconds = b.seconds;
     if (result.lower_bound > 0) result.gap = 100.0 * (result.length - result.lower_bound) / result.lower_bound;

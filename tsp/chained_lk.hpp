@@ -59,6 +59,9 @@ struct TspResult {
   double gap = 0;            // 100 * (length - lower_bound) / lower_bound, in percent
   double seconds = 0;        // wall time of the tour search (candidates, start tour, LK, kicks)
   double bound_seconds = 0;  // wall time of the lower bound (beside the search when it ran beside it)
+  // Wall time the solve spent on the bound after the search ended: all of bound_seconds when it ran
+  // after it, only the wait for its thread when it ran beside (0 when it finished first).
+  double bound_wait_seconds = 0;
   long long kicks = 0;       // kicks performed
   bool exact = false;        // solved by Held-Karp (n <= 12): the tour is optimal
 };
