@@ -145,8 +145,9 @@ int quality_table(int seeds, const std::string& only, bool mak_morton) {
       o.mak_morton = mak_morton;
       const std::clock_t c0 = std::clock();
       const TspResult r = solve_tsp(inst.cost, o);
-      // CPU time of the search alone (the bound is computed after the clock is read for seed 1
-      // only, so subtract nothing for seeds > 1; for seed 1 r.bound_seconds is removed).
+      // CPU time of the search alone: the process clock counts the bound's thread too (seed 1
+      // only, so subtract nothing for seeds > 1; for seed 1 its wall time r.bound_seconds, about
+      // its CPU time with a core of its own, is removed).
       const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC - (s == 1 ? r.bound_seconds : 0.0);
       cpus.push_back(cpu);
       if (s == 1) bound = r.lower_bound;
