@@ -18,7 +18,7 @@ int run_tsp(const Args& args) {
         "seconds for the whole solve, set-up included (0: no limit); with the bound on, 80 % go to the "
         "tour and 20 % to the bound's subgradient iterations, plus its one final exact 1-tree")(
         "cpu-clock", "--time-limit counts this process's CPU seconds (as linkern's -t), not wall seconds")(
-        "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern)")(
+        "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern; one per point where nodes coincide)")(
         "mak-morton", "also grow LK moves from the other end (slower, better tours)")(
         "neighbours", po::value<int>()->default_value(tsp::LkOptions{}.neighbours),
         "candidate list size: the nearest per quadrant filled up to this many nearest")(

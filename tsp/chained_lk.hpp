@@ -13,7 +13,7 @@ namespace vigil::tsp {
 
 struct LkOptions {
   std::uint64_t seed = 1;
-  long long kicks = -1;       // number of kicks; < 0 means n (linkern's default)
+  long long kicks = -1;       // number of kicks; < 0 means n (linkern's default), the points' n where nodes coincide
   double time_limit = 0;      // seconds for the whole solve; <= 0 means no limit
   // The time limits (time_limit, bound_time_limit) count this process's CPU seconds, as linkern's
   // -t does, instead of wall seconds: for budgets compared on a loaded machine.
