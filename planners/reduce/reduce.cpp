@@ -355,8 +355,9 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
                                       {"case_0", cases.zero},
                                       {"restored_for_slivers", restored},
                                       {"midpoints_outside_w", cases.midpoint_outside},
-                                      // Wall seconds of step 2 (pairs, with their mutual visibility),
-                                      // steps 3-7 and the restores and verifier rounds after them.
+                                      // Wall seconds of steps 2-3 (the pairs, with their mutual
+                                      // visibility, and the matching), steps 4-7 and the restores
+                                      // and verifier rounds after them.
                                       {"timing_s",
                                        {{"pairs", pairs_s}, {"judge", judge_s}, {"restore", seconds_from(start_restore)}}}});
     if (added > 0) result.stats["passes"].back()["added_for_slivers"] = added;
