@@ -1,12 +1,12 @@
 #include "planners/reduce/reduce.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
 
+#include "common/clock.hpp"
 #include "geometry/region/region.hpp"
 #include "geometry/visibility/coverage.hpp"
 
@@ -16,7 +16,6 @@ namespace {
 
 using geometry::Point;
 using geometry::Region;
-using Clock = std::chrono::steady_clock;
 
 const geometry::RangeModel kUnlimited{};  // range = inf
 
@@ -225,7 +224,6 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
   result.stats = {{"guards_before", guards.size()}, {"passes", nlohmann::json::array()}};
   Context ctx{index, range, tol, options.rule0};
 
-  const auto seconds_from = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   for (int pass = 0; pass < options.passes; ++pass) {
     const auto start_pass = Clock::now();
     const std::size_t n = guards.size();
@@ -256,7 +254,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
         matching.push_back(p);
       }
 
-    const double pairs_s = seconds_from(start_pass);
+    const double pairs_s = seconds_since(start_pass);
     const auto start_judge = Clock::now();
 
     // Steps 4-7 under one of the two readings of U; both fill kept/dropped and the case counts.
@@ -273,7 +271,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
     // paper's Nef polyhedra) has no leftovers. U is exactly W minus the kept guards' views, so
     // put back, for each such piece, the removed guard that sees most of it until it is gone.
     // The input set covered W, so this ends; it is not in the paper and counted in the stats.
-    const double judge_s = seconds_from(start_judge);
+    const double judge_s = seconds_since(start_judge);
     const auto start_restore = Clock::now();
     std::uint64_t restored = 0;
     // Puts back the removed guard that sees most of `piece`; false when no removed guard sees it.
@@ -359,7 +357,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
                                       // visibility, and the matching), steps 4-7 and the restores
                                       // and verifier rounds after them.
                                       {"timing_s",
-                                       {{"pairs", pairs_s}, {"judge", judge_s}, {"restore", seconds_from(start_restore)}}}});
+                                       {{"pairs", pairs_s}, {"judge", judge_s}, {"restore", seconds_since(start_restore)}}}});
     if (added > 0) result.stats["passes"].back()["added_for_slivers"] = added;
     const bool improved = kept.size() < n;
     guards = std::move(kept);
@@ -370,7 +368,7 @@ ReduceResult reduce_guards(const geometry::Workspace& workspace, const geometry:
   result.stats["uncovered"] = options.uncovered == ReduceOptions::Uncovered::kUnpaired ? "unpaired" : "others";
   result.stats["visibility_queries"] = ctx.visibility_queries;
   result.stats["boolean_ops"] = ctx.boolean_ops;
-  result.stats["timing_s"] = {{"total", std::chrono::duration<double>(Clock::now() - start_all).count()}};
+  result.stats["timing_s"] = {{"total", seconds_since(start_all)}};
   result.guards = std::move(guards);
   return result;
 }
