@@ -502,6 +502,14 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
 TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& groups, const LkOptions& options,
                            const Budget& budget);
 
+// The candidate lists of solve_tsp(cost, options): LkOptions' neighbours and quadrant, closed
+// under symmetry unless the options say one-way.
+std::vector<std::vector<Neighbour>> default_candidates(const CostFunction& cost, const LkOptions& options) {
+  auto candidates = candidate_lists(cost, options.neighbours, options.quadrant);
+  if (options.symmetric_candidates) candidates = symmetric_closure(std::move(candidates));
+  return candidates;
+}
+
 }  // namespace
 
 TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
@@ -525,9 +533,7 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
   }
   const CoincidentNodes groups = coincident_nodes(cost);
   if (groups.reduced()) return solve_coincident(cost, groups, options, budget);
-  auto candidates = candidate_lists(cost, options.neighbours, options.quadrant);
-  if (options.symmetric_candidates) candidates = symmetric_closure(std::move(candidates));
-  return chained_lk(cost, candidates, options, budget);
+  return chained_lk(cost, default_candidates(cost, options), options, budget);
 }
 
 TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
@@ -574,6 +580,9 @@ class Bound {
       : cost_(cost),
         options_(options),
         beside_(options.lower_bound && options.time_limit <= 0 && cost.metric() != Metric::Callback) {}
+  // True when the bound runs beside the kicks: only then is first_pass wanted (run_chain copies
+  // the tour for it).
+  bool beside() const { return beside_; }
   // The first pass's tour (of the nodes of `cost`): starts the thread when the bound runs beside.
   void first_pass(std::vector<int> order, double length) {
     if (!beside_ || task_.valid()) return;
@@ -626,8 +635,9 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
   Bound bound(cost, options);
   LkOptions search = options;
   search.lower_bound = false;
-  TspResult result =
-      chained_lk(cost, cand, search, budget, [&](const std::vector<int>& order, double length) { bound.first_pass(order, length); });
+  FirstPass first_pass;
+  if (bound.beside()) first_pass = [&](const std::vector<int>& order, double length) { bound.first_pass(order, length); };
+  TspResult result = chained_lk(cost, cand, search, budget, first_pass);
   bound.finish(result);
   return result;
 }
@@ -671,11 +681,10 @@ TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& grou
     inner.order = held_karp(reduced).order;
     inner.search_length = tour_length(reduced, inner.order);
   } else {
-    auto candidates = candidate_lists(reduced, o.neighbours, o.quadrant);
-    if (o.symmetric_candidates) candidates = symmetric_closure(std::move(candidates));
-    inner = chained_lk(reduced, candidates, o, budget, [&](const std::vector<int>& order, double length) {
-      bound.first_pass(expand_tour(groups, order), length);
-    });
+    FirstPass first_pass;
+    if (bound.beside())
+      first_pass = [&](const std::vector<int>& order, double length) { bound.first_pass(expand_tour(groups, order), length); };
+    inner = chained_lk(reduced, default_candidates(reduced, o), o, budget, first_pass);
   }
   TspResult result;
   result.order = rotate_to_zero(expand_tour(groups, inner.order));
