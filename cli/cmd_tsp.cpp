@@ -19,7 +19,10 @@ int run_tsp(const Args& args) {
         "tour and 20 % to the bound's subgradient iterations, plus its one final exact 1-tree")(
         "cpu-clock", "--time-limit counts this process's CPU seconds (as linkern's -t), not wall seconds")(
         "kicks", po::value<long long>()->default_value(-1), "number of kicks (-1: n, as linkern; one per point where nodes coincide)")(
-        "mak-morton", "also grow LK moves from the other end (slower, better tours)")(
+        "mak-morton-from", po::value<int>()->default_value(tsp::kMakMortonFrom),
+        "LK moves also grow from their t1 end (Mak-Morton moves) from this level on (0: never; the default is "
+        "linkern's, its first level without backtracking)")(
+        "mak-morton", "the same as --mak-morton-from 2 (slower, better tours at the same kicks)")(
         "neighbours", po::value<int>()->default_value(tsp::LkOptions{}.neighbours),
         "candidate list size: the nearest per quadrant filled up to this many nearest")(
         "quadrant", po::value<int>()->default_value(tsp::LkOptions{}.quadrant), "candidates per quadrant")(
@@ -30,7 +33,7 @@ int run_tsp(const Args& args) {
     po::positional_options_description positional;
     positional.add("file", 1);
     po::variables_map vm;
-    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--neighbours K] [--quadrant Q] [--one-way] [--json] [-o TOUR]", options,
+    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--mak-morton-from L] [--neighbours K] [--quadrant Q] [--one-way] [--json] [-o TOUR]", options,
                     positional, vm))
       return 0;
     const double time_limit = vm["time-limit"].as<double>();
@@ -52,7 +55,9 @@ int run_tsp(const Args& args) {
     // the bound's iterations get the rest, so that --time-limit T ends near T (issue 9 item 4).
     lk.time_limit = lk.lower_bound ? 0.8 * time_limit : time_limit;
     lk.bound_time_limit = lk.lower_bound ? 0.2 * time_limit : 0;
-    lk.mak_morton = vm.count("mak-morton") > 0;
+    const int mak_morton_from = vm.count("mak-morton") ? 2 : vm["mak-morton-from"].as<int>();
+    if (mak_morton_from < 0) throw UsageError("--mak-morton-from: must be >= 0 (0: never)");
+    lk.mak_morton_from = mak_morton_from;
     lk.neighbours = neighbours;
     lk.quadrant = quadrant;
     lk.symmetric_candidates = vm.count("one-way") == 0;

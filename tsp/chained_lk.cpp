@@ -139,7 +139,7 @@ class ChainedLk {
         tour_(start),
         n_(cost.size()),
         max_depth_(std::max(1, options.max_depth)),
-        mak_morton_(options.mak_morton),
+        mak_morton_from_(std::max(0, options.mak_morton_from)),
         or_opt_(options.or_opt),
         rng_(options.seed),
         queued_(static_cast<std::size_t>(n_), 0) {
@@ -277,7 +277,8 @@ class ChainedLk {
 
   // The state is symmetric in t1 and t2: `gain` already counts (t1, t2) as removed. The chain
   // may therefore grow from either end; growing from t1 (base t2) is the Mak-Morton move that
-  // linkern also uses. Both ends compete for the breadth, from level 2 on (if enabled).
+  // linkern also uses. From level mak_morton_from_ on both ends compete for the breadth (one
+  // alternative past level 3, as in linkern's step_noback).
   void search(int level, int t1, int t2, double gain, std::size_t mark) {
     struct Alt {
       int base, end, t3, t4;
@@ -286,7 +287,7 @@ class ChainedLk {
     };
     Alt alts[64];
     int count = 0;
-    const int ends = level >= 2 && mak_morton_ ? 2 : 1;
+    const int ends = both_ends(level) ? 2 : 1;
     for (int side = 0; side < ends; ++side) {
       const int base = side == 0 ? t1 : t2, end = side == 0 ? t2 : t1;
       const bool fwd = tour_.next(base) == end;
@@ -322,7 +323,8 @@ class ChainedLk {
       // while a flip and its undo on the two-level list may leave the orientation turned round,
       // which later tie orders see, so list tours differ. (Flips and their undos were half of
       // the search time: perf on fnl4461, where 98 % of the flips tried were undone.)
-      const bool deeper = level < max_depth_ && (can_extend(a.t4, a.g) || (mak_morton_ && can_extend(a.base, a.g)));
+      const bool deeper =
+          level < max_depth_ && (can_extend(a.t4, a.g) || (both_ends(level + 1) && can_extend(a.base, a.g)));
       if (!deeper && close <= best_gain_) continue;
       // The orientation is read now, not taken from when the alternatives were listed: the undo
       // of the previous alternative may have turned the whole list round (the array's undo
@@ -342,6 +344,9 @@ class ChainedLk {
     }
     if (level == 1) alternate_step(t1, t2, gain, mark);
   }
+
+  // True when the chain may grow from both of its ends at `level` (Mak-Morton moves).
+  bool both_ends(int level) const { return mak_morton_from_ > 0 && level >= mak_morton_from_; }
 
   // True when the chain could grow from `end` with gain `g`: its nearest candidate leaves g > 0.
   bool can_extend(int end, double g) const { return !cand_[end].empty() && g - cand_[end][0].cost > eps_; }
@@ -467,7 +472,7 @@ class ChainedLk {
   Tour tour_;
   int n_;
   int max_depth_;
-  bool mak_morton_;
+  int mak_morton_from_;  // 0: never
   bool or_opt_;
   std::vector<int> ends_;
   Rng rng_;

@@ -11,6 +11,14 @@
 
 namespace vigil::tsp {
 
+// The level from which LK moves also grow from the t1 end by default: the first level without
+// backtracking in linkern (LINKERN/linkern.c defines MAK_MORTON but not FULL_MAK_MORTON, so its
+// Mak-Morton moves are in step_noback only: the levels past its BACKTRACK = 4 backtracking ones,
+// breadth 4, 3, 3, 2; ours backtrack at levels 1-3, breadth 5, 3, 2). Measured at equal CPU
+// budgets against never and against level 4 (README, "Mak-Morton moves past the backtracking
+// levels").
+inline constexpr int kMakMortonFrom = 5;
+
 struct LkOptions {
   std::uint64_t seed = 1;
   long long kicks = -1;       // number of kicks; < 0 means n (linkern's default), the points' n where nodes coincide
@@ -26,9 +34,12 @@ struct LkOptions {
   int quadrant = 2;
   bool symmetric_candidates = true;
   int max_depth = 50;         // LK search depth (number of flips in one move)
-  // Also grow LK chains from the t1 end (Mak-Morton moves). Better tours (e.g. rat195 hits the
-  // optimum 7/10 seeds instead of 3/10) at about twice the time, hence off by default.
-  bool mak_morton = false;
+  // From this level of an LK move on (1 = its first flip), the chain may also grow from its t1
+  // end (Mak-Morton moves), both ends competing for the one alternative tried there; 0: never.
+  // The default is linkern's rule (kMakMortonFrom). 2 starts at the second level, where both ends
+  // also compete for the backtracking breadth of levels 2 and 3: better tours at the same number
+  // of kicks (rat195 hits the optimum 7/10 seeds instead of 3/10) at about twice the time.
+  int mak_morton_from = kMakMortonFrom;
   // Also try Or-opt moves (segments of 1-3 nodes moved elsewhere, tsp/or_opt.hpp) from a node
   // where LK found no improving move.
   bool or_opt = false;

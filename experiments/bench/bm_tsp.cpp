@@ -122,7 +122,7 @@ std::map<std::string, std::pair<double, double>> linkern_reference() {
   return ref;
 }
 
-int quality_table(int seeds, const std::string& only, bool mak_morton) {
+int quality_table(int seeds, const std::string& only, int mak_morton_from) {
   const auto optima = read_optima();
   if (optima.empty()) {
     std::fprintf(stderr, "no %s (set VIGIL_SHARED_DIR)\n", (tsplib_dir() / "optima.csv").string().c_str());
@@ -142,7 +142,7 @@ int quality_table(int seeds, const std::string& only, bool mak_morton) {
       LkOptions o;
       o.seed = static_cast<std::uint64_t>(s);
       o.lower_bound = s == 1;  // the bound does not depend on the seed much; computed once
-      o.mak_morton = mak_morton;
+      o.mak_morton_from = mak_morton_from;
       const std::clock_t c0 = std::clock();
       const TspResult r = solve_tsp(inst.cost, o);
       // CPU time of the search alone: the process clock counts the bound's thread too (seed 1
@@ -249,11 +249,13 @@ int variants(int seeds, const std::vector<std::string>& files) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // bm_tsp --quality-table [SEEDS [INSTANCE|all [mm]]]: mm turns on Mak-Morton moves.
+  // bm_tsp --quality-table [SEEDS [INSTANCE|all [mm]]]: mm grows Mak-Morton moves from level 2 on
+  // (LkOptions::mak_morton_from; without it, the default level).
   if (argc >= 2 && std::strcmp(argv[1], "--quality-table") == 0) {
     const int seeds = argc >= 3 ? std::atoi(argv[2]) : 5;
     const std::string only = argc >= 4 && std::strcmp(argv[3], "all") != 0 ? argv[3] : "";
-    return quality_table(seeds > 0 ? seeds : 5, only, argc >= 5 && std::strcmp(argv[4], "mm") == 0);
+    return quality_table(seeds > 0 ? seeds : 5, only,
+                         argc >= 5 && std::strcmp(argv[4], "mm") == 0 ? 2 : LkOptions{}.mak_morton_from);
   }
   // bm_tsp --seed-spread [SEEDS [INSTANCE|all]]: tour length per seed, seeds at the optimum.
   if (argc >= 2 && std::strcmp(argv[1], "--seed-spread") == 0) {
