@@ -44,6 +44,8 @@ int run_tsp(const Args& args) {
     const int neighbours = vm["neighbours"].as<int>(), quadrant = vm["quadrant"].as<int>();
     if (neighbours < 1) throw UsageError("--neighbours: must be >= 1");
     if (quadrant < 0) throw UsageError("--quadrant: must be >= 0");
+    const int mak_morton_from = vm.count("mak-morton") ? 2 : vm["mak-morton-from"].as<int>();
+    if (mak_morton_from < 0) throw UsageError("--mak-morton-from: must be >= 0 (0: never)");
 
     const std::string file = vm["file"].as<std::string>();
     const tsp::TsplibInstance inst = tsp::read_tsplib(file);
@@ -55,8 +57,6 @@ int run_tsp(const Args& args) {
     // the bound's iterations get the rest, so that --time-limit T ends near T (issue 9 item 4).
     lk.time_limit = lk.lower_bound ? 0.8 * time_limit : time_limit;
     lk.bound_time_limit = lk.lower_bound ? 0.2 * time_limit : 0;
-    const int mak_morton_from = vm.count("mak-morton") ? 2 : vm["mak-morton-from"].as<int>();
-    if (mak_morton_from < 0) throw UsageError("--mak-morton-from: must be >= 0 (0: never)");
     lk.mak_morton_from = mak_morton_from;
     lk.neighbours = neighbours;
     lk.quadrant = quadrant;

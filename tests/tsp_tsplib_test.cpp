@@ -210,6 +210,12 @@ TEST(TsplibShared, CliReportsInputErrors) {
   EXPECT_NE(r.output.find("vigil tsp: /nonexistent/x.tsp: file not found"), std::string::npos) << r.output;
 }
 
+TEST(TsplibShared, CliRefusesANegativeMakMortonLevel) {
+  const auto r = vigil::test::run_vigil("tsp /nonexistent/x.tsp --mak-morton-from -1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--mak-morton-from: must be >= 0"), std::string::npos) << r.output;
+}
+
 TEST(TsplibShared, CliJson) {
   VIGIL_REQUIRE_SHARED(shared);
   const auto r = vigil::test::run_vigil("tsp " + (shared / "tsplib" / "berlin52.tsp").string() + " --seed 1 --json");

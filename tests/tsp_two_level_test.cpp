@@ -166,4 +166,32 @@ TEST(TwoLevelTour, EveryClaimedGainIsReal) {
   }
 }
 
+// The same for every level the Mak-Morton moves may start at (LkOptions::mak_morton_from): never,
+// from the second level (competing for the breadth), past the breadth (the default) and never
+// reached, on both representations. Growing from the t1 end reverses the path on the other side,
+// so the orientation must be read afresh there too.
+TEST(TwoLevelTour, EveryClaimedGainIsRealForEveryMakMortonLevel) {
+  using namespace vigil::tsp;
+  vigil::Rng rng(33);
+  std::vector<Point> p(1200);
+  for (auto& q : p) q = {std::floor(rng.uniform(0, 1e5)), std::floor(rng.uniform(0, 1e5))};
+  const CostFunction cost(Metric::Euc2D, p);
+  for (int from : {0, 2, 3, kMakMortonFrom, 60}) {
+    for (int two_level_from : {13, 1 << 30}) {
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        LkOptions o;
+        o.lower_bound = false;
+        o.two_level_from = two_level_from;
+        o.seed = seed;
+        o.mak_morton_from = from;
+        const TspResult r = solve_tsp(cost, o);
+        ASSERT_TRUE(is_permutation_of(r.order, 1200));
+        EXPECT_DOUBLE_EQ(r.length, tour_length(cost, r.order));
+        EXPECT_EQ(r.search_length, r.length)
+            << "Mak-Morton from " << from << ", seed " << seed << ", list from " << two_level_from;
+      }
+    }
+  }
+}
+
 }  // namespace
