@@ -146,52 +146,41 @@ TEST(TwoLevelTour, ChainedLkOverTheList) {
 // the list a flip's undo may turn the whole orientation round, so an orientation read before an
 // undo and used after it reverses the wrong path: the claimed gain is then not the tour's, the
 // tour silently gets longer, and on u10000 (seed 3) the queue never emptied.
-TEST(TwoLevelTour, EveryClaimedGainIsReal) {
+void expect_every_claimed_gain_real(int n, std::uint64_t points_seed, const std::vector<int>& mak_morton_levels,
+                                    std::uint64_t seeds) {
   using namespace vigil::tsp;
-  vigil::Rng rng(21);
-  std::vector<Point> p(1500);
+  vigil::Rng rng(points_seed);
+  std::vector<Point> p(static_cast<std::size_t>(n));
   for (auto& q : p) q = {std::floor(rng.uniform(0, 1e5)), std::floor(rng.uniform(0, 1e5))};
   const CostFunction cost(Metric::Euc2D, p);
-  for (int two_level_from : {13, 1 << 30}) {
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      LkOptions o;
-      o.lower_bound = false;
-      o.two_level_from = two_level_from;
-      o.seed = seed;
-      const TspResult r = solve_tsp(cost, o);
-      ASSERT_TRUE(is_permutation_of(r.order, 1500));
-      EXPECT_DOUBLE_EQ(r.length, tour_length(cost, r.order));
-      EXPECT_EQ(r.search_length, r.length) << "seed " << seed << ", list from " << two_level_from;
-    }
-  }
-}
-
-// The same for every level the Mak-Morton moves may start at (LkOptions::mak_morton_from): never,
-// from the second level (competing for the breadth), past the breadth (the default) and never
-// reached, on both representations. Growing from the t1 end reverses the path on the other side,
-// so the orientation must be read afresh there too.
-TEST(TwoLevelTour, EveryClaimedGainIsRealForEveryMakMortonLevel) {
-  using namespace vigil::tsp;
-  vigil::Rng rng(33);
-  std::vector<Point> p(1200);
-  for (auto& q : p) q = {std::floor(rng.uniform(0, 1e5)), std::floor(rng.uniform(0, 1e5))};
-  const CostFunction cost(Metric::Euc2D, p);
-  for (int from : {0, 2, 3, kMakMortonFrom, 60}) {
+  for (int from : mak_morton_levels) {
     for (int two_level_from : {13, 1 << 30}) {
-      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
         LkOptions o;
         o.lower_bound = false;
         o.two_level_from = two_level_from;
         o.seed = seed;
         o.mak_morton_from = from;
         const TspResult r = solve_tsp(cost, o);
-        ASSERT_TRUE(is_permutation_of(r.order, 1200));
+        ASSERT_TRUE(is_permutation_of(r.order, n));
         EXPECT_DOUBLE_EQ(r.length, tour_length(cost, r.order));
         EXPECT_EQ(r.search_length, r.length)
             << "Mak-Morton from " << from << ", seed " << seed << ", list from " << two_level_from;
       }
     }
   }
+}
+
+TEST(TwoLevelTour, EveryClaimedGainIsReal) {
+  expect_every_claimed_gain_real(1500, 21, {vigil::tsp::kMakMortonFrom}, 4);
+}
+
+// The same for the other levels the Mak-Morton moves may start at (LkOptions::mak_morton_from):
+// never, from the second level (competing for the breadth), the third, and one past the depth.
+// Growing from the t1 end reverses the path on the other side, so the orientation must be read
+// afresh there too.
+TEST(TwoLevelTour, EveryClaimedGainIsRealForEveryMakMortonLevel) {
+  expect_every_claimed_gain_real(1200, 33, {0, 2, 3, 60}, 2);
 }
 
 }  // namespace
