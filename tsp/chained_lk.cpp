@@ -585,15 +585,14 @@ class Bound {
       : cost_(cost),
         options_(options),
         beside_(options.lower_bound && options.time_limit <= 0 && cost.metric() != Metric::Callback) {}
-  // True when the bound runs beside the kicks: only then is first_pass wanted (run_chain copies
-  // the tour for it).
-  bool beside() const { return beside_; }
-  // The first pass's tour (of the nodes of `cost`): starts the thread when the bound runs beside.
-  void first_pass(std::vector<int> order, double length) {
-    if (!beside_ || task_.valid()) return;
-    task_ = std::async(std::launch::async, [this, order = std::move(order), length]() mutable {
-      return bound_for(cost_, options_, std::move(order), length);
-    });
+  // The search's first-pass hook, which starts the thread on that tour: empty unless the bound
+  // runs beside the kicks, so that run_chain copies the tour only then. With `groups` the search
+  // runs on one node per point and its tour is expanded to the nodes of `cost` first.
+  FirstPass first_pass_hook(const CoincidentNodes* groups = nullptr) {
+    if (!beside_) return {};
+    return [this, groups](const std::vector<int>& order, double length) {
+      start(groups ? expand_tour(*groups, order) : order, length);
+    };
   }
   // Fills the bound of `result` (its final tour): from the thread if one ran, else computed now.
   void finish(TspResult& result) {
@@ -607,6 +606,13 @@ class Bound {
   }
 
  private:
+  void start(std::vector<int> order, double length) {
+    if (task_.valid()) return;
+    task_ = std::async(std::launch::async, [this, order = std::move(order), length]() mutable {
+      return bound_for(cost_, options_, std::move(order), length);
+    });
+  }
+
   const CostFunction& cost_;
   const LkOptions& options_;
   bool beside_;
@@ -640,9 +646,7 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
   Bound bound(cost, options);
   LkOptions search = options;
   search.lower_bound = false;
-  FirstPass first_pass;
-  if (bound.beside()) first_pass = [&](const std::vector<int>& order, double length) { bound.first_pass(order, length); };
-  TspResult result = chained_lk(cost, cand, search, budget, first_pass);
+  TspResult result = chained_lk(cost, cand, search, budget, bound.first_pass_hook());
   bound.finish(result);
   return result;
 }
@@ -686,10 +690,7 @@ TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& grou
     inner.order = held_karp(reduced).order;
     inner.search_length = tour_length(reduced, inner.order);
   } else {
-    FirstPass first_pass;
-    if (bound.beside())
-      first_pass = [&](const std::vector<int>& order, double length) { bound.first_pass(expand_tour(groups, order), length); };
-    inner = chained_lk(reduced, default_candidates(reduced, o), o, budget, first_pass);
+    inner = chained_lk(reduced, default_candidates(reduced, o), o, budget, bound.first_pass_hook(&groups));
   }
   TspResult result;
   result.order = rotate_to_zero(expand_tour(groups, inner.order));
