@@ -44,9 +44,9 @@ PrimRun prim_frontier(int n, const std::vector<Edge>& edges) {
   std::vector<char> in(static_cast<std::size_t>(n), 0);
   FrontierHeap heap(n);
   key[0] = 0;
-  heap.push_or_decrease(0, 0.0, key);
+  heap.push_or_decrease(0, 0.0);
   while (!heap.empty()) {
-    const int u = heap.pop(key);
+    const int u = heap.pop();
     in[u] = 1;
     r.order.push_back(u);
     if (r.parent[u] >= 0) r.total += key[u];
@@ -54,7 +54,7 @@ PrimRun prim_frontier(int n, const std::vector<Edge>& edges) {
       if (!in[v] && w < key[v]) {
         key[v] = w;
         r.parent[v] = u;
-        heap.push_or_decrease(v, w, key);
+        heap.push_or_decrease(v, w);
       }
   }
   return r;
@@ -137,12 +137,10 @@ TEST(TspFrontierHeap, PopsInTheLazyHeapsOrder) {
 TEST(TspFrontierHeap, DecreaseKeyMovesANodeUp) {
   std::vector<double> key = {5, 4, 3, 2, 1, 6};
   FrontierHeap heap(6);
-  for (int v = 0; v < 6; ++v) heap.push_or_decrease(v, key[v], key);
-  key[5] = 0.5;
-  heap.push_or_decrease(5, 0.5, key);
-  key[0] = 3;  // ties with node 2: the smaller node comes first
-  heap.push_or_decrease(0, 3, key);
+  for (int v = 0; v < 6; ++v) heap.push_or_decrease(v, key[v]);
+  heap.push_or_decrease(5, 0.5);
+  heap.push_or_decrease(0, 3);  // ties with node 2: the smaller node comes first
   std::vector<int> popped;
-  while (!heap.empty()) popped.push_back(heap.pop(key));
+  while (!heap.empty()) popped.push_back(heap.pop());
   EXPECT_EQ(popped, (std::vector<int>{5, 4, 3, 0, 2, 1}));
 }

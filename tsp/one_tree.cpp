@@ -75,64 +75,101 @@ TreeValue dense_one_tree(const CostFunction& cost, const std::vector<double>& pi
   return {total - 2 * sum_pi, true};
 }
 
-struct SparseGraph {
-  std::vector<std::vector<Neighbour>> adj;
-};
-
-TreeValue sparse_one_tree(const SparseGraph& g, const std::vector<double>& pi, std::vector<int>& degree) {
-  const int n = static_cast<int>(g.adj.size());
-  std::fill(degree.begin(), degree.end(), 0);
-  std::vector<double> key(static_cast<std::size_t>(n), kInf);
-  std::vector<int> parent(static_cast<std::size_t>(n), -1);
-  std::vector<char> in_tree(static_cast<std::size_t>(n), 0);
-  FrontierHeap heap(n);
-  key[1] = 0;
-  heap.push_or_decrease(1, 0.0, key);
-  double total = 0, largest = 0;
-  int count = 0;
-  while (!heap.empty()) {
-    const int u = heap.pop(key);
-    const double k = key[u];
-    in_tree[u] = 1;
-    ++count;
-    if (parent[u] >= 0) {
-      total += k;
-      largest = std::max(largest, k);
-      ++degree[u];
-      ++degree[parent[u]];
+// The sparse graph of the iterations for n > 150, in compressed rows with the edges to node 0
+// left out (Prim spans nodes 1..n-1; node 0 takes its two cheapest edges from its own list), and
+// Prim's arrays kept from one iteration to the next. The same edges in the same order as the lists
+// it is built from, and the heap pops by (key, node), so the trees and penalties are the ones of
+// the lists and per-iteration arrays before; with FrontierHeap's inline keys, the bound alone (300
+// iterations from the greedy tour, best of 5) went from 0.101 to 0.086 s on rw1621, 0.311 to 0.256
+// on fnl4461 and 0.137 to 0.118 on u2000 (scratch driver; penalties equal to the last bit).
+class SparseOneTree {
+ public:
+  explicit SparseOneTree(const std::vector<std::vector<Neighbour>>& adj)
+      : n_(static_cast<int>(adj.size())),
+        zero_(adj.empty() ? std::vector<Neighbour>{} : adj[0]),
+        key_(static_cast<std::size_t>(n_)),
+        parent_(static_cast<std::size_t>(n_)),
+        heap_(n_) {
+    first_.reserve(static_cast<std::size_t>(n_) + 1);
+    first_.push_back(0);
+    for (int u = 0; u < n_; ++u) {
+      if (u > 0)
+        for (const Neighbour& nb : adj[static_cast<std::size_t>(u)])
+          if (nb.node != 0) {
+            head_.push_back(nb.node);
+            cost_.push_back(nb.cost);
+          }
+      first_.push_back(static_cast<int>(head_.size()));
     }
-    for (const Neighbour& nb : g.adj[u]) {
-      const int v = nb.node;
-      if (v == 0 || in_tree[v]) continue;
-      const double c = nb.cost + pi[u] + pi[v];
-      if (c < key[v]) {
-        key[v] = c;
-        parent[v] = u;
-        heap.push_or_decrease(v, c, key);
+  }
+
+  // The minimum 1-tree of the graph under c(i,j) + pi_i + pi_j; fills degree[]. Not complete when
+  // the graph does not span nodes 1..n-1 or node 0 has fewer than two edges.
+  TreeValue operator()(const std::vector<double>& pi, std::vector<int>& degree) {
+    const int n = n_;
+    std::fill(degree.begin(), degree.end(), 0);
+    std::fill(key_.begin(), key_.end(), kInf);
+    std::fill(parent_.begin(), parent_.end(), -1);
+    key_[1] = 0;
+    heap_.push_or_decrease(1, 0.0);
+    double total = 0, largest = 0;
+    int count = 0;
+    while (!heap_.empty()) {
+      const int u = heap_.pop();
+      const double k = key_[u];
+      // In the tree from now on: no edge can lower a key of -inf, so the loop below needs no
+      // separate in-tree test (one load and branch less per edge: 11-12 % of the bound's time).
+      key_[u] = -kInf;
+      ++count;
+      if (parent_[u] >= 0) {
+        total += k;
+        largest = std::max(largest, k);
+        ++degree[u];
+        ++degree[parent_[u]];
+      }
+      const double pi_u = pi[u];
+      for (int e = first_[u], stop = first_[u + 1]; e < stop; ++e) {
+        const int v = head_[e];
+        const double c = cost_[e] + pi_u + pi[v];
+        if (c < key_[v]) {
+          key_[v] = c;
+          parent_[v] = u;
+          heap_.push_or_decrease(v, c);
+        }
       }
     }
-  }
-  if (count < n - 1) return {-kInf, false};
-  double e1 = kInf, e2 = kInf;
-  int j1 = -1, j2 = -1;
-  for (const Neighbour& nb : g.adj[0]) {
-    const double c = nb.cost + pi[0] + pi[nb.node];
-    if (c < e1) {
-      e2 = e1, j2 = j1;
-      e1 = c, j1 = nb.node;
-    } else if (c < e2) {
-      e2 = c, j2 = nb.node;
+    if (count < n - 1) return {-kInf, false};
+    double e1 = kInf, e2 = kInf;
+    int j1 = -1, j2 = -1;
+    for (const Neighbour& nb : zero_) {
+      const double c = nb.cost + pi[0] + pi[nb.node];
+      if (c < e1) {
+        e2 = e1, j2 = j1;
+        e1 = c, j1 = nb.node;
+      } else if (c < e2) {
+        e2 = c, j2 = nb.node;
+      }
     }
+    if (j2 < 0) return {-kInf, false};
+    total += e1 + e2;
+    degree[0] = 2;
+    ++degree[j1];
+    ++degree[j2];
+    double sum_pi = 0;
+    for (double p : pi) sum_pi += p;
+    return {total - 2 * sum_pi, true, largest};
   }
-  if (j2 < 0) return {-kInf, false};
-  total += e1 + e2;
-  degree[0] = 2;
-  ++degree[j1];
-  ++degree[j2];
-  double sum_pi = 0;
-  for (double p : pi) sum_pi += p;
-  return {total - 2 * sum_pi, true, largest};
-}
+
+ private:
+  int n_;
+  std::vector<int> first_;   // node u's edges are head_/cost_[first_[u] .. first_[u + 1])
+  std::vector<int> head_;
+  std::vector<double> cost_;
+  std::vector<Neighbour> zero_;  // node 0's edges
+  std::vector<double> key_;  // -inf once in the tree
+  std::vector<int> parent_;
+  FrontierHeap heap_;
+};
 
 // The largest Euclidean distance between two points whose cost is at most c (planar metrics are
 // non-decreasing in it): EUC_2D rounds to nearest, CEIL_2D up, ATT is ceil-ish of e / sqrt(10).
@@ -250,7 +287,7 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
     return result;
   }
   const bool dense = n <= 150;
-  SparseGraph graph;
+  std::vector<std::vector<Neighbour>> adj;  // the sparse graph (n > 150): candidates and tour edges
   std::vector<int> tour = options.tour;
   double ub = options.upper_bound;
   if (!dense || ub <= 0) {
@@ -258,14 +295,14 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
     if (static_cast<int>(tour.size()) != n) tour = greedy_tour(cost, cand);
     if (ub <= 0) ub = tour_length(cost, tour);
     if (!dense) {
-      graph.adj = std::move(cand);
+      adj = std::move(cand);
       auto add = [&](int a, int b) {
-        for (const Neighbour& nb : graph.adj[a])
+        for (const Neighbour& nb : adj[a])
           if (nb.node == b) return;
-        graph.adj[a].push_back({b, cost(a, b)});
+        adj[a].push_back({b, cost(a, b)});
       };
       for (int a = 0; a < n; ++a)
-        for (std::size_t s = 0; s < graph.adj[a].size(); ++s) add(graph.adj[a][s].node, a);
+        for (std::size_t s = 0; s < adj[a].size(); ++s) add(adj[a][s].node, a);
       for (int i = 0; i < n; ++i) {
         add(tour[i], tour[(i + 1) % n]);
         add(tour[(i + 1) % n], tour[i]);
@@ -273,6 +310,7 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
     }
   }
 
+  SparseOneTree sparse_one_tree(adj);  // empty (unused) for dense n
   std::vector<double> pi(static_cast<std::size_t>(n), 0.0), best_pi = pi;
   std::vector<int> degree(static_cast<std::size_t>(n), 0);
   std::vector<double> last_g(static_cast<std::size_t>(n), 0.0);
@@ -293,7 +331,7 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
                              : dense                    ? std::clamp(3'000'000 / std::max(n, 1), 100, 3000)
                                                         : 300;
   for (int iter = 0; iter < max_iterations; ++iter) {
-    const TreeValue tv = dense ? dense_one_tree(cost, pi, degree) : sparse_one_tree(graph, pi, degree);
+    const TreeValue tv = dense ? dense_one_tree(cost, pi, degree) : sparse_one_tree(pi, degree);
     ++result.iterations;
     if (!tv.complete) break;  // cannot happen with tour edges in the graph; the exact check follows
     if (best_w == -kInf || tv.w > best_w + 1e-9 * std::abs(best_w)) {
@@ -332,7 +370,7 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
   if (!dense) {
     const std::size_t max_edges = 64 * static_cast<std::size_t>(n);
     if (cost.has_coordinates()) {
-      const TreeValue sparse = sparse_one_tree(graph, best_pi, degree);
+      const TreeValue sparse = sparse_one_tree(best_pi, degree);
       result.planar_final = sparse.complete && planar_one_tree(cost, sparse.largest, best_pi, max_edges, w);
     }
     if (!result.planar_final) w = dense_one_tree(cost, best_pi, degree).w;
