@@ -44,6 +44,8 @@ int run_tsp(const Args& args) {
     const int neighbours = vm["neighbours"].as<int>(), quadrant = vm["quadrant"].as<int>();
     if (neighbours < 1) throw UsageError("--neighbours: must be >= 1");
     if (quadrant < 0) throw UsageError("--quadrant: must be >= 0");
+    if (vm.count("mak-morton") && !vm["mak-morton-from"].defaulted())
+      throw UsageError("--mak-morton and --mak-morton-from: give one of the two (--mak-morton is --mak-morton-from 2)");
     const int mak_morton_from = vm.count("mak-morton") ? 2 : vm["mak-morton-from"].as<int>();
     if (mak_morton_from < 0) throw UsageError("--mak-morton-from: must be >= 0 (0: never)");
 

@@ -216,6 +216,12 @@ TEST(TsplibShared, CliRefusesANegativeMakMortonLevel) {
   EXPECT_NE(r.output.find("--mak-morton-from: must be >= 0"), std::string::npos) << r.output;
 }
 
+TEST(TsplibShared, CliRefusesBothMakMortonOptions) {
+  const auto r = vigil::test::run_vigil("tsp /nonexistent/x.tsp --mak-morton --mak-morton-from 5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--mak-morton and --mak-morton-from: give one of the two"), std::string::npos) << r.output;
+}
+
 TEST(TsplibShared, CliJson) {
   VIGIL_REQUIRE_SHARED(shared);
   const auto r = vigil::test::run_vigil("tsp " + (shared / "tsplib" / "berlin52.tsp").string() + " --seed 1 --json");
