@@ -56,3 +56,8 @@ foreach(engine slurm parallel)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep-engine-${engine})
   set_tests_properties(sweep_engine_${engine} PROPERTIES LABELS ${engine} TIMEOUT 300)
 endforeach()
+
+# scripts/tsp-vs-linkern --table --intervals on made-up CSVs with answers known by construction
+# (the measuring half needs a linkern binary, which the repository does not hold).
+add_test(NAME scripts_tsp_vs_linkern_table COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-vs-linkern-table-test)
+set_tests_properties(scripts_tsp_vs_linkern_table PROPERTIES TIMEOUT 120)
