@@ -1,6 +1,6 @@
 // Prim's frontier for the 1-tree bound's sparse iterations (one_tree.cpp): an indexed 4-ary
 // min-heap of nodes ordered by (key, node), with decrease-key. Each entry holds its key beside
-// its node, so a comparison reads one array instead of looking the key up by node (5-7 % of the
+// its node, so a comparison reads one array instead of looking the key up by node (2-5 % of the
 // bound's time on rw1621, lu980 and fnl4461, against keys read from the caller's array).
 #pragma once
 

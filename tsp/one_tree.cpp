@@ -118,7 +118,8 @@ class SparseOneTree {
       const int u = heap_.pop();
       const double k = key_[u];
       // In the tree from now on: no edge can lower a key of -inf, so the loop below needs no
-      // separate in-tree test (one load and branch less per edge: 11-12 % of the bound's time).
+      // separate in-tree test (one load and branch less per edge: 12-15 % of the bound's time on
+      // rw1621, lu980 and fnl4461).
       key_[u] = -kInf;
       ++count;
       if (parent_[u] >= 0) {
