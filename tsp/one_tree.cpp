@@ -23,6 +23,33 @@ struct TreeValue {
   double largest = 0;  // the largest edge of the tree on nodes 1..n-1 (under c + pi)
 };
 
+// Node 0's two cheapest edges, offered one at a time (ties keep the earlier one).
+struct TwoCheapest {
+  double e1 = kInf, e2 = kInf;
+  int j1 = -1, j2 = -1;
+  void offer(double c, int v) {
+    if (c < e1) {
+      e2 = e1, j2 = j1;
+      e1 = c, j1 = v;
+    } else if (c < e2) {
+      e2 = c, j2 = v;
+    }
+  }
+};
+
+// The 1-tree from a spanning tree of nodes 1..n-1 of weight `total` and node 0's two cheapest
+// edges: its value L(T) - 2 sum(pi), with degree[] completed.
+TreeValue with_node_zero(double total, const TwoCheapest& zero, const std::vector<double>& pi, std::vector<int>& degree,
+                         double largest) {
+  total += zero.e1 + zero.e2;
+  degree[0] = 2;
+  ++degree[zero.j1];
+  ++degree[zero.j2];
+  double sum_pi = 0;
+  for (double p : pi) sum_pi += p;
+  return {total - 2 * sum_pi, true, largest};
+}
+
 // Exact minimum 1-tree under c(i,j) + pi_i + pi_j: Prim on nodes 1..n-1, then the two cheapest
 // edges at node 0 (the special node). Fills degree[].
 TreeValue dense_one_tree(const CostFunction& cost, const std::vector<double>& pi, std::vector<int>& degree) {
@@ -55,24 +82,9 @@ TreeValue dense_one_tree(const CostFunction& cost, const std::vector<double>& pi
     ++degree[parent[best]];
     u = best;
   }
-  double e1 = kInf, e2 = kInf;
-  int j1 = -1, j2 = -1;
-  for (int v = 1; v < n; ++v) {
-    const double c = cost(0, v) + pi[0] + pi[v];
-    if (c < e1) {
-      e2 = e1, j2 = j1;
-      e1 = c, j1 = v;
-    } else if (c < e2) {
-      e2 = c, j2 = v;
-    }
-  }
-  total += e1 + e2;
-  degree[0] = 2;
-  ++degree[j1];
-  ++degree[j2];
-  double sum_pi = 0;
-  for (double p : pi) sum_pi += p;
-  return {total - 2 * sum_pi, true};
+  TwoCheapest zero;
+  for (int v = 1; v < n; ++v) zero.offer(cost(0, v) + pi[0] + pi[v], v);
+  return with_node_zero(total, zero, pi, degree, 0);
 }
 
 // The sparse graph of the iterations for n > 150, in compressed rows with the edges to node 0
@@ -140,25 +152,10 @@ class SparseOneTree {
       }
     }
     if (count < n - 1) return {-kInf, false};
-    double e1 = kInf, e2 = kInf;
-    int j1 = -1, j2 = -1;
-    for (const Neighbour& nb : zero_) {
-      const double c = nb.cost + pi[0] + pi[nb.node];
-      if (c < e1) {
-        e2 = e1, j2 = j1;
-        e1 = c, j1 = nb.node;
-      } else if (c < e2) {
-        e2 = c, j2 = nb.node;
-      }
-    }
-    if (j2 < 0) return {-kInf, false};
-    total += e1 + e2;
-    degree[0] = 2;
-    ++degree[j1];
-    ++degree[j2];
-    double sum_pi = 0;
-    for (double p : pi) sum_pi += p;
-    return {total - 2 * sum_pi, true, largest};
+    TwoCheapest zero;
+    for (const Neighbour& nb : zero_) zero.offer(nb.cost + pi[0] + pi[nb.node], nb.node);
+    if (zero.j2 < 0) return {-kInf, false};
+    return with_node_zero(total, zero, pi, degree, largest);
   }
 
  private:
@@ -251,15 +248,11 @@ bool planar_one_tree(const CostFunction& cost, double largest, const std::vector
     if (++joined == n - 2) break;
   }
   if (joined != n - 2) return false;  // cannot happen by the argument above; Prim decides then
-  double e1 = kInf, e2 = kInf;
-  for (int v = 1; v < n; ++v) {
-    const double c = cost(0, v) + pi[0] + pi[v];
-    if (c < e1) e2 = e1, e1 = c;
-    else if (c < e2) e2 = c;
-  }
+  TwoCheapest zero;
+  for (int v = 1; v < n; ++v) zero.offer(cost(0, v) + pi[0] + pi[v], v);
   double sum_pi = 0;
   for (double x : pi) sum_pi += x;
-  w = total + e1 + e2 - 2 * sum_pi;
+  w = total + zero.e1 + zero.e2 - 2 * sum_pi;
   return true;
 }
 

@@ -1,0 +1,40 @@
+"""Shared by scripts/tsp-vs-linkern and scripts/tsp-bound-ab: where an instance named on their
+command line comes from, and the commit tag of their output files."""
+import os
+import re
+import subprocess
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+
+
+def instance_file(name, tmp):
+    """The TSPLIB file NAME.tsp in $VIGIL_SHARED_DIR/tsplib (default ../shared) when it exists (so
+    u574, u1060 are TSPLIB's), else uN / cN generated into tmp by scripts/uniform-tsp N /
+    scripts/clustered-tsp N. Returns None when it is neither."""
+    shared = os.environ.get("VIGIL_SHARED_DIR", os.path.join(REPO, "..", "shared"))
+    path = os.path.join(shared, "tsplib", name + ".tsp")
+    if os.path.exists(path):
+        return path
+    m = re.fullmatch(r"([uc])(\d+)", name)
+    if not m:
+        return None
+    path = os.path.join(tmp, name + ".tsp")
+    script = "uniform-tsp" if m.group(1) == "u" else "clustered-tsp"
+    with open(path, "w") as f:
+        subprocess.run([os.path.join(HERE, script), m.group(2)], stdout=f, check=True)
+    return path
+
+
+def missing_instance(name):
+    shared = os.environ.get("VIGIL_SHARED_DIR", os.path.join(REPO, "..", "shared"))
+    return f"--instances: no {os.path.join(shared, 'tsplib', name + '.tsp')} (and {name} is not uN or cN)"
+
+
+def commit_tag():
+    """`git rev-parse --short HEAD`, with -dirty when tracked files have changes."""
+    head = subprocess.run(["git", "-C", REPO, "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                          check=True).stdout.strip()
+    dirty = subprocess.run(["git", "-C", REPO, "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True, check=True).stdout.strip()
+    return head + ("-dirty" if dirty else "")
