@@ -91,9 +91,9 @@ TreeValue dense_one_tree(const CostFunction& cost, const std::vector<double>& pi
 // left out (Prim spans nodes 1..n-1; node 0 takes its two cheapest edges from its own list), and
 // Prim's arrays kept from one iteration to the next. The same edges in the same order as the lists
 // it is built from, and the heap pops by (key, node), so the trees and penalties are the ones of
-// the lists and per-iteration arrays before; with FrontierHeap's inline keys, the bound alone (300
-// iterations from the greedy tour, best of 5) went from 0.101 to 0.086 s on rw1621, 0.311 to 0.256
-// on fnl4461 and 0.137 to 0.118 on u2000 (scratch driver; penalties equal to the last bit).
+// the lists and per-iteration arrays before. With FrontierHeap's inline keys the bound takes
+// 0.81-0.87x its time before, with the same bounds (scripts/tsp-bound-ab against 9efb585's build
+// on rw1621, lu980, fnl4461, u2000, c2000, u5000, u10000; README, "The bound's cost").
 class SparseOneTree {
  public:
   explicit SparseOneTree(const std::vector<std::vector<Neighbour>>& adj)
