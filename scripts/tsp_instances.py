@@ -8,27 +8,22 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 
 
-def instance_file(name, tmp):
+def instance_file(name, tmp, fail):
     """The TSPLIB file NAME.tsp in $VIGIL_SHARED_DIR/tsplib (default ../shared) when it exists (so
     u574, u1060 are TSPLIB's), else uN / cN generated into tmp by scripts/uniform-tsp N /
-    scripts/clustered-tsp N. Returns None when it is neither."""
+    scripts/clustered-tsp N; calls fail(message) when it is neither."""
     shared = os.environ.get("VIGIL_SHARED_DIR", os.path.join(REPO, "..", "shared"))
     path = os.path.join(shared, "tsplib", name + ".tsp")
     if os.path.exists(path):
         return path
     m = re.fullmatch(r"([uc])(\d+)", name)
     if not m:
-        return None
+        fail(f"--instances: no {path} (and {name} is not uN or cN)")
     path = os.path.join(tmp, name + ".tsp")
     script = "uniform-tsp" if m.group(1) == "u" else "clustered-tsp"
     with open(path, "w") as f:
         subprocess.run([os.path.join(HERE, script), m.group(2)], stdout=f, check=True)
     return path
-
-
-def missing_instance(name):
-    shared = os.environ.get("VIGIL_SHARED_DIR", os.path.join(REPO, "..", "shared"))
-    return f"--instances: no {os.path.join(shared, 'tsplib', name + '.tsp')} (and {name} is not uN or cN)"
 
 
 def commit_tag():

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <utility>
 
 #include "common/clock.hpp"
 #include "tsp/frontier_heap.hpp"
@@ -96,7 +97,8 @@ TreeValue dense_one_tree(const CostFunction& cost, const std::vector<double>& pi
 // on rw1621, lu980, fnl4461, u2000, c2000, u5000, u10000; README, "The bound's cost").
 class SparseOneTree {
  public:
-  explicit SparseOneTree(const std::vector<std::vector<Neighbour>>& adj)
+  // Takes the lists by value: the caller moves them in, and they go once the rows are built.
+  explicit SparseOneTree(std::vector<std::vector<Neighbour>> adj)
       : n_(static_cast<int>(adj.size())),
         zero_(adj.empty() ? std::vector<Neighbour>{} : adj[0]),
         key_(static_cast<std::size_t>(n_)),
@@ -304,7 +306,7 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
     }
   }
 
-  SparseOneTree sparse_one_tree(adj);  // empty (unused) for dense n
+  SparseOneTree sparse_one_tree(std::move(adj));  // empty (unused) for dense n
   std::vector<double> pi(static_cast<std::size_t>(n), 0.0), best_pi = pi;
   std::vector<int> degree(static_cast<std::size_t>(n), 0);
   std::vector<double> last_g(static_cast<std::size_t>(n), 0.0);
