@@ -24,15 +24,23 @@ class TwoLevelTour {
 
   int size() const { return n_; }
 
+  // The reversal bits of the segments are about evenly set once the search has run for a while,
+  // so a branch on the bit is mispredicted about half the time; indexing the links by it is not
+  // a branch (with the rank arithmetic of reverse_segments, 2-5 % less CPU on u20000 and c20000;
+  // README, "Ninth round").
   int next(int v) const {
-    const Segment& s = seg_[node_[v].parent];
-    if (!s.reversed) return v == s.last ? head(s.next) : node_[v].next;
-    return v == s.first ? head(s.next) : node_[v].prev;
+    const Node& nd = node_[v];
+    const Segment& s = seg_[nd.parent];
+    const int r = s.reversed ? 1 : 0;
+    if (v == (r ? s.first : s.last)) return head(s.next);
+    return nd.link[1 - r];
   }
   int prev(int v) const {
-    const Segment& s = seg_[node_[v].parent];
-    if (!s.reversed) return v == s.first ? tail(s.prev) : node_[v].prev;
-    return v == s.last ? tail(s.prev) : node_[v].next;
+    const Node& nd = node_[v];
+    const Segment& s = seg_[nd.parent];
+    const int r = s.reversed ? 1 : 0;
+    if (v == (r ? s.last : s.first)) return tail(s.prev);
+    return nd.link[r];
   }
 
   // True when b lies on the forward path from a to c (ends included).
@@ -138,8 +146,8 @@ class TwoLevelTour {
         const int v = order[i];
         node_[v].parent = s;
         node_[v].id = i - lo;
-        if (i > lo) node_[v].prev = order[i - 1];
-        if (i + 1 < hi) node_[v].next = order[i + 1];
+        if (i > lo) node_[v].link[0] = order[i - 1];
+        if (i + 1 < hi) node_[v].link[1] = order[i + 1];
       }
     }
   }
@@ -151,22 +159,22 @@ class TwoLevelTour {
     Segment& g = seg_[s];
     const int u = g.reversed ? y : x, w = g.reversed ? x : y;  // internal ends
     if (u == w) return;
-    const int before = u == g.first ? -1 : node_[u].prev;
-    const int after = w == g.last ? -1 : node_[w].next;
+    const int before = u == g.first ? -1 : node_[u].link[0];
+    const int after = w == g.last ? -1 : node_[w].link[1];
     const int mirror = node_[u].id + node_[w].id;
     for (int v = u;;) {
       Node& nv = node_[v];
-      const int following = nv.next;
-      std::swap(nv.next, nv.prev);
+      const int following = nv.link[1];
+      std::swap(nv.link[1], nv.link[0]);
       nv.id = mirror - nv.id;
       if (v == w) break;
       v = following;
     }
-    node_[w].prev = before;
-    node_[u].next = after;
-    if (before >= 0) node_[before].next = w;
+    node_[w].link[0] = before;
+    node_[u].link[1] = after;
+    if (before >= 0) node_[before].link[1] = w;
     else g.first = w;
-    if (after >= 0) node_[after].prev = u;
+    if (after >= 0) node_[after].link[0] = u;
     else g.last = u;
   }
 
@@ -206,9 +214,9 @@ class TwoLevelTour {
     Segment& g = seg_[t];
     node_[v].parent = t;
     if (!g.reversed) {
-      node_[g.last].next = v, node_[v].prev = g.last, node_[v].id = node_[g.last].id + 1, g.last = v;
+      node_[g.last].link[1] = v, node_[v].link[0] = g.last, node_[v].id = node_[g.last].id + 1, g.last = v;
     } else {
-      node_[g.first].prev = v, node_[v].next = g.first, node_[v].id = node_[g.first].id - 1, g.first = v;
+      node_[g.first].link[0] = v, node_[v].link[1] = g.first, node_[v].id = node_[g.first].id - 1, g.first = v;
     }
     ++g.size;
   }
@@ -217,9 +225,9 @@ class TwoLevelTour {
     Segment& g = seg_[t];
     node_[v].parent = t;
     if (!g.reversed) {
-      node_[g.first].prev = v, node_[v].next = g.first, node_[v].id = node_[g.first].id - 1, g.first = v;
+      node_[g.first].link[0] = v, node_[v].link[1] = g.first, node_[v].id = node_[g.first].id - 1, g.first = v;
     } else {
-      node_[g.last].next = v, node_[v].prev = g.last, node_[v].id = node_[g.last].id + 1, g.last = v;
+      node_[g.last].link[1] = v, node_[v].link[0] = g.last, node_[v].id = node_[g.last].id + 1, g.last = v;
     }
     ++g.size;
   }
@@ -239,7 +247,13 @@ class TwoLevelTour {
       const int following = g.next;
       std::swap(g.next, g.prev);
       g.reversed = !g.reversed;
-      g.rank = (r0 + span - (g.rank - r0 + nseg) % nseg) % nseg;
+      // rank' = r0 + span - (rank - r0) modulo nseg, without the two integer divisions per segment
+      // of writing it with %: rank - r0 lies in 0..span once wrapped, so the result lies in
+      // r0..r0 + span < 2 nseg.
+      int offset = g.rank - r0;
+      if (offset < 0) offset += nseg;
+      const int rank = r0 + span - offset;
+      g.rank = rank >= nseg ? rank - nseg : rank;
       if (s == to) break;
       s = following;
     }
@@ -274,14 +288,14 @@ class TwoLevelTour {
     h.size = m - keep;
     g.size = keep;
     if (!g.reversed) {
-      h.first = node_[v].next, h.last = g.last, g.last = v;
-      for (int x = h.first;; x = node_[x].next) {
+      h.first = node_[v].link[1], h.last = g.last, g.last = v;
+      for (int x = h.first;; x = node_[x].link[1]) {
         node_[x].parent = u;
         if (x == h.last) break;
       }
     } else {
-      h.last = node_[v].prev, h.first = g.first, g.first = v;
-      for (int x = h.first;; x = node_[x].next) {
+      h.last = node_[v].link[0], h.first = g.first, g.first = v;
+      for (int x = h.first;; x = node_[x].link[1]) {
         node_[x].parent = u;
         if (x == h.last) break;
       }
@@ -302,7 +316,10 @@ class TwoLevelTour {
   struct Node {
     int parent = 0;           // segment
     int id = 0;               // consecutive along the segment's internal orientation
-    int next = -1, prev = -1;  // neighbours in the internal orientation (inside the segment)
+    // The neighbours inside the segment in its internal orientation, prev then next (-1 at its
+    // ends): an array, so that next and prev pick one by the segment's reversal bit instead of
+    // branching on it.
+    int link[2] = {-1, -1};
   };
   std::vector<Node> node_;
   std::vector<Segment> seg_;
