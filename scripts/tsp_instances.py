@@ -1,4 +1,4 @@
-"""Shared by scripts/tsp-vs-linkern and scripts/tsp-bound-ab: where an instance named on their
+"""Shared by scripts/tsp-vs-linkern and scripts/tsp-ab: where an instance named on their
 command line comes from, and the commit tag of their output files."""
 import os
 import re
