@@ -93,7 +93,7 @@ TreeValue dense_one_tree(const CostFunction& cost, const std::vector<double>& pi
 // Prim's arrays kept from one iteration to the next. The same edges in the same order as the lists
 // it is built from, and the heap pops by (key, node), so the trees and penalties are the ones of
 // the lists and per-iteration arrays before. With FrontierHeap's inline keys the bound takes
-// 0.81-0.87x its time before, with the same bounds (scripts/tsp-bound-ab against 9efb585's build
+// 0.81-0.87x its time before, with the same bounds (scripts/tsp-ab against 9efb585's build
 // on rw1621, lu980, fnl4461, u2000, c2000, u5000, u10000; README, "The bound's cost").
 class SparseOneTree {
  public:

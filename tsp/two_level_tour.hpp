@@ -26,8 +26,9 @@ class TwoLevelTour {
 
   // The reversal bits of the segments are about evenly set once the search has run for a while,
   // so a branch on the bit is mispredicted about half the time; indexing the links by it is not
-  // a branch (with the rank arithmetic of reverse_segments, 2-5 % less CPU on u20000 and c20000;
-  // README, "Ninth round").
+  // a branch. With the rank arithmetic of reverse_segments: 0.94-1.00x the search time before on
+  // u10000, c10000, u20000 and c20000, tours identical (scripts/tsp-ab --search; README, "Ninth
+  // round").
   int next(int v) const {
     const Node& nd = node_[v];
     const Segment& s = seg_[nd.parent];
