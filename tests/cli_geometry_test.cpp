@@ -158,7 +158,9 @@ TEST(Cli, CoverageOfASolutionUsesItsRangeAndWorkspace) {
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.output;
     incomplete += r.exit_code == 4;
     // Checked at the solution's d = 2, not the old default d = inf.
-    if (r.exit_code == 4) EXPECT_NE(r.output.find("range:            2"), std::string::npos) << r.output;
+    if (r.exit_code == 4) {
+      EXPECT_NE(r.output.find("range:            2"), std::string::npos) << r.output;
+    }
   }
   EXPECT_GT(incomplete, 0u) << "no single guard of an RDS plan at d = 2 was needed";
 }

@@ -38,7 +38,14 @@ fs::path scratch() {
 }
 
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+// Appended rather than `"'" + p.string() + "'"`, for which GCC 12's inlined std::string
+// operator+ gives a false -Wrestrict warning.
+std::string q(const fs::path& p) {
+  std::string quoted = "'";
+  quoted += p.string();
+  quoted += "'";
+  return quoted;
+}
 
 // --- the reply ----------------------------------------------------------------------------------
 

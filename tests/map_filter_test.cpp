@@ -256,8 +256,9 @@ TEST(MapFilterInsideShared, EveryRealMapStaysInsideAndClose) {
     // r from its chord (long walls: a detour K < r over an edge of length L moves the wall by up
     // to sqrt(K L / 2)), so the inside variant keeps them all; dense and potholes lose a few.
     EXPECT_LE(report.vertices_after, report.vertices_before);
-    if (file.filename() == "dense.txt" || file.filename() == "potholes.txt")
+    if (file.filename() == "dense.txt" || file.filename() == "potholes.txt") {
       EXPECT_LT(report.vertices_after, report.vertices_before);
+    }
     const auto c = check_inside(m, f);
     EXPECT_EQ(c.foreign_vertices, 0u);
     EXPECT_EQ(c.edges_outside, 0u);

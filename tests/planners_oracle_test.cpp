@@ -511,6 +511,18 @@ TEST(OracleRawMap, DenseBpD4WithoutRepairFailsInTheRawMap) {
 // same guards for the same seed, and a final tour, computed as the pipeline computes it, never
 // longer than the start set's (the same start planner and seed) toured the same way.
 
+// A placement of `algorithm` with the spec's other members (command, repair) at their defaults:
+// assigned rather than aggregate-initialised, which -Wmissing-field-initializers flags.
+experiments::PlacementSpec placement(const std::string& algorithm, const geometry::RangeModel& range,
+                                     const nlohmann::json& overrides, std::uint64_t seed) {
+  experiments::PlacementSpec spec;
+  spec.algorithm = algorithm;
+  spec.range = range;
+  spec.overrides = overrides;
+  spec.seed = seed;
+  return spec;
+}
+
 double pipeline_tour_length(const experiments::Environment& env, const nlohmann::json& solution) {
   nlohmann::json toured = solution;
   experiments::add_tour(toured, env, {});
@@ -525,8 +537,8 @@ TEST(OracleTourPlanner, GeneratedMapsCoveredAndNeverLongerThanItsStart) {
     for (const double d : {4.0, kInf}) {
       for (const std::uint64_t seed : {1u, 2u, 3u}) {
         for (const std::string start : {"greedy", "bp"}) {
-          const experiments::PlacementSpec spec_tour{"tour", {d, 24}, {{"start", start}}, seed};
-          const experiments::PlacementSpec spec_start{start, {d, 24}, {}, seed};
+          const experiments::PlacementSpec spec_tour = placement("tour", {d, 24}, {{"start", start}}, seed);
+          const experiments::PlacementSpec spec_start = placement(start, {d, 24}, nlohmann::json::object(), seed);
           nlohmann::json planned, again, started;
           ASSERT_NO_THROW(planned = experiments::place_guards(env, spec_tour)) << spec << " d=" << d << " seed " << seed;
           again = experiments::place_guards(env, spec_tour);
@@ -569,8 +581,8 @@ TEST(OracleGreedy, SwapsStayCoveredDeterministicAndNeverAddGuards) {
     const CoverageOracle oracle(parts_of(env.workspace));
     for (const double d : {4.0, kInf}) {
       for (const std::uint64_t seed : {1u, 2u, 3u}) {
-        const experiments::PlacementSpec with{"greedy", {d, 24}, {}, seed};
-        const experiments::PlacementSpec without{"greedy", {d, 24}, {{"swap_partners", 0}}, seed};
+        const experiments::PlacementSpec with = placement("greedy", {d, 24}, nlohmann::json::object(), seed);
+        const experiments::PlacementSpec without = placement("greedy", {d, 24}, {{"swap_partners", 0}}, seed);
         nlohmann::json planned, again, pruned;
         ASSERT_NO_THROW(planned = experiments::place_guards(env, with)) << spec << " d=" << d << " seed " << seed;
         again = experiments::place_guards(env, with);
@@ -606,7 +618,7 @@ TEST(OracleTourPlanner, DenseD4Seed3StaysCovered) {
   const CoverageOracle oracle(parts_of(env.workspace));
   for (const int rounds : {4, 8}) {
     nlohmann::json solution;
-    ASSERT_NO_THROW(solution = experiments::place_guards(env, {"tour", {4.0, 24}, {{"rounds", rounds}}, 3})) << rounds;
+    ASSERT_NO_THROW(solution = experiments::place_guards(env, placement("tour", {4.0, 24}, {{"rounds", rounds}}, 3))) << rounds;
     EXPECT_FALSE(solution.at("stats").at("planner").at("fallback_to_start").get<bool>());
     std::vector<P> guards;
     for (const auto& g : experiments::solution_guards(solution, "solution")) guards.push_back({g.x, g.y});
@@ -631,7 +643,7 @@ TEST(OracleTourPlanner, RejectsBadParameters) {
   const auto env = experiments::load_environment("generated:office:1", {}, {experiments::kPaperRelevance, 0});
   for (const nlohmann::json& params : {nlohmann::json{{"start", "rds"}}, nlohmann::json{{"rounds", -1}},
                                        nlohmann::json{{"steps", 0}}, nlohmann::json{{"tsp_kicks", -2}}})
-    EXPECT_THROW(experiments::place_guards(env, {"tour", {4.0, 24}, params, 1}), planners::ParamError) << params.dump();
+    EXPECT_THROW(experiments::place_guards(env, placement("tour", {4.0, 24}, params, 1)), planners::ParamError) << params.dump();
 }
 
 }  // namespace
