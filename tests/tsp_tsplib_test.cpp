@@ -115,6 +115,34 @@ TEST_F(TsplibFiles, HugeExplicitDimensionIsAShortSectionNotAnAllocation) {
   }
 }
 
+TEST_F(TsplibFiles, SpecificationKeywordsOnceAndBeforeTheirSection) {
+  // Found by the fuzz smoke in CI (tests/data/fuzz/tsplib/): a second DIMENSION after an
+  // EDGE_WEIGHT_SECTION read for DIMENSION 1 made the matrix read 6 weights past an empty section
+  // (UBSan in matrix_from_weights).
+  const std::string text = vigil::test::read_text(fs::path(VIGIL_TEST_DATA) / "fuzz" / "tsplib" /
+                                                  "second-dimension-after-the-weights.tsp");
+  ASSERT_FALSE(text.empty());
+  expect_error(text, 9, "second DIMENSION (the first is on line 3)");
+  const std::string head = "NAME: t\nTYPE: TSP\n";
+  expect_error(head + "DIMENSION: 3\nDIMENSION: 3\n", 4, "second DIMENSION (the first is on line 3)");
+  expect_error(head + "EDGE_WEIGHT_TYPE: EUC_2D\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\n", 5,
+               "second EDGE_WEIGHT_TYPE (the first is on line 3)");
+  expect_error(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+                      "EDGE_WEIGHT_FORMAT: FULL_MATRIX\n",
+               6, "second EDGE_WEIGHT_FORMAT (the first is on line 5)");
+  // The section without a format is read as LOWER_DIAG_ROW (6 weights for 3 nodes); a format
+  // after it would read them as another.
+  expect_error(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n0 1 0 2 3 0\n"
+                      "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEOF\n",
+               7, "EDGE_WEIGHT_FORMAT after the EDGE_WEIGHT_SECTION of line 5, which was read as LOWER_DIAG_ROW");
+  // The same file with the format first is an instance.
+  const auto good = parse_tsplib(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: LOWER_DIAG_ROW\n"
+                                        "EDGE_WEIGHT_SECTION\n0 1 0 2 3 0\nEOF\n",
+                                 "good.tsp");
+  EXPECT_EQ(good.cost.size(), 3);
+  EXPECT_EQ(good.cost(2, 1), 3.0);
+}
+
 TEST_F(TsplibFiles, MissingDimension) {
   expect_error("TYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nEOF\n", 0, "missing DIMENSION");
 }

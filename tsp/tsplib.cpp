@@ -8,6 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include "common/input_error.hpp"
@@ -283,12 +284,19 @@ TsplibInstance parse_lines(const Lines& lines) {
         throw InputError(path, line_no,
                          "TYPE " + value + " is not supported (only symmetric TSP, TYPE: TSP)");
     } else if (key == "DIMENSION") {
+      // Once only: a section is read with the DIMENSION of its time, so a later one would leave
+      // the data and the instance's size apart (a fuzz finding: tests/data/fuzz/tsplib/).
+      if (h.dimension_line > 0)
+        throw InputError(path, line_no, "second DIMENSION (the first is on line " + std::to_string(h.dimension_line) + ")");
       const auto d = to_integer(value);
       if (!d || *d < 1 || *d > 1000000)
         throw InputError(path, line_no, "DIMENSION must be a positive integer, got '" + value + "'");
       h.dimension = static_cast<int>(*d);
       h.dimension_line = line_no;
     } else if (key == "EDGE_WEIGHT_TYPE") {
+      if (h.weight_type_line > 0)
+        throw InputError(path, line_no,
+                         "second EDGE_WEIGHT_TYPE (the first is on line " + std::to_string(h.weight_type_line) + ")");
       h.weight_type = upper(value);
       h.weight_type_line = line_no;
       static const std::vector<std::string> ok = {"EUC_2D", "CEIL_2D", "ATT", "GEO", "EXPLICIT"};
@@ -296,6 +304,13 @@ TsplibInstance parse_lines(const Lines& lines) {
         throw InputError(path, line_no,
                          "unsupported EDGE_WEIGHT_TYPE '" + value + "' (supported: EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT)");
     } else if (key == "EDGE_WEIGHT_FORMAT") {
+      if (h.weight_format_line > 0)
+        throw InputError(path, line_no,
+                         "second EDGE_WEIGHT_FORMAT (the first is on line " + std::to_string(h.weight_format_line) + ")");
+      if (weights)
+        throw InputError(path, line_no,
+                         "EDGE_WEIGHT_FORMAT after the EDGE_WEIGHT_SECTION of line " + std::to_string(weights_line) +
+                             ", which was read as " + h.weight_format);
       h.weight_format = upper(value);
       h.weight_format_line = line_no;
       static const std::vector<std::string> ok = {"FULL_MATRIX", "UPPER_ROW", "LOWER_ROW", "UPPER_DIAG_ROW",
@@ -346,6 +361,11 @@ TsplibInstance parse_lines(const Lines& lines) {
                          "edge weight " + number_text(v) + " exceeds the solver's limit 2^53 / DIMENSION = " +
                              number_text(limit) + " (tour lengths must stay exact integers in a double)");
     }
+    // The keywords above fix DIMENSION and the format before the section is read; a count that
+    // still differed would index past the weights.
+    if (weights->size() != weight_count(h.weight_format, static_cast<std::size_t>(h.dimension)))
+      throw std::logic_error("parse_tsplib: " + std::to_string(weights->size()) + " edge weights for DIMENSION " +
+                             std::to_string(h.dimension) + " in " + h.weight_format);
     return TsplibInstance{name, h.comment, CostFunction(matrix_from_weights(lines, h, *weights, weights_line))};
   }
   if (!points) throw InputError(path, 0, "missing NODE_COORD_SECTION (EDGE_WEIGHT_TYPE is " + h.weight_type + ")");
