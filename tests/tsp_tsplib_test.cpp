@@ -217,6 +217,18 @@ TEST_F(TsplibFiles, TourErrors) {
   bad_tour("TYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n2\n-1\nEOF\n", 6, "tour has 2 nodes");
   bad_tour("TYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n2\n3\nEOF\n", 7, "non-integer node id 'EOF'");
   bad_tour("TYPE: TOUR\nDIMENSION: 3\n", 0, "missing TOUR_SECTION");
+  bad_tour("TYPE: TOUR\nDIMENSION: 3\nDIMENSION: 3\n", 3, "second DIMENSION (the first is on line 2)");
+  bad_tour("TYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n2\n3\n-1\nTOUR_SECTION\n3\n2\n1\n-1\nEOF\n", 8,
+           "second TOUR_SECTION (the first is on line 3)");
+  // Without DIMENSION the caller's n sizes the section; a DIMENSION after it is refused.
+  const std::string late = write("late.tour", "TYPE: TOUR\nTOUR_SECTION\n1\n2\n3\n-1\nDIMENSION: 5\nEOF\n");
+  try {
+    read_tour(late, 3);
+    ADD_FAILURE() << "no error for a DIMENSION after the section";
+  } catch (const vigil::InputError& e) {
+    EXPECT_EQ(e.line(), 7) << e.what();
+    EXPECT_EQ(e.problem(), "DIMENSION after the TOUR_SECTION of line 2");
+  }
 }
 
 TEST(TsplibShared, SolvedTourRoundTripsWithLength) {

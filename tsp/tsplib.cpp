@@ -399,7 +399,7 @@ void write_tour(const std::string& path, const std::string& name, const std::vec
 
 std::vector<int> read_tour(const std::string& path, int expected_n) {
   const Lines lines = load(path);
-  int dimension = -1;
+  int dimension = -1, dimension_line = 0, section_line = 0;
   std::vector<int> order;
   bool have_section = false;
   std::size_t i = 0;
@@ -414,10 +414,20 @@ std::vector<int> read_tour(const std::string& path, int expected_n) {
     if (key == "TYPE") {
       if (upper(value) != "TOUR") throw InputError(path, line_no, "TYPE " + value + " is not TOUR");
     } else if (key == "DIMENSION") {
+      // Once only, and before the section, as in the instance reader: a later one would not say
+      // how many nodes the tour that was read has.
+      if (dimension_line > 0)
+        throw InputError(path, line_no, "second DIMENSION (the first is on line " + std::to_string(dimension_line) + ")");
+      if (have_section)
+        throw InputError(path, line_no, "DIMENSION after the TOUR_SECTION of line " + std::to_string(section_line));
       const auto d = to_integer(value);
       if (!d || *d < 1) throw InputError(path, line_no, "DIMENSION must be a positive integer, got '" + value + "'");
       dimension = static_cast<int>(*d);
+      dimension_line = line_no;
     } else if (key == "TOUR_SECTION") {
+      if (have_section)
+        throw InputError(path, line_no, "second TOUR_SECTION (the first is on line " + std::to_string(section_line) + ")");
+      section_line = line_no;
       if (dimension < 0) dimension = expected_n;
       if (dimension <= 0) throw InputError(path, line_no, "TOUR_SECTION before DIMENSION");
       have_section = true;
