@@ -97,6 +97,12 @@ bool is_section(const std::string& key) {
   return key.size() > 8 && key.compare(key.size() - 8, 8, "_SECTION") == 0;
 }
 
+// A keyword that may appear once: `first_line` is the line it was first seen on (0: not yet).
+void reject_repeat(const std::string& path, int line_no, const std::string& keyword, int first_line) {
+  if (first_line > 0)
+    throw InputError(path, line_no, "second " + keyword + " (the first is on line " + std::to_string(first_line) + ")");
+}
+
 struct Header {
   std::string name, comment, type, weight_type, weight_format;
   int dimension = -1;
@@ -286,17 +292,14 @@ TsplibInstance parse_lines(const Lines& lines) {
     } else if (key == "DIMENSION") {
       // Once only: a section is read with the DIMENSION of its time, so a later one would leave
       // the data and the instance's size apart (a fuzz finding: tests/data/fuzz/tsplib/).
-      if (h.dimension_line > 0)
-        throw InputError(path, line_no, "second DIMENSION (the first is on line " + std::to_string(h.dimension_line) + ")");
+      reject_repeat(path, line_no, "DIMENSION", h.dimension_line);
       const auto d = to_integer(value);
       if (!d || *d < 1 || *d > 1000000)
         throw InputError(path, line_no, "DIMENSION must be a positive integer, got '" + value + "'");
       h.dimension = static_cast<int>(*d);
       h.dimension_line = line_no;
     } else if (key == "EDGE_WEIGHT_TYPE") {
-      if (h.weight_type_line > 0)
-        throw InputError(path, line_no,
-                         "second EDGE_WEIGHT_TYPE (the first is on line " + std::to_string(h.weight_type_line) + ")");
+      reject_repeat(path, line_no, "EDGE_WEIGHT_TYPE", h.weight_type_line);
       h.weight_type = upper(value);
       h.weight_type_line = line_no;
       static const std::vector<std::string> ok = {"EUC_2D", "CEIL_2D", "ATT", "GEO", "EXPLICIT"};
@@ -304,9 +307,7 @@ TsplibInstance parse_lines(const Lines& lines) {
         throw InputError(path, line_no,
                          "unsupported EDGE_WEIGHT_TYPE '" + value + "' (supported: EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT)");
     } else if (key == "EDGE_WEIGHT_FORMAT") {
-      if (h.weight_format_line > 0)
-        throw InputError(path, line_no,
-                         "second EDGE_WEIGHT_FORMAT (the first is on line " + std::to_string(h.weight_format_line) + ")");
+      reject_repeat(path, line_no, "EDGE_WEIGHT_FORMAT", h.weight_format_line);
       if (weights)
         throw InputError(path, line_no,
                          "EDGE_WEIGHT_FORMAT after the EDGE_WEIGHT_SECTION of line " + std::to_string(weights_line) +
@@ -401,7 +402,6 @@ std::vector<int> read_tour(const std::string& path, int expected_n) {
   const Lines lines = load(path);
   int dimension = -1, dimension_line = 0, section_line = 0;
   std::vector<int> order;
-  bool have_section = false;
   std::size_t i = 0;
   while (i < lines.text.size()) {
     const int line_no = static_cast<int>(i + 1);
@@ -416,21 +416,18 @@ std::vector<int> read_tour(const std::string& path, int expected_n) {
     } else if (key == "DIMENSION") {
       // Once only, and before the section, as in the instance reader: a later one would not say
       // how many nodes the tour that was read has.
-      if (dimension_line > 0)
-        throw InputError(path, line_no, "second DIMENSION (the first is on line " + std::to_string(dimension_line) + ")");
-      if (have_section)
+      reject_repeat(path, line_no, "DIMENSION", dimension_line);
+      if (section_line > 0)
         throw InputError(path, line_no, "DIMENSION after the TOUR_SECTION of line " + std::to_string(section_line));
       const auto d = to_integer(value);
       if (!d || *d < 1) throw InputError(path, line_no, "DIMENSION must be a positive integer, got '" + value + "'");
       dimension = static_cast<int>(*d);
       dimension_line = line_no;
     } else if (key == "TOUR_SECTION") {
-      if (have_section)
-        throw InputError(path, line_no, "second TOUR_SECTION (the first is on line " + std::to_string(section_line) + ")");
+      reject_repeat(path, line_no, "TOUR_SECTION", section_line);
       section_line = line_no;
       if (dimension < 0) dimension = expected_n;
       if (dimension <= 0) throw InputError(path, line_no, "TOUR_SECTION before DIMENSION");
-      have_section = true;
       std::vector<int> seen_at(static_cast<std::size_t>(dimension), 0);
       bool ended = false;
       for (; i < lines.text.size() && !ended; ++i) {
@@ -459,7 +456,7 @@ std::vector<int> read_tour(const std::string& path, int expected_n) {
       throw InputError(path, line_no, "unexpected line '" + line + "' in tour file");
     }
   }
-  if (!have_section) throw InputError(path, 0, "missing TOUR_SECTION");
+  if (section_line == 0) throw InputError(path, 0, "missing TOUR_SECTION");
   if (expected_n > 0 && static_cast<int>(order.size()) != expected_n)
     throw InputError(path, 0,
                      "tour has " + std::to_string(order.size()) + " nodes, the instance has " + std::to_string(expected_n));
