@@ -327,7 +327,7 @@ TsplibInstance parse_lines(const Lines& lines) {
       // Irrelevant to the TSP.
     } else if (key == "NODE_COORD_SECTION") {
       if (h.dimension < 0) throw InputError(path, line_no, "NODE_COORD_SECTION before DIMENSION");
-      if (points) throw InputError(path, line_no, "second NODE_COORD_SECTION");
+      reject_repeat(path, line_no, "NODE_COORD_SECTION", coords_line);
       coords_line = line_no;
       points = read_coords(lines, &i, h.dimension, coord_lines);
     } else if (key == "DISPLAY_DATA_SECTION") {
@@ -337,6 +337,8 @@ TsplibInstance parse_lines(const Lines& lines) {
       if (h.dimension < 0) throw InputError(path, line_no, "EDGE_WEIGHT_SECTION before DIMENSION");
       if (h.weight_type != "EXPLICIT")
         throw InputError(path, line_no, "EDGE_WEIGHT_SECTION needs EDGE_WEIGHT_TYPE: EXPLICIT");
+      // Once only, like the coordinates: a second section would silently replace the first's weights.
+      reject_repeat(path, line_no, "EDGE_WEIGHT_SECTION", weights_line);
       if (h.weight_format.empty()) h.weight_format = "LOWER_DIAG_ROW";  // TSPLIB/Concorde default
       weights_line = line_no;
       weights = read_numbers(lines, &i, weight_count(h.weight_format, static_cast<std::size_t>(h.dimension)),
