@@ -25,9 +25,9 @@ class TwoLevelTour {
   int size() const { return n_; }
 
   // Once the search has run for a while, about as many segments are reversed as not, so a branch
-  // on the bit is hard to predict; indexing the links by it is not a branch. With the rank arithmetic of reverse_segments: 0.94-1.00x the search time before on
-  // u10000, c10000, u20000 and c20000, tours identical (scripts/tsp-ab --search; README, "Ninth
-  // round").
+  // on the bit is hard to predict; indexing the links by it is not a branch. With the rank
+  // arithmetic of reverse_segments: 0.94-1.00x the search time before on u10000, c10000, u20000
+  // and c20000, tours identical (scripts/tsp-ab --search; README, "Ninth round").
   int next(int v) const {
     const Node& nd = node_[v];
     const Segment& s = seg_[nd.parent];
