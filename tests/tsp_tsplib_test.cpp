@@ -135,20 +135,24 @@ TEST_F(TsplibFiles, SpecificationKeywordsOnceAndBeforeTheirSection) {
   expect_error(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n0 1 0 2 3 0\n"
                       "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEOF\n",
                7, "EDGE_WEIGHT_FORMAT after the EDGE_WEIGHT_SECTION of line 5, which was read as LOWER_DIAG_ROW");
-  // Each data section once: a second one would replace the first's data (its count is checked, so
-  // it could not misread, but the file says two different things).
-  expect_error(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n0 1 0 2 3 0\n"
-                      "EDGE_WEIGHT_SECTION\n0 4 0 5 6 0\nEOF\n",
-               7, "second EDGE_WEIGHT_SECTION (the first is on line 5)");
-  expect_error(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 0\n3 0 1\n"
-                      "NODE_COORD_SECTION\n1 0 0\n2 2 0\n3 0 2\nEOF\n",
-               9, "second NODE_COORD_SECTION (the first is on line 5)");
   // The same file with the format first is an instance.
   const auto good = parse_tsplib(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: LOWER_DIAG_ROW\n"
                                         "EDGE_WEIGHT_SECTION\n0 1 0 2 3 0\nEOF\n",
                                  "good.tsp");
   EXPECT_EQ(good.cost.size(), 3);
   EXPECT_EQ(good.cost(2, 1), 3.0);
+}
+
+TEST_F(TsplibFiles, DataSectionsOnce) {
+  // A second section would replace the first's data (its count is checked, so it could not
+  // misread, but the file says two different things).
+  const std::string head = "NAME: t\nTYPE: TSP\n";
+  expect_error(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n0 1 0 2 3 0\n"
+                      "EDGE_WEIGHT_SECTION\n0 4 0 5 6 0\nEOF\n",
+               7, "second EDGE_WEIGHT_SECTION (the first is on line 5)");
+  expect_error(head + "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 0\n3 0 1\n"
+                      "NODE_COORD_SECTION\n1 0 0\n2 2 0\n3 0 2\nEOF\n",
+               9, "second NODE_COORD_SECTION (the first is on line 5)");
 }
 
 TEST_F(TsplibFiles, MissingDimension) {
