@@ -89,6 +89,10 @@ void random_flips(int n, int group, int flips, std::uint64_t seed) {
     }
     const int c = ref.next(b), d = ref.prev(a);
     const bool complement = t.reverse_path(a, b);
+    // The list reverses exactly a..b (its tour-wide bit turns a complement reversal into that),
+    // and says otherwise only when a..b is the whole cycle of two nodes or more, which it leaves
+    // as it is.
+    ASSERT_EQ(complement, a != b && c == a) << base << " flip " << f << ": reverse_path(" << a << ", " << b << ") returned " << complement;
     // A direct reversal reverses a..b; a complement one reverses next(b)..prev(a) and leaves a..b
     // reading forward. Either way the cycle is the same; the reference follows the claimed one.
     if (!complement) {
@@ -110,7 +114,8 @@ TEST(TwoLevelTour, RandomFlipsAgainstTheArray) {
   random_flips(50, 1, 400, 1);    // one node per segment: only runs of segments
   random_flips(50, 3, 600, 2);
   random_flips(97, 5, 800, 3);
-  random_flips(200, 8, 1500, 4);  // splits and rebuilds (segments grow past 2 * group)
+  random_flips(200, 8, 1500, 4);  // flips inside segments that move nodes to the neighbours
+  random_flips(60, 2, 2000, 7);   // a rebuild (a segment grown past 4 * group); the LK tests below make hundreds
   random_flips(300, 0, 1500, 5);  // the default group size
   random_flips(64, 64, 300, 6);   // one segment: every flip inside it
 }

@@ -188,10 +188,10 @@ class ChainedLk {
     tour_.reverse_path(a, b);
   }
   // The undo removes the two new edges by reversing the path b..a that has p outside it. Which
-  // way that path reads is asked of the tour, not remembered: the undo of a later flip may have
-  // reversed the complement (the two-level list chooses by its segments, not by length), which
-  // turns the whole orientation around. (The array's choice is symmetric, so there an undo
-  // restores the orientation too.)
+  // way that path reads is asked of the tour, not remembered: reverse_path may reverse the
+  // complement instead (the array does when it is shorter), which turns the whole orientation
+  // around. Both representations restore it on an undo (the array's choice is symmetric, the
+  // list's reversal exact), but the contract allows either.
   void undo_last() {
     const Flip f = log_.back();
     log_.pop_back();
@@ -319,17 +319,17 @@ class ChainedLk {
       // Whether the next level has a candidate at all: its lists are sorted, so the first one
       // decides (the same test that ends its loop). If not, the flip is applied only when it
       // closes an improvement, so a dead end costs no flip and no undo. From a given tour the
-      // search tree is the same; on the array so is every tour (11 TSPLIB and generated instances, 2 seeds each),
-      // while a flip and its undo on the two-level list may leave the orientation turned round,
-      // which later tie orders see, so list tours differ. (Flips and their undos were half of
-      // the search time: perf on fnl4461, where 98 % of the flips tried were undone.)
+      // search tree is the same, and on the array so is every tour (11 TSPLIB and generated
+      // instances, 2 seeds each). (Flips and their undos were half of the search time: perf on
+      // fnl4461, where 98 % of the flips tried were undone.)
       const bool deeper =
           level < max_depth_ && (can_extend(a.t4, a.g) || (both_ends(level + 1) && can_extend(a.base, a.g)));
       if (!deeper && close <= best_gain_) continue;
       // The orientation is read now, not taken from when the alternatives were listed: the undo
-      // of the previous alternative may have turned the whole list round (the array's undo
-      // restores it). With the stale one the flip reversed the wrong path and the claimed gain
-      // was not the tour's (TwoLevelTour.EveryClaimedGainIsReal; u10000 seed 3 never ended).
+      // of the previous alternative may turn the whole tour round under reverse_path's contract
+      // (an earlier two-level list did). With the stale one the flip reversed the wrong path and
+      // the claimed gain was not the tour's (TwoLevelTour.EveryClaimedGainIsReal; u10000 seed 3
+      // never ended).
       if (tour_.next(a.base) == a.end) flip(a.end, a.t4);
       else flip(a.t4, a.end);
       added_.push_back({a.end, a.t3});

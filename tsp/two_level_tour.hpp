@@ -7,10 +7,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <utility>
 #include <vector>
 
 namespace vigil::tsp {
 
+// Three choices make a step cheap (all three are in Fredman et al. and in linkern's flip_two.c):
+// - A node's two links name its tour neighbours even across a segment boundary, so next and prev
+//   are one lookup and one bit, with no test for the segment's ends.
+// - A reversal bit for the whole tour: a flip that reverses the complement instead (because it is
+//   shorter) flips that bit too, so every flip reverses exactly a..b.
+// - A flip inside one segment that would touch more nodes than lie outside it moves those outside
+//   nodes into the neighbouring segments instead and flips the segment's bit.
 class TwoLevelTour {
  public:
   // `order` is a permutation of 0..n-1 (n >= 1); `group_size` <= 0 picks 0.5 sqrt(n), linkern's
@@ -24,75 +33,63 @@ class TwoLevelTour {
 
   int size() const { return n_; }
 
-  // Once the search has run for a while, about as many segments are reversed as not, so a branch
-  // on the bit is hard to predict; indexing the links by it is not a branch. With the rank
-  // arithmetic of reverse_segments: 0.94-1.00x the search time before on u10000, c10000, u20000
-  // and c20000, tours identical (scripts/tsp-ab --search; README, "Ninth round").
+  // link[0] and link[1] are a node's neighbours in its segment's internal orientation; the tour
+  // reads a segment forward when its bit and the tour's agree.
   int next(int v) const {
-    const Node& nd = node_[v];
-    const Segment& s = seg_[nd.parent];
-    const int r = s.reversed ? 1 : 0;
-    if (v == (r ? s.first : s.last)) return head(s.next);
-    return nd.link[1 - r];
+    const Node& x = node_[v];
+    return x.link[1 ^ seg_[x.parent].rev ^ reversed_];
   }
   int prev(int v) const {
-    const Node& nd = node_[v];
-    const Segment& s = seg_[nd.parent];
-    const int r = s.reversed ? 1 : 0;
-    if (v == (r ? s.last : s.first)) return tail(s.prev);
-    return nd.link[r];
+    const Node& x = node_[v];
+    return x.link[seg_[x.parent].rev ^ reversed_];
   }
 
   // True when b lies on the forward path from a to c (ends included).
   bool between(int a, int b, int c) const {
+    if (reversed_) std::swap(a, c);  // keys ascend against the tour
     const std::int64_t ka = key(a), kb = key(b), kc = key(c);
     if (ka <= kc) return ka <= kb && kb <= kc;
     return kb >= ka || kb <= kc;
   }
   // A linear order of the nodes along the tour (from some fixed cut point): for sorting.
-  bool precedes(int u, int v) const { return key(u) < key(v); }
+  bool precedes(int u, int v) const { return reversed_ ? key(v) < key(u) : key(u) < key(v); }
 
-  // Reverses the forward path a..b. As a cycle this equals reversing the complementary path
-  // next(b)..prev(a), which is done instead when cheaper; returns true in that case (then a..b
-  // still reads forward, the contract of the array tour in chained_lk.cpp).
+  // Reverses the forward path a..b; afterwards the rest of the tour still reads forward. Returns
+  // true only when a..b was the whole cycle (then nothing changed), so that the caller's contract
+  // of the array tour (chained_lk.cpp: true means a..b still reads forward) holds.
   bool reverse_path(int a, int b) {
     if (a == b) return false;
     const int c = next(b);
-    if (c == a) return true;  // the whole cycle: nothing changes
+    if (c == a) return true;
     const int d = prev(a);
-    bool complement = false;
-    // a..b, or its complement c..d, inside one segment: reversed there, in place.
-    const auto within_one_segment = [&] {
-      if (inside(a, b)) {
-        reverse_inside(a, b);
-      } else if (inside(c, d)) {
-        reverse_inside(c, d);
-        complement = true;
-      } else {
-        return false;
+    if (!within_one_segment(a, b, c, d)) {
+      // Cut the segments so that a..b and its complement c..d are runs of whole segments. Each cut
+      // moves nodes from one segment into its neighbour, which may bring a..b or c..d into one
+      // segment.
+      bool done = false;
+      if (node_[d].parent == node_[a].parent) {
+        split_before(a);
+        done = within_one_segment(a, b, c, d);
       }
-      return true;
-    };
-    if (!within_one_segment()) {
-      split_before(a);
-      if (!within_one_segment()) {
+      if (!done && node_[c].parent == node_[b].parent) {
         split_before(c);
-        if (!within_one_segment()) {
-          // a heads its segment, c heads its own: a..b and c..d are runs of whole segments.
-          const int sa = node_[a].parent, sc = node_[c].parent;
-          const int nseg = static_cast<int>(seg_.size());
-          const int k = (seg_[seg_[sc].prev].rank - seg_[sa].rank + nseg) % nseg + 1;
-          if (2 * k <= nseg) {
-            reverse_segments(sa, seg_[sc].prev);
-          } else {
-            reverse_segments(sc, seg_[sa].prev);
-            complement = true;
-          }
+        done = within_one_segment(a, b, c, d);
+      }
+      if (!done) {
+        const int sa = node_[a].parent, sb = node_[b].parent;
+        const int nseg = static_cast<int>(seg_.size());
+        int k = reversed_ ? seg_[sa].rank - seg_[sb].rank : seg_[sb].rank - seg_[sa].rank;
+        if (k < 0) k += nseg;
+        if (2 * (k + 1) <= nseg) {
+          reverse_run(sa, sb);
+        } else {
+          reverse_run(node_[c].parent, node_[d].parent);
+          reversed_ ^= 1;
         }
       }
     }
-    rebalance();
-    return complement;
+    if (rebuild_) build(order());
+    return false;
   }
 
   // The tour from the head of the segment of rank 0.
@@ -111,71 +108,109 @@ class TwoLevelTour {
   }
 
  private:
+  struct Node {
+    int link[2] = {0, 0};  // neighbours in the segment's internal orientation (prev, next)
+    int parent = 0;        // segment
+    int id = 0;            // consecutive along the segment's internal orientation
+  };
   struct Segment {
-    int first = -1, last = -1;  // ends in the internal orientation (ids ascend from first to last)
-    bool reversed = false;      // the tour runs last -> first through this segment
-    int rank = 0;               // position in the ring of segments
-    int next = 0, prev = 0;     // neighbouring segments along the tour
+    int end[2] = {0, 0};  // first and last node in the internal orientation
+    int adj[2] = {0, 0};  // neighbouring segments by rank (lower, higher), cyclically
+    int rank = 0;         // position in the ring of segments
     int size = 0;
+    int rev = 0;          // 1: the internal orientation runs against the ring of ranks
   };
 
-  int head(int s) const { return seg_[s].reversed ? seg_[s].last : seg_[s].first; }
-  int tail(int s) const { return seg_[s].reversed ? seg_[s].first : seg_[s].last; }
-  int oriented_id(int v) const { return seg_[node_[v].parent].reversed ? -node_[v].id : node_[v].id; }
+  // 1 when the tour reads segment s against its internal orientation.
+  int dir(int s) const { return seg_[s].rev ^ reversed_; }
+  int head(int s) const { return seg_[s].end[dir(s)]; }
+  int tail(int s) const { return seg_[s].end[1 ^ dir(s)]; }
   std::int64_t key(int v) const {
-    return (static_cast<std::int64_t>(seg_[node_[v].parent].rank) << 32) + oriented_id(v);
+    const Node& x = node_[v];
+    const Segment& s = seg_[x.parent];
+    return (static_cast<std::int64_t>(s.rank) << 32) + (s.rev ? -x.id : x.id);
   }
   // x..y (forward) lies within one segment without leaving it.
-  bool inside(int x, int y) const { return node_[x].parent == node_[y].parent && oriented_id(x) <= oriented_id(y); }
+  bool inside(int x, int y) const {
+    const int s = node_[x].parent;
+    if (s != node_[y].parent) return false;
+    return dir(s) ? node_[x].id >= node_[y].id : node_[x].id <= node_[y].id;
+  }
+
+  // Reverses a..b when it or its complement c..d lies in one segment (the complement reversed,
+  // then the tour's bit flipped, reverses a..b); the shorter when both do.
+  bool within_one_segment(int a, int b, int c, int d) {
+    const bool ab = inside(a, b), cd = inside(c, d);
+    if (ab && (!cd || std::abs(node_[a].id - node_[b].id) <= std::abs(node_[c].id - node_[d].id))) {
+      flip_inside(a, b);
+      return true;
+    }
+    if (cd) {
+      flip_inside(c, d);
+      reversed_ ^= 1;
+      return true;
+    }
+    return false;
+  }
 
   void build(const std::vector<int>& order) {
     const int nseg = std::max(1, (n_ + group_ - 1) / group_);
-    base_segments_ = nseg;
     seg_.assign(static_cast<std::size_t>(nseg), Segment{});
+    reversed_ = 0;
+    rebuild_ = false;
     for (int s = 0; s < nseg; ++s) {
       Segment& g = seg_[s];
       const int lo = static_cast<int>(static_cast<std::int64_t>(s) * n_ / nseg);
       const int hi = static_cast<int>(static_cast<std::int64_t>(s + 1) * n_ / nseg);
-      g.first = order[lo];
-      g.last = order[hi - 1];
+      g.end[0] = order[lo];
+      g.end[1] = order[hi - 1];
       g.rank = s;
-      g.next = (s + 1) % nseg;
-      g.prev = (s + nseg - 1) % nseg;
+      g.adj[0] = (s + nseg - 1) % nseg;
+      g.adj[1] = (s + 1) % nseg;
       g.size = hi - lo;
       for (int i = lo; i < hi; ++i) {
-        const int v = order[i];
-        node_[v].parent = s;
-        node_[v].id = i - lo;
-        if (i > lo) node_[v].link[0] = order[i - 1];
-        if (i + 1 < hi) node_[v].link[1] = order[i + 1];
+        Node& x = node_[order[i]];
+        x.parent = s;
+        x.id = i - lo;
+        x.link[0] = order[(i + n_ - 1) % n_];
+        x.link[1] = order[(i + 1) % n_];
       }
     }
   }
 
-  // Reverses x..y, which lies within one segment, in place: each node's links swap and its id
-  // mirrors within the range, O(its length).
-  void reverse_inside(int x, int y) {
+  // Reverses x..y, which lies within one segment: in place when that touches fewer nodes than lie
+  // outside it in the segment, else those move into the neighbouring segments and the segment's
+  // bit flips.
+  void flip_inside(int x, int y) {
     const int s = node_[x].parent;
+    const int length = std::abs(node_[x].id - node_[y].id) + 1;
+    if (seg_.size() >= 2 && 2 * length > seg_[s].size) {
+      if (head(s) != x) move_head_part(s, x);
+      if (tail(s) != y) move_tail_part(s, y);
+      reverse_run(s, s);
+      return;
+    }
     Segment& g = seg_[s];
-    const int u = g.reversed ? y : x, w = g.reversed ? x : y;  // internal ends
+    const int u = dir(s) ? y : x, w = dir(s) ? x : y;  // the internal ends
     if (u == w) return;
-    const int before = u == g.first ? -1 : node_[u].link[0];
-    const int after = w == g.last ? -1 : node_[w].link[1];
+    const int before = node_[u].link[0], after = node_[w].link[1];
     const int mirror = node_[u].id + node_[w].id;
     for (int v = u;;) {
       Node& nv = node_[v];
       const int following = nv.link[1];
-      std::swap(nv.link[1], nv.link[0]);
+      std::swap(nv.link[0], nv.link[1]);
       nv.id = mirror - nv.id;
       if (v == w) break;
       v = following;
     }
     node_[w].link[0] = before;
     node_[u].link[1] = after;
-    if (before >= 0) node_[before].link[1] = w;
-    else g.first = w;
-    if (after >= 0) node_[after].link[0] = u;
-    else g.last = u;
+    // The slot of `before` that named u (its internal next, read in its own segment's orientation)
+    // now names w; likewise for `after`.
+    node_[before].link[1 ^ g.rev ^ seg_[node_[before].parent].rev] = w;
+    node_[after].link[g.rev ^ seg_[node_[after].parent].rev] = u;
+    if (g.end[0] == u) g.end[0] = w;
+    if (g.end[1] == w) g.end[1] = u;
   }
 
   // Makes a the first node (along the tour) of its segment by moving the shorter of the two parts
@@ -184,146 +219,105 @@ class TwoLevelTour {
     const int s = node_[a].parent;
     if (head(s) == a) return;
     const int before = std::abs(node_[a].id - node_[head(s)].id);  // nodes of s ahead of a
-    scratch_.clear();
-    if (2 * before <= seg_[s].size) {
-      for (int v = head(s); v != a; v = next(v)) scratch_.push_back(v);
-      const int t = seg_[s].prev;
-      if (seg_[s].reversed) seg_[s].last = a;
-      else seg_[s].first = a;
-      seg_[s].size -= before;
-      for (int v : scratch_) append(t, v);
-      touched(t);
-    } else {
-      const int last = tail(s);
-      const int new_tail = prev(a);
-      for (int v = a;; v = next(v)) {
-        scratch_.push_back(v);
-        if (v == last) break;
-      }
-      const int t = seg_[s].next;
-      if (seg_[s].reversed) seg_[s].first = new_tail;
-      else seg_[s].last = new_tail;
-      seg_[s].size -= static_cast<int>(scratch_.size());
-      for (auto it = scratch_.rbegin(); it != scratch_.rend(); ++it) prepend(t, *it);
-      touched(t);
-    }
+    if (2 * before <= seg_[s].size) move_head_part(s, a);
+    else move_tail_part(s, prev(a));
   }
 
-  // v becomes the last node (along the tour) of segment t.
-  void append(int t, int v) {
-    Segment& g = seg_[t];
-    node_[v].parent = t;
-    if (!g.reversed) {
-      node_[g.last].link[1] = v, node_[v].link[0] = g.last, node_[v].id = node_[g.last].id + 1, g.last = v;
-    } else {
-      node_[g.first].link[0] = v, node_[v].link[1] = g.first, node_[v].id = node_[g.first].id - 1, g.first = v;
+  // The nodes of segment s before x (along the tour) become the last ones of the segment before s.
+  void move_head_part(int s, int x) {
+    const int t = seg_[s].adj[reversed_];
+    const int step = 1 ^ dir(s);  // the slot of the tour's next in s
+    const int e = 1 ^ dir(t);     // t's last end along the tour
+    const int delta = e ? 1 : -1;
+    const bool turn = seg_[s].rev != seg_[t].rev;
+    int moved = 0;
+    for (int v = head(s); v != x; ++moved) {
+      Node& nv = node_[v];
+      const int following = nv.link[step];
+      nv.parent = t;
+      nv.id = node_[seg_[t].end[e]].id + delta;
+      if (turn) std::swap(nv.link[0], nv.link[1]);
+      seg_[t].end[e] = v;
+      v = following;
     }
-    ++g.size;
-  }
-  // v becomes the first node (along the tour) of segment t.
-  void prepend(int t, int v) {
-    Segment& g = seg_[t];
-    node_[v].parent = t;
-    if (!g.reversed) {
-      node_[g.first].link[0] = v, node_[v].link[1] = g.first, node_[v].id = node_[g.first].id - 1, g.first = v;
-    } else {
-      node_[g.last].link[1] = v, node_[v].link[0] = g.last, node_[v].id = node_[g.last].id + 1, g.last = v;
-    }
-    ++g.size;
-  }
-  void touched(int t) {
-    if (std::find(grown_.begin(), grown_.end(), t) == grown_.end()) grown_.push_back(t);
+    seg_[s].end[dir(s)] = x;
+    moved_into(t, moved, s);
   }
 
-  // Reverses the run of whole segments from `from` to `to` (along the tour) in place: each one's
-  // links swap, its bit flips and its rank mirrors within the run's (cyclic) ranks.
-  void reverse_segments(int from, int to) {
+  // The nodes of segment s after y (along the tour) become the first ones of the segment after s.
+  void move_tail_part(int s, int y) {
+    const int t = seg_[s].adj[1 ^ reversed_];
+    const int step = dir(s);  // the slot of the tour's prev in s
+    const int e = dir(t);     // t's first end along the tour
+    const int delta = e ? 1 : -1;
+    const bool turn = seg_[s].rev != seg_[t].rev;
+    int moved = 0;
+    for (int v = tail(s); v != y; ++moved) {
+      Node& nv = node_[v];
+      const int following = nv.link[step];
+      nv.parent = t;
+      nv.id = node_[seg_[t].end[e]].id + delta;
+      if (turn) std::swap(nv.link[0], nv.link[1]);
+      seg_[t].end[e] = v;
+      v = following;
+    }
+    seg_[s].end[1 ^ dir(s)] = y;
+    moved_into(t, moved, s);
+  }
+
+  // Segments are not split or merged between rebuilds; a segment grown past four times the group
+  // size, or ids drifted far from zero, rebuild the list after the flip (O(n), rare).
+  void moved_into(int t, int moved, int s) {
+    seg_[t].size += moved;
+    seg_[s].size -= moved;
+    if (seg_[t].size > 4 * group_ || std::abs(node_[seg_[t].end[0]].id) > (1 << 29) ||
+        std::abs(node_[seg_[t].end[1]].id) > (1 << 29))
+      rebuild_ = true;
+  }
+
+  // Reverses the run of whole segments from `from` to `to` (along the tour), not the whole ring:
+  // the four links at its two boundaries change, and each segment's bit flips, its neighbours swap
+  // and its rank mirrors within the run's (cyclic) ranks.
+  void reverse_run(int from, int to) {
+    const int lo = reversed_ ? to : from, hi = reversed_ ? from : to;  // by ascending rank
+    const int left = seg_[lo].adj[0], right = seg_[hi].adj[1];
+    // Ends by rank: ring-first of lo and right, ring-last of hi and left.
+    const int lo_first = seg_[lo].end[seg_[lo].rev], hi_last = seg_[hi].end[1 ^ seg_[hi].rev];
+    const int left_last = seg_[left].end[1 ^ seg_[left].rev], right_first = seg_[right].end[seg_[right].rev];
+    node_[left_last].link[1 ^ seg_[left].rev] = hi_last;
+    node_[hi_last].link[1 ^ seg_[hi].rev] = left_last;
+    node_[lo_first].link[seg_[lo].rev] = right_first;
+    node_[right_first].link[seg_[right].rev] = lo_first;
     const int nseg = static_cast<int>(seg_.size());
-    const int left = seg_[from].prev, right = seg_[to].next;
-    const int r0 = seg_[from].rank;
-    const int span = (seg_[to].rank - r0 + nseg) % nseg;  // the run's ranks are r0 .. r0 + span
-    for (int s = from;;) {
+    const int r0 = seg_[lo].rank;
+    int span = seg_[hi].rank - r0;  // the run's ranks are r0 .. r0 + span
+    if (span < 0) span += nseg;
+    for (int s = lo;;) {
       Segment& g = seg_[s];
-      const int following = g.next;
-      std::swap(g.next, g.prev);
-      g.reversed = !g.reversed;
-      // rank' = r0 + span - (rank - r0) modulo nseg, without the two integer divisions per segment
-      // of writing it with %: rank - r0 lies in 0..span once wrapped, so the result lies in
-      // r0..r0 + span < 2 nseg.
+      const int following = g.adj[1];
+      std::swap(g.adj[0], g.adj[1]);
+      g.rev ^= 1;
+      // rank' = r0 + span - (rank - r0) modulo nseg, without integer divisions: rank - r0 lies in
+      // 0..span once wrapped, so the result lies in r0..r0 + span < 2 nseg.
       int offset = g.rank - r0;
       if (offset < 0) offset += nseg;
       const int rank = r0 + span - offset;
       g.rank = rank >= nseg ? rank - nseg : rank;
-      if (s == to) break;
+      if (s == hi) break;
       s = following;
     }
-    seg_[to].prev = left;
-    seg_[from].next = right;
-    seg_[left].next = to;
-    seg_[right].prev = from;
-  }
-
-  // Splits segments grown past twice the group size in halves; rebuilds the whole list when the
-  // splits have doubled the number of segments, or when ids drift far from zero.
-  void rebalance() {
-    bool rebuild = false;
-    for (int t : grown_) {
-      if (seg_[t].size > 2 * group_) split_half(t);
-      if (std::abs(node_[seg_[t].first].id) > (1 << 29) || std::abs(node_[seg_[t].last].id) > (1 << 29)) rebuild = true;
-    }
-    grown_.clear();
-    if (rebuild || static_cast<int>(seg_.size()) > 2 * base_segments_) build(order());
-  }
-
-  // The second half (along the tour) of segment t becomes a new segment after it.
-  void split_half(int t) {
-    const int m = seg_[t].size, keep = (m + 1) / 2;
-    int v = head(t);
-    for (int i = 1; i < keep; ++i) v = next(v);
-    const int u = static_cast<int>(seg_.size());
-    seg_.push_back(Segment{});
-    Segment& g = seg_[t];
-    Segment& h = seg_[u];
-    h.reversed = g.reversed;
-    h.size = m - keep;
-    g.size = keep;
-    if (!g.reversed) {
-      h.first = node_[v].link[1], h.last = g.last, g.last = v;
-      for (int x = h.first;; x = node_[x].link[1]) {
-        node_[x].parent = u;
-        if (x == h.last) break;
-      }
-    } else {
-      h.last = node_[v].link[0], h.first = g.first, g.first = v;
-      for (int x = h.first;; x = node_[x].link[1]) {
-        node_[x].parent = u;
-        if (x == h.last) break;
-      }
-    }
-    h.prev = t;
-    h.next = g.next;
-    seg_[g.next].prev = u;
-    g.next = u;
-    // Ranks again 0.. along the ring from t's rank onwards (O(segments), like a flip).
-    int r = g.rank;
-    const int count = static_cast<int>(seg_.size());
-    for (int s = u, k = 0; k < count - 1; s = seg_[s].next, ++k) seg_[s].rank = ++r % count;
+    seg_[hi].adj[0] = left;
+    seg_[lo].adj[1] = right;
+    seg_[left].adj[1] = hi;
+    seg_[right].adj[0] = lo;
   }
 
   int n_;
   int group_ = 8;
-  int base_segments_ = 1;
-  struct Node {
-    int parent = 0;           // segment
-    int id = 0;               // consecutive along the segment's internal orientation
-    // The neighbours inside the segment in its internal orientation, prev then next (-1 at its
-    // ends): an array, so that next and prev pick one by the segment's reversal bit instead of
-    // branching on it.
-    int link[2] = {-1, -1};
-  };
+  int reversed_ = 0;  // 1: the tour runs against the ring of ranks
+  bool rebuild_ = false;
   std::vector<Node> node_;
   std::vector<Segment> seg_;
-  std::vector<int> scratch_, grown_;
 };
 
 }  // namespace vigil::tsp
