@@ -53,12 +53,13 @@ struct LkOptions {
   int two_level_from = 0;
 };
 
-// Where the two-level list starts to pay: CPU seconds of the search, median of seeds 1-3, n kicks,
-// array / list, remeasured at 628bf13 (after the list's orientation fix 7fbe5e1; scratch driver,
-// the two alternating, load 3.3-4.9): u2000 0.59 / 0.74, c2000 0.72 / 1.03, fnl4461 1.51 / 1.74,
-// u5000 2.04 / 2.21, c5000 2.43 / 2.74, u10000 5.42 / 4.60, c10000 4.88 / 5.16. The array is
-// ahead up to 5,000 nodes, the two level at 10,000 (list ahead on u10000, behind on c10000).
-inline constexpr int kTwoLevelFrom = 10000;
+// Where the two-level list starts to pay: CPU seconds of the search, median of seeds 1-5, n kicks,
+// array / list, remeasured at 0951bae (the list with links across segments and a tour-wide bit;
+// `bm_tsp --variants 5`, load 1.0): rat783 0.15 / 0.16, lu980 0.17 / 0.18, rw1621 0.29 / 0.30,
+// u2000 0.77 / 0.72, c2000 0.93 / 0.96, fnl4461 1.87 / 1.59, u5000 2.27 / 1.96, c5000
+// 3.03 / 2.84, u10000 6.35 / 4.41, c10000 8.26 / 6.24. The array is ahead below 2,000 nodes, the
+// two level at 2,000, the list ahead from 4,461 on.
+inline constexpr int kTwoLevelFrom = 2000;
 
 struct TspResult {
   std::vector<int> order;    // closed tour as a permutation of 0..n-1, starting at node 0
