@@ -61,6 +61,10 @@ endforeach()
 # (the measuring half needs a linkern binary, which the repository does not hold).
 add_test(NAME scripts_tsp_vs_linkern_table COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-vs-linkern-table-test)
 set_tests_properties(scripts_tsp_vs_linkern_table PROPERTIES TIMEOUT 120)
+# Its measuring half against a stand-in linkern: at --time-limit T linkern gets T minus its own start.
+add_test(NAME scripts_tsp_vs_linkern_budget
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-vs-linkern-budget-test $<TARGET_FILE:vigil>)
+set_tests_properties(scripts_tsp_vs_linkern_budget PROPERTIES TIMEOUT 120)
 # scripts/tsp-ab, bound and search: one build against itself, and against stand-ins whose bound or
 # tour differs.
 add_test(NAME scripts_tsp_ab COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-ab-test $<TARGET_FILE:vigil>)
