@@ -13,9 +13,10 @@
 
 namespace vigil::tsp {
 
-// Three choices make a step cheap (all three are in Fredman et al. and in linkern's flip_two.c):
+// Three choices make a step cheap (linkern's flip_two.c makes all three; when to move nodes, in
+// the third, is our rule, README "Tour representation"):
 // - A node's two links name its tour neighbours even across a segment boundary, so next and prev
-//   are one lookup and one bit, with no test for the segment's ends.
+//   are one lookup and the XOR of two bits, with no test for the segment's ends.
 // - A reversal bit for the whole tour: a flip that reverses the complement instead (because it is
 //   shorter) flips that bit too, so every flip reverses exactly a..b.
 // - A flip inside one segment that would touch more nodes than lie outside it moves those outside
