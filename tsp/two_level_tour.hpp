@@ -227,20 +227,7 @@ class TwoLevelTour {
   // The nodes of segment s before x (along the tour) become the last ones of the segment before s.
   void move_head_part(int s, int x) {
     const int t = seg_[s].adj[reversed_];
-    const int step = 1 ^ dir(s);  // the slot of the tour's next in s
-    const int e = 1 ^ dir(t);     // t's last end along the tour
-    const int delta = e ? 1 : -1;
-    const bool turn = seg_[s].rev != seg_[t].rev;
-    int moved = 0;
-    for (int v = head(s); v != x; ++moved) {
-      Node& nv = node_[v];
-      const int following = nv.link[step];
-      nv.parent = t;
-      nv.id = node_[seg_[t].end[e]].id + delta;
-      if (turn) std::swap(nv.link[0], nv.link[1]);
-      seg_[t].end[e] = v;
-      v = following;
-    }
+    const int moved = move_nodes(s, head(s), x, 1 ^ dir(s), t, 1 ^ dir(t));
     seg_[s].end[dir(s)] = x;
     moved_into(t, moved, s);
   }
@@ -248,12 +235,19 @@ class TwoLevelTour {
   // The nodes of segment s after y (along the tour) become the first ones of the segment after s.
   void move_tail_part(int s, int y) {
     const int t = seg_[s].adj[1 ^ reversed_];
-    const int step = dir(s);  // the slot of the tour's prev in s
-    const int e = dir(t);     // t's first end along the tour
+    const int moved = move_nodes(s, tail(s), y, dir(s), t, dir(t));
+    seg_[s].end[1 ^ dir(s)] = y;
+    moved_into(t, moved, s);
+  }
+
+  // Moves the nodes of s from its end `first` up to `stop` (excluded), following their link
+  // `step`, onto the end `e` of segment t one by one: each gets t as parent and the next id past
+  // t's end, and swaps its links when t's internal orientation differs from s's. Returns how many.
+  int move_nodes(int s, int first, int stop, int step, int t, int e) {
     const int delta = e ? 1 : -1;
     const bool turn = seg_[s].rev != seg_[t].rev;
     int moved = 0;
-    for (int v = tail(s); v != y; ++moved) {
+    for (int v = first; v != stop; ++moved) {
       Node& nv = node_[v];
       const int following = nv.link[step];
       nv.parent = t;
@@ -262,8 +256,7 @@ class TwoLevelTour {
       seg_[t].end[e] = v;
       v = following;
     }
-    seg_[s].end[1 ^ dir(s)] = y;
-    moved_into(t, moved, s);
+    return moved;
   }
 
   // Segments are not split or merged between rebuilds; a segment grown past four times the group
