@@ -69,3 +69,6 @@ set_tests_properties(scripts_tsp_vs_linkern_budget PROPERTIES TIMEOUT 120)
 # tour differs.
 add_test(NAME scripts_tsp_ab COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-ab-test $<TARGET_FILE:vigil>)
 set_tests_properties(scripts_tsp_ab PROPERTIES TIMEOUT 120)
+# The instance names both take (uN, cN, uN-S, cN-S, TSPLIB first) against the generators run directly.
+add_test(NAME scripts_tsp_instances COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-instances-test)
+set_tests_properties(scripts_tsp_instances PROPERTIES TIMEOUT 120)
