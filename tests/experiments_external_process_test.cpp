@@ -100,7 +100,9 @@ TEST(ChildProcess, ExitStatusAndSignal) {
 
 TEST(ChildProcess, TimeoutEndsAGroupDeafToSigtermWithSigkill) {
   ChildOptions options;
-  options.timeout_s = 0.3;
+  // The limit must leave sh time to set its trap first (else SIGTERM ends sh, and the test fails
+  // for the machine's load, not the code): 1.5 s, where sh takes milliseconds.
+  options.timeout_s = 1.5;
   options.kill_grace_s = 0.3;
   // sh and its sleep both ignore SIGTERM; sleep's pid comes out first.
   const auto r = run_child({"sh", "-c", "trap '' TERM; sleep 60 & echo $!; wait"}, "", options);
@@ -108,7 +110,7 @@ TEST(ChildProcess, TimeoutEndsAGroupDeafToSigtermWithSigkill) {
   EXPECT_EQ(r.signal, SIGKILL);
   const pid_t grandchild = std::stoi(r.out);
   EXPECT_TRUE(process_ended(grandchild)) << "sleep " << grandchild << " outlived the time limit";
-  EXPECT_NE(vigil::process::describe_end(r, options).find("timed out after 0.3 s"), std::string::npos);
+  EXPECT_NE(vigil::process::describe_end(r, options).find("timed out after 1.5 s"), std::string::npos);
 }
 
 TEST(ChildProcess, SigtermSufficesForAnOrdinaryProcess) {
