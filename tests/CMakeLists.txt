@@ -72,3 +72,6 @@ set_tests_properties(scripts_tsp_ab PROPERTIES TIMEOUT 120)
 # The instance names both take (uN, cN, uN-S, cN-S, TSPLIB first) against the generators run directly.
 add_test(NAME scripts_tsp_instances COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-instances-test)
 set_tests_properties(scripts_tsp_instances PROPERTIES TIMEOUT 120)
+# Paired length ratios with bootstrap intervals, against hand-computed ratios on small CSVs.
+add_test(NAME scripts_tsp_paired COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tsp-paired-test)
+set_tests_properties(scripts_tsp_paired PROPERTIES TIMEOUT 120)
