@@ -28,12 +28,14 @@ int run_tsp(const Args& args) {
         "quadrant", po::value<int>()->default_value(tsp::LkOptions{}.quadrant), "candidates per quadrant")(
         "one-way", "keep the candidate lists one-way instead of closing them under symmetry (before 8 and 2 "
                    "became the defaults the lists were 10, 2 and one-way)")(
+        "greedy-start", "start from the plain greedy tour instead of the greedy tour over the penalised costs of "
+                        "150 subgradient steps (the default since the fourteenth round; README)")(
         "no-bound", "skip the 1-tree lower bound")("json", "print JSON (includes the tour)")(
         "output,o", po::value<std::string>(), "write the tour as a TSPLIB .tour file");
     po::positional_options_description positional;
     positional.add("file", 1);
     po::variables_map vm;
-    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--mak-morton-from L] [--neighbours K] [--quadrant Q] [--one-way] [--json] [-o TOUR]", options,
+    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--mak-morton-from L] [--neighbours K] [--quadrant Q] [--one-way] [--greedy-start] [--no-bound] [--json] [-o TOUR]", options,
                     positional, vm))
       return 0;
     const double time_limit = vm["time-limit"].as<double>();
@@ -63,6 +65,7 @@ int run_tsp(const Args& args) {
     lk.neighbours = neighbours;
     lk.quadrant = quadrant;
     lk.symmetric_candidates = vm.count("one-way") == 0;
+    lk.penalised_start = vm.count("greedy-start") == 0;
     lk.cpu_clock = vm.count("cpu-clock") > 0;
     const tsp::TspResult r = tsp::solve_tsp(inst.cost, lk);
     if (vm.count("output"))

@@ -619,6 +619,20 @@ class Bound {
   std::future<OneTreeBound> task_;
 };
 
+// The start tour without a caller's (LkOptions::penalised_start): the greedy tour over the costs
+// c(i,j) + pi_i + pi_j of the candidate edges, pi from start_penalties, which puts the start
+// closer to the minimum 1-tree; the fragments are joined by plain costs. The greedy tour over c
+// steers that ascent, and is the start when penalised_start is off or the ascent is cut short.
+std::vector<int> start_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
+                            const LkOptions& options, const Budget& budget) {
+  std::vector<int> greedy = greedy_tour(cost, cand);
+  if (!options.penalised_start) return greedy;
+  const std::vector<double> pi = start_penalties(cost, cand, greedy, [&] {
+    return budget.limit > 0 && budget.elapsed() > kStartShare * budget.limit;
+  });
+  return pi.empty() ? greedy : penalised_greedy_tour(cost, cand, pi);
+}
+
 // The kicks loop over one tour representation; returns the final order and counts the kicks.
 template <class Tour>
 std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
@@ -656,7 +670,7 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
                      const LkOptions& options, Budget budget, const FirstPass& first_pass) {
   const int n = cost.size();
   TspResult result;
-  std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : greedy_tour(cost, cand);
+  std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : start_tour(cost, cand, options, budget);
   const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;
   const std::vector<int> order =
       n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, budget, first_pass, result.kicks, result.search_length)

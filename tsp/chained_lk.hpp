@@ -47,7 +47,13 @@ struct LkOptions {
   // thread beside the kicks, steered by the first LK pass's tour; with one, after the search.
   bool lower_bound = true;
   double bound_time_limit = 0;  // <= 0: the bound's deterministic iteration budget only
-  std::vector<int> initial_tour;  // optional start tour (a permutation); greedy otherwise
+  std::vector<int> initial_tour;  // optional start tour (a permutation); else the one below
+  // Without initial_tour: start from the greedy tour over the penalised costs c(i,j) + pi_i + pi_j
+  // of kStartIterations steps of the bound's subgradient ascent (start_penalties, one_tree.hpp),
+  // as LKH's start tours follow its penalised alpha-nearness (Helsgaun 2000); false: the plain
+  // greedy tour. With a time limit the ascent may spend kStartShare of it; if cut short there,
+  // the plain greedy tour. Measured: README, "Fourteenth round: the penalised start".
+  bool penalised_start = true;
   // The tour is an array below this many nodes and a two-level list (tsp/two_level_tour.hpp) from
   // it on; <= 0 means kTwoLevelFrom, the measured crossing point.
   int two_level_from = 0;
@@ -60,6 +66,9 @@ struct LkOptions {
 // 3.03 / 2.84, u10000 6.35 / 4.41, c10000 8.26 / 6.24. The array is ahead below 2,000 nodes, the
 // two level at 2,000, the list ahead from 4,461 on.
 inline constexpr int kTwoLevelFrom = 2000;
+
+// The share of a time limit the penalised start's ascent may spend (LkOptions::penalised_start).
+inline constexpr double kStartShare = 0.1;
 
 struct TspResult {
   std::vector<int> order;    // closed tour as a permutation of 0..n-1, starting at node 0

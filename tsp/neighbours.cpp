@@ -234,4 +234,12 @@ std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::ve
   return order;
 }
 
+std::vector<int> penalised_greedy_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
+                                       const std::vector<double>& pi) {
+  std::vector<std::vector<Neighbour>> penalised = candidates;
+  for (std::size_t i = 0; i < penalised.size(); ++i)
+    for (Neighbour& nb : penalised[i]) nb.cost += pi[i] + pi[static_cast<std::size_t>(nb.node)];
+  return greedy_tour(cost, penalised);
+}
+
 }  // namespace vigil::tsp

@@ -30,4 +30,10 @@ std::vector<std::vector<Neighbour>> symmetric_closure(std::vector<std::vector<Ne
 // joined end to end by nearest free endpoint). Returns a node order.
 std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates);
 
+// The greedy edge tour over the penalised costs c(i,j) + pi_i + pi_j of the candidate edges (node
+// penalties of a 1-tree ascent, tsp/one_tree.hpp: start_penalties); the fragments are then joined
+// as greedy_tour joins them, by plain costs. The start tour of chained LK (LkOptions::penalised_start).
+std::vector<int> penalised_greedy_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
+                                       const std::vector<double>& pi);
+
 }  // namespace vigil::tsp

@@ -263,6 +263,92 @@ double round_bound(const CostFunction& cost, double w) {
   return cost.integral() ? std::ceil(w - 1e-6) : w;
 }
 
+// The sparse graph of the iterations: `adj` closed under symmetry (Prim relaxes the edges of the
+// node it adds, so an edge listed at one end only would be missed from the other), with the edges
+// of `tour` added, which keeps it connected.
+std::vector<std::vector<Neighbour>> iteration_graph(const CostFunction& cost, std::vector<std::vector<Neighbour>> adj,
+                                                    const std::vector<int>& tour) {
+  const int n = static_cast<int>(adj.size());
+  auto add = [&](int a, int b) {
+    for (const Neighbour& nb : adj[a])
+      if (nb.node == b) return;
+    adj[a].push_back({b, cost(a, b)});
+  };
+  for (int a = 0; a < n; ++a)
+    for (std::size_t s = 0; s < adj[a].size(); ++s) add(adj[a][s].node, a);
+  for (int i = 0; i < n; ++i) {
+    add(tour[i], tour[(i + 1) % n]);
+    add(tour[(i + 1) % n], tour[i]);
+  }
+  return adj;
+}
+
+struct Ascent {
+  double best_w = -kInf;     // the largest 1-tree value L(T) - 2 sum(pi) met (of the graph iterated on)
+  std::vector<double> best_pi;
+  int iterations = 0;
+  bool tour_found = false;   // a 1-tree with every degree 2 (a tour) was met
+};
+
+// The subgradient ascent (Held and Karp 1971; steps after Volgenant and Jonker 1982): at most
+// `max_iterations` 1-trees by `one_tree(pi, degree)`, steered by the upper bound `ub`, the step
+// halving after `period` iterations without a better value; `out_of_time()` ends it early.
+template <class OneTree, class OutOfTime>
+Ascent ascend(const CostFunction& cost, OneTree&& one_tree, double ub, int max_iterations, int period,
+              OutOfTime&& out_of_time) {
+  const int n = cost.size();
+  Ascent a;
+  std::vector<double> pi(static_cast<std::size_t>(n), 0.0);
+  a.best_pi = pi;
+  std::vector<int> degree(static_cast<std::size_t>(n), 0);
+  std::vector<double> last_g(static_cast<std::size_t>(n), 0.0);
+  double lambda = 2.0;
+  int since_improvement = 0;
+  bool first = true;
+  for (int iter = 0; iter < max_iterations; ++iter) {
+    const TreeValue tv = one_tree(pi, degree);
+    ++a.iterations;
+    if (!tv.complete) break;  // cannot happen with tour edges in the graph; the exact check follows
+    if (a.best_w == -kInf || tv.w > a.best_w + 1e-9 * std::abs(a.best_w)) {
+      a.best_w = tv.w;
+      a.best_pi = pi;
+      since_improvement = 0;
+    } else if (++since_improvement >= period) {
+      lambda *= 0.5;
+      since_improvement = 0;
+    }
+    double norm = 0;
+    for (int i = 0; i < n; ++i) norm += double(degree[i] - 2) * double(degree[i] - 2);
+    if (norm == 0) {
+      a.tour_found = true;
+      break;
+    }
+    if (round_bound(cost, a.best_w) >= ub || lambda < 1e-5) break;
+    if (out_of_time()) break;
+    const double t = lambda * (ub - tv.w) / norm;
+    for (int i = 0; i < n; ++i) {
+      const double g = degree[i] - 2;
+      // Volgenant-Jonker: mix in the previous subgradient to damp zig-zagging.
+      const double dir = first ? g : 0.7 * g + 0.3 * last_g[i];
+      pi[i] += t * dir;
+      last_g[i] = g;
+    }
+    first = false;
+  }
+  return a;
+}
+
+// The step halves after `period` iterations without a better bound. A period of at most 15 and
+// 300 iterations on the sparse graph (n > 150) are measured (at 7c06433, 40 and
+// 3e6 / n, the bound cost 1-3x the tour search at n ~ 1,000): on lu980, rw1621 and 2,000-node
+// uniform and clustered instances 300 iterations end within 0.03-0.25 points of the gap that
+// running until the step vanishes reaches (1,000-2,400 iterations), at 0.25-0.45x the search
+// time. Stopping early cannot make the bound invalid: every penalty vector pi gives one, as
+// every tour is a 1-tree whose weight under c + pi exceeds its length by exactly 2 sum(pi), and
+// the value returned is re-evaluated exactly over the complete graph (one_tree_bound).
+int bound_period(int n) { return std::clamp(n / 20, 10, 15); }
+constexpr int kSparseIterations = 300;
+
 }  // namespace
 
 OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& options) {
@@ -290,80 +376,31 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
     auto cand = candidate_lists(cost, 10, 2);
     if (static_cast<int>(tour.size()) != n) tour = greedy_tour(cost, cand);
     if (ub <= 0) ub = tour_length(cost, tour);
-    if (!dense) {
-      adj = std::move(cand);
-      auto add = [&](int a, int b) {
-        for (const Neighbour& nb : adj[a])
-          if (nb.node == b) return;
-        adj[a].push_back({b, cost(a, b)});
-      };
-      for (int a = 0; a < n; ++a)
-        for (std::size_t s = 0; s < adj[a].size(); ++s) add(adj[a][s].node, a);
-      for (int i = 0; i < n; ++i) {
-        add(tour[i], tour[(i + 1) % n]);
-        add(tour[(i + 1) % n], tour[i]);
-      }
-    }
+    if (!dense) adj = iteration_graph(cost, std::move(cand), tour);
   }
 
   SparseOneTree sparse_one_tree(std::move(adj));  // empty (unused) for dense n
-  std::vector<double> pi(static_cast<std::size_t>(n), 0.0), best_pi = pi;
-  std::vector<int> degree(static_cast<std::size_t>(n), 0);
-  std::vector<double> last_g(static_cast<std::size_t>(n), 0.0);
-  double best_w = -kInf;
-  double lambda = 2.0;
-  // The step halves after `period` iterations without a better bound. A period of at most 15 and
-  // 300 iterations on the sparse graph (n > 150) are measured (at 7c06433, 40 and
-  // 3e6 / n, the bound cost 1-3x the tour search at n ~ 1,000): on lu980, rw1621 and 2,000-node
-  // uniform and clustered instances 300 iterations end within 0.03-0.25 points of the gap that
-  // running until the step vanishes reaches (1,000-2,400 iterations), at 0.25-0.45x the search
-  // time. Stopping early cannot make the bound invalid: every penalty vector pi gives one, as
-  // every tour is a 1-tree whose weight under c + pi exceeds its length by exactly 2 sum(pi), and
-  // the value returned is re-evaluated exactly over the complete graph below.
-  const int period = std::clamp(n / 20, 10, 15);
-  int since_improvement = 0;
-  bool first = true;
   const int max_iterations = options.max_iterations > 0 ? options.max_iterations
                              : dense                    ? std::clamp(3'000'000 / std::max(n, 1), 100, 3000)
-                                                        : 300;
-  for (int iter = 0; iter < max_iterations; ++iter) {
-    const TreeValue tv = dense ? dense_one_tree(cost, pi, degree) : sparse_one_tree(pi, degree);
-    ++result.iterations;
-    if (!tv.complete) break;  // cannot happen with tour edges in the graph; the exact check follows
-    if (best_w == -kInf || tv.w > best_w + 1e-9 * std::abs(best_w)) {
-      best_w = tv.w;
-      best_pi = pi;
-      since_improvement = 0;
-    } else if (++since_improvement >= period) {
-      lambda *= 0.5;
-      since_improvement = 0;
-    }
-    double norm = 0;
-    for (int i = 0; i < n; ++i) norm += double(degree[i] - 2) * double(degree[i] - 2);
-    if (norm == 0) {
-      result.tour_found = dense;
-      break;
-    }
-    if (round_bound(cost, best_w) >= ub || lambda < 1e-5) break;
-    if (options.time_limit > 0 &&
-        (options.cpu_clock ? vigil::process_cpu_seconds() - cpu_start
-                           : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) >
-            options.time_limit)
-      break;
-    const double t = lambda * (ub - tv.w) / norm;
-    for (int i = 0; i < n; ++i) {
-      const double g = degree[i] - 2;
-      // Volgenant-Jonker: mix in the previous subgradient to damp zig-zagging.
-      const double dir = first ? g : 0.7 * g + 0.3 * last_g[i];
-      pi[i] += t * dir;
-      last_g[i] = g;
-    }
-    first = false;
-  }
-  double w = best_w;
+                                                        : kSparseIterations;
+  const auto out_of_time = [&] {
+    return options.time_limit > 0 &&
+           (options.cpu_clock ? vigil::process_cpu_seconds() - cpu_start
+                              : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) >
+               options.time_limit;
+  };
+  const auto one_tree = [&](const std::vector<double>& pi, std::vector<int>& degree) {
+    return dense ? dense_one_tree(cost, pi, degree) : sparse_one_tree(pi, degree);
+  };
+  const Ascent ascent = ascend(cost, one_tree, ub, max_iterations, bound_period(n), out_of_time);
+  result.iterations = ascent.iterations;
+  result.tour_found = dense && ascent.tour_found;
+  const std::vector<double>& best_pi = ascent.best_pi;
+  double w = ascent.best_w;
   // Exact over the complete graph: a valid bound for these penalties (the iterations above ran on
   // the sparse graph, whose 1-tree may weigh more than the complete graph's).
   if (!dense) {
+    std::vector<int> degree(static_cast<std::size_t>(n), 0);
     const std::size_t max_edges = 64 * static_cast<std::size_t>(n);
     if (cost.has_coordinates()) {
       const TreeValue sparse = sparse_one_tree(best_pi, degree);
@@ -375,6 +412,18 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
   result.pi = best_pi;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+std::vector<double> start_penalties(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& graph,
+                                    const std::vector<int>& tour, const std::function<bool()>& stop) {
+  const int n = cost.size();
+  if (n <= 3) return std::vector<double>(static_cast<std::size_t>(n), 0.0);
+  SparseOneTree sparse_one_tree(iteration_graph(cost, graph, tour));
+  bool stopped = false;
+  const Ascent ascent = ascend(cost, sparse_one_tree, tour_length(cost, tour), kStartIterations,
+                               (bound_period(n) + 1) / 2, [&] { return stopped = stop && stop(); });
+  if (stopped) return {};
+  return ascent.best_pi;
 }
 
 }  // namespace vigil::tsp

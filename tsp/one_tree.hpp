@@ -3,9 +3,11 @@
 // bound; the subgradient search only makes it tighter (typically within 1 % of the optimum).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "tsp/distance_matrix.hpp"
+#include "tsp/neighbours.hpp"
 
 namespace vigil::tsp {
 
@@ -39,5 +41,21 @@ struct OneTreeBound {
 // that provably holds every edge of the complete graph's minimum tree (planar costs), or by Prim
 // over all pairs.
 OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& options = {});
+
+// The penalised start tour's iterations (LkOptions::penalised_start): half the bound's 300 on the
+// sparse graph, with half its period (the step halves after 8 iterations without a better value
+// instead of 15). Measured against the bound's full ascent and against 50 and 100 iterations in
+// README, "Fourteenth round: the penalised start".
+inline constexpr int kStartIterations = 150;
+
+// Node penalties pi for a start tour: kStartIterations steps of the bound's subgradient ascent
+// over `graph` (closed under symmetry here, with the edges of `tour` added), steered by `tour`'s
+// length. Only the iterations: no exact 1-tree follows, so its value is no bound, and the
+// penalties are those of the best 1-tree met on that graph. `graph` may be any candidate lists,
+// so that callback costs are asked for those edges and the tour's only. `stop` is asked before
+// every step; once it says yes the ascent ends and the result is empty (penalties cut short are
+// no better start than none).
+std::vector<double> start_penalties(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& graph,
+                                    const std::vector<int>& tour, const std::function<bool()>& stop = {});
 
 }  // namespace vigil::tsp
