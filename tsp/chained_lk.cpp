@@ -627,8 +627,17 @@ std::vector<int> start_tour(const CostFunction& cost, const std::vector<std::vec
                             const LkOptions& options, const Budget& budget) {
   std::vector<int> greedy = greedy_tour(cost, cand);
   if (!options.penalised_start) return greedy;
+  // Under a time limit the ascent must end by kStartShare of it. At its second step it goes on
+  // only if the time of one step (the first includes building the graph), times the steps left,
+  // would end it by then, so that a budget too short for it loses two steps, not the whole share.
+  int step = 0;
+  double first = 0;
   const std::vector<double> pi = start_penalties(cost, cand, greedy, [&] {
-    return budget.limit > 0 && budget.elapsed() > kStartShare * budget.limit;
+    if (budget.limit <= 0) return false;
+    const double now = budget.elapsed(), share = kStartShare * budget.limit;
+    if (++step == 1) first = now;
+    if (step == 2 && now + (now - first) * (kStartIterations - 2) > share) return true;
+    return now > share;
   });
   return pi.empty() ? greedy : penalised_greedy_tour(cost, cand, pi);
 }
