@@ -214,8 +214,8 @@ class TsplibEverySeed : public ::testing::TestWithParam<TsplibCase> {};
 // permutation, its length re-summed equals the reported one, it is never shorter than the
 // optimum nor longer than the stated gap bound, and, started from an explicit tour, it never
 // returns anything worse than that start. Bounds: berlin52 and eil101 reach the optimum on every
-// seed; rat195 reaches it on two of five (2328 = +0.215 % on the others, `bm_tsp --seed-spread 5
-// rat195`), bounded here by 0.5 %. The spread itself is the benchmark's output, not a test's.
+// seed; rat195 reaches it on four of five with the penalised start (two of five before; 2328 =
+// +0.215 % on the others, `bm_tsp --seed-spread 5 rat195`), bounded here by 0.5 %. The spread itself is the benchmark's output, not a test's.
 TEST_P(TsplibEverySeed, ValidAndWithinTheGapBound) {
   VIGIL_REQUIRE_SHARED(shared);
   const TsplibCase c = GetParam();

@@ -621,7 +621,7 @@ class Bound {
 
 // The start tour without a caller's (LkOptions::penalised_start): the greedy tour over the costs
 // c(i,j) + pi_i + pi_j of the candidate edges, pi from start_penalties, which puts the start
-// closer to the minimum 1-tree; the fragments are joined by plain costs. The greedy tour over c
+// closer to the minimum 1-tree (penalised_greedy_tour, neighbours.hpp). The greedy tour over c
 // steers that ascent, and is the start when penalised_start is off or the ascent is cut short.
 std::vector<int> start_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                             const LkOptions& options, const Budget& budget) {

@@ -51,9 +51,9 @@ struct LkOptions {
   // Without initial_tour: start from the greedy tour over the penalised costs c(i,j) + pi_i + pi_j
   // of kStartIterations steps of the bound's subgradient ascent (start_penalties, one_tree.hpp),
   // as LKH's start tours follow its penalised alpha-nearness (Helsgaun 2000); false: the plain
-  // greedy tour. With a time limit the ascent must end within kStartShare of it (judged from its
-  // first step's time), else the start is the plain greedy tour. Measured: README, "Fourteenth
-  // round: the penalised start".
+  // greedy tour. With a time limit the ascent must end within kStartShare of it (judged at its
+  // second step), else the start is the plain greedy tour. Measured: README, "Fourteenth round:
+  // the penalised start".
   bool penalised_start = true;
   // The tour is an array below this many nodes and a two-level list (tsp/two_level_tour.hpp) from
   // it on; <= 0 means kTwoLevelFrom, the measured crossing point.

@@ -32,7 +32,8 @@ std::vector<int> greedy_tour(const CostFunction& cost, const std::vector<std::ve
 
 // The greedy edge tour over the penalised costs c(i,j) + pi_i + pi_j of the candidate edges (node
 // penalties of a 1-tree ascent, tsp/one_tree.hpp: start_penalties); the fragments are then joined
-// as greedy_tour joins them, by plain costs. The start tour of chained LK (LkOptions::penalised_start).
+// as greedy_tour joins them (by plain costs; for callback costs through the lists, by their
+// penalised costs). The start tour of chained LK (LkOptions::penalised_start).
 std::vector<int> penalised_greedy_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
                                        const std::vector<double>& pi);
 

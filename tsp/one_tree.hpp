@@ -44,7 +44,7 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
 
 // The penalised start tour's iterations (LkOptions::penalised_start): half the bound's 300 on the
 // sparse graph, with half its period (the step halves after 8 iterations without a better value
-// instead of 15). Measured against the bound's full ascent and against 50 and 100 iterations in
+// instead of 15). Measured against the bound's full ascent and against 50 and 100 steps in
 // README, "Fourteenth round: the penalised start".
 inline constexpr int kStartIterations = 150;
 
