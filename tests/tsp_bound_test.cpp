@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/random.hpp"
+#include "tests/one_tree_oracle.hpp"
 #include "test_support.hpp"
 #include "tsp/held_karp.hpp"
 #include "tsp/one_tree.hpp"
@@ -62,29 +63,10 @@ TEST(OneTree, TsplibBoundsWithinTenPercent) {
 
 namespace {
 
-// The minimum 1-tree under c + pi over ALL pairs, by Prim written here (O(n^2)): the oracle for the
+// The minimum 1-tree under c + pi over ALL pairs (tests/one_tree_oracle.hpp): the oracle for the
 // bound's final exact evaluation, which for planar costs searches a grid instead of all pairs.
 double all_pairs_one_tree(const CostFunction& c, const std::vector<double>& pi) {
-  const int n = c.size();
-  std::vector<double> key(static_cast<std::size_t>(n), INFINITY);
-  std::vector<char> done(static_cast<std::size_t>(n), 0);
-  double total = 0;
-  key[1] = 0;
-  for (int step = 0; step < n - 1; ++step) {
-    int u = -1;
-    for (int v = 1; v < n; ++v)
-      if (!done[v] && (u < 0 || key[v] < key[u])) u = v;
-    done[u] = 1;
-    total += key[u];
-    for (int v = 1; v < n; ++v)
-      if (!done[v]) key[v] = std::min(key[v], c(u, v) + pi[u] + pi[v]);
-  }
-  std::vector<double> at0;
-  for (int v = 1; v < n; ++v) at0.push_back(c(0, v) + pi[0] + pi[v]);
-  std::sort(at0.begin(), at0.end());
-  double sum_pi = 0;
-  for (double p : pi) sum_pi += p;
-  return total + at0[0] + at0[1] - 2 * sum_pi;
+  return vigil::test::all_pairs_one_tree(c.size(), [&c](int i, int j) { return c(i, j); }, pi);
 }
 
 void expect_exact_final_tree(Metric metric, const std::vector<Point>& p, const std::string& what, bool planar = true) {

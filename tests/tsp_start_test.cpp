@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "common/random.hpp"
+#include "tests/one_tree_oracle.hpp"
 #include "tsp/chained_lk.hpp"
 #include "tsp/neighbours.hpp"
 #include "tsp/one_tree.hpp"
@@ -33,29 +34,10 @@ double nint_distance(const std::vector<Point>& p, int i, int j) {
   return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
 }
 
-// The minimum 1-tree of the complete graph under c + pi, minus 2 sum(pi): a lower bound on every
-// tour for any pi (node 0 special, Prim over all pairs of the others).
+// The minimum 1-tree of the complete graph under c + pi, minus 2 sum(pi), over the costs computed
+// here (tests/one_tree_oracle.hpp).
 double one_tree_value(const std::vector<Point>& p, const std::vector<double>& pi) {
-  const int n = static_cast<int>(p.size());
-  std::vector<double> key(static_cast<std::size_t>(n), INFINITY);
-  std::vector<char> done(static_cast<std::size_t>(n), 0);
-  double total = 0;
-  key[1] = 0;
-  for (int step = 0; step < n - 1; ++step) {
-    int u = -1;
-    for (int v = 1; v < n; ++v)
-      if (!done[v] && (u < 0 || key[v] < key[u])) u = v;
-    done[u] = 1;
-    total += key[u];
-    for (int v = 1; v < n; ++v)
-      if (!done[v]) key[v] = std::min(key[v], nint_distance(p, u, v) + pi[u] + pi[v]);
-  }
-  std::vector<double> at0;
-  for (int v = 1; v < n; ++v) at0.push_back(nint_distance(p, 0, v) + pi[0] + pi[v]);
-  std::sort(at0.begin(), at0.end());
-  double sum = 0;
-  for (double x : pi) sum += x;
-  return total + at0[0] + at0[1] - 2 * sum;
+  return vigil::test::all_pairs_one_tree(static_cast<int>(p.size()), [&p](int i, int j) { return nint_distance(p, i, j); }, pi);
 }
 
 double length_of(const std::vector<Point>& p, const std::vector<int>& tour) {
