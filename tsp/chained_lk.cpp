@@ -91,14 +91,26 @@ class ArrayTour {
 // generated ones) evaluated here, inline, by the same expression as CostFunction's, so every cost
 // and every tour is the same; any other metric through CostFunction. The call into CostFunction was
 // not inlined and took 13-16 % of the search (perf on fnl4461 and u20000).
+// With penalties pi (LkOptions::penalised_search) the cost is c(i,j) + pi_i + pi_j.
 class SearchCost {
  public:
-  explicit SearchCost(const CostFunction& cost)
-      : cost_(cost), points_(cost.metric() == Metric::Euc2D ? cost.points().data() : nullptr) {}
+  SearchCost(const CostFunction& cost, const std::vector<double>& pi)
+      : cost_(cost),
+        points_(cost.metric() == Metric::Euc2D ? cost.points().data() : nullptr),
+        pi_(pi.empty() ? nullptr : pi.data()) {}
 #if defined(__GNUC__)
   [[gnu::always_inline]]
 #endif
   double operator()(int i, int j) const {
+    const double c = plain(i, j);
+    return pi_ != nullptr ? c + pi_[i] + pi_[j] : c;
+  }
+
+ private:
+#if defined(__GNUC__)
+  [[gnu::always_inline]]
+#endif
+  double plain(int i, int j) const {
     if (points_ != nullptr) {
       const double dx = points_[i].x - points_[j].x, dy = points_[i].y - points_[j].y;
       // floor(r + 0.5) by truncation to an integer: the same value for r >= 0 (solve_tsp has
@@ -109,11 +121,10 @@ class SearchCost {
     }
     return cost_(i, j);
   }
-  const CostFunction& base() const { return cost_; }
 
- private:
   const CostFunction& cost_;
   const Point* points_;
+  const double* pi_;
 };
 
 // When the solve started, by the wall clock and by this process's CPU clock, and its time limit
@@ -132,9 +143,11 @@ struct Budget {
 template <class Tour>
 class ChainedLk {
  public:
+  // `pi` empty, or the penalties of a penalised search (its costs c + pi_i + pi_j, `cand` sorted
+  // by them; penalised_lists below).
   ChainedLk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand, const std::vector<int>& start,
-            const LkOptions& options)
-      : d_(cost),
+            const LkOptions& options, const std::vector<double>& pi = {})
+      : d_(cost, pi),
         cand_(cand),
         tour_(start),
         n_(cost.size()),
@@ -143,11 +156,14 @@ class ChainedLk {
         or_opt_(options.or_opt),
         rng_(options.seed),
         queued_(static_cast<std::size_t>(n_), 0) {
-    length_ = tour_length(cost, start);
+    // Every tour's penalised length is its length plus 2 sum(pi); exact when pi is quantised
+    // (quantised_penalties) and the costs integral.
+    for (double p : pi) offset_ += 2 * p;
+    length_ = tour_length(cost, start) + offset_;
     eps_ = 1e-9 * std::max(1.0, length_ / n_);
   }
 
-  double length() const { return length_; }
+  double length() const { return length_ - offset_; }
   std::vector<int> order() const { return tour_.order(); }
   // An end for the search (the caller's time limit): the queue stops being worked once it has
   // passed. Every move applied so far shortened the tour, so the tour stays valid.
@@ -236,7 +252,7 @@ class ChainedLk {
 
   // An Or-opt move of a segment ending at t1 (tsp/or_opt.hpp), when LK found nothing.
   bool or_opt(int t1) {
-    const double gain = or_opt_move(tour_, d_.base(), cand_, t1, 3, eps_, [&](int a, int b) { flip(a, b); }, ends_);
+    const double gain = or_opt_move(tour_, d_, cand_, t1, 3, eps_, [&](int a, int b) { flip(a, b); }, ends_);
     if (gain <= 0) return false;
     length_ -= gain;
     for (int v : ends_) push(v);
@@ -476,7 +492,8 @@ class ChainedLk {
   bool or_opt_;
   std::vector<int> ends_;
   Rng rng_;
-  double length_ = 0;
+  double length_ = 0;  // under the search's costs d_
+  double offset_ = 0;  // 2 sum(pi): length_ minus the tour's length
   double eps_ = 0;
   std::vector<char> queued_;
   std::vector<int> queue_;
@@ -622,32 +639,67 @@ class Bound {
 // The start tour without a caller's (LkOptions::penalised_start): the greedy tour over the costs
 // c(i,j) + pi_i + pi_j of the candidate edges, pi from start_penalties, which puts the start
 // closer to the minimum 1-tree (penalised_greedy_tour, neighbours.hpp). The greedy tour over c
-// steers that ascent, and is the start when penalised_start is off or the ascent is cut short.
-std::vector<int> start_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                            const LkOptions& options, const Budget& budget) {
+// steers that ascent, and is the start when penalised_start is off or the ascent is cut short
+// (pi then empty).
+struct StartTour {
+  std::vector<int> order;
+  std::vector<double> pi;
+};
+
+StartTour start_tour(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
+                     const LkOptions& options, const Budget& budget) {
   std::vector<int> greedy = greedy_tour(cost, cand);
-  if (!options.penalised_start) return greedy;
+  if (!options.penalised_start) return {std::move(greedy), {}};
   // Under a time limit the ascent must end by kStartShare of it. At its second step it goes on
   // only if the time of one step (the first includes building the graph), times the steps left,
   // would end it by then, so that a budget too short for it loses two steps, not the whole share.
   int step = 0;
   double first = 0;
-  const std::vector<double> pi = start_penalties(cost, cand, greedy, [&] {
+  std::vector<double> pi = start_penalties(cost, cand, greedy, [&] {
     if (budget.limit <= 0) return false;
     const double now = budget.elapsed(), share = kStartShare * budget.limit;
     if (++step == 1) first = now;
     if (step == 2 && now + (now - first) * (kStartIterations - 2) > share) return true;
     return now > share;
   });
-  return pi.empty() ? greedy : penalised_greedy_tour(cost, cand, pi);
+  if (pi.empty()) return {std::move(greedy), {}};
+  std::vector<int> order = penalised_greedy_tour(cost, cand, pi);
+  return {std::move(order), std::move(pi)};
+}
+
+// The penalties rounded to multiples of a power of two s small enough that n costs of up to
+// max_cost_bound + 2 max |pi| stay below 2^50 s: then every penalised cost, every LK gain (a sum
+// of a few hundred of them) and every tour's penalised length is a multiple of s below 2^53 s,
+// computed exactly in doubles when the costs are integral, as LKH keeps its pi integral (scaled
+// by its PRECISION). The rounding moves each pi_i by at most s / 2, far below any cost step that
+// matters (s = 2^-18 on u2000).
+std::vector<double> quantised_penalties(const CostFunction& cost, std::vector<double> pi) {
+  double largest = 0;
+  for (double p : pi) largest = std::max(largest, std::abs(p));
+  const double total = static_cast<double>(cost.size()) * (max_cost_bound(cost) + 2 * largest);
+  const double s = std::ldexp(1.0, std::ilogb(std::max(total, 1.0)) + 1 - 50);
+  for (double& p : pi) p = s * std::nearbyint(p / s);
+  return pi;
+}
+
+// The candidate lists under the penalised costs c(i,j) + pi_i + pi_j, each sorted by them (then
+// by node): the search stops scanning a list at the first candidate without gain.
+std::vector<std::vector<Neighbour>> penalised_lists(std::vector<std::vector<Neighbour>> cand, const std::vector<double>& pi) {
+  for (std::size_t i = 0; i < cand.size(); ++i) {
+    for (Neighbour& nb : cand[i]) nb.cost += pi[i] + pi[static_cast<std::size_t>(nb.node)];
+    std::sort(cand[i].begin(), cand[i].end(),
+              [](const Neighbour& a, const Neighbour& b) { return a.cost < b.cost || (a.cost == b.cost && a.node < b.node); });
+  }
+  return cand;
 }
 
 // The kicks loop over one tour representation; returns the final order and counts the kicks.
 template <class Tour>
 std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
                            const std::vector<int>& initial, const LkOptions& options, const Budget& budget,
-                           const FirstPass& first_pass, long long& kicks_done, double& search_length) {
-  ChainedLk<Tour> lk(cost, cand, initial, options);
+                           const FirstPass& first_pass, long long& kicks_done, double& search_length,
+                           const std::vector<double>& pi) {
+  ChainedLk<Tour> lk(cost, cand, initial, options, pi);
   // The time limit counts from the solve's start, so it covers the candidate lists and the start
   // tour as well as the search.
   lk.set_budget(budget);
@@ -679,11 +731,20 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
                      const LkOptions& options, Budget budget, const FirstPass& first_pass) {
   const int n = cost.size();
   TspResult result;
-  std::vector<int> initial = is_permutation_of(options.initial_tour, n) ? options.initial_tour : start_tour(cost, cand, options, budget);
+  StartTour start = is_permutation_of(options.initial_tour, n) ? StartTour{options.initial_tour, {}}
+                                                                : start_tour(cost, cand, options, budget);
+  // The penalised search (LkOptions::penalised_search) over the start's penalties.
+  std::vector<double> pi;
+  std::vector<std::vector<Neighbour>> penalised;
+  if (options.penalised_search && !start.pi.empty()) {
+    pi = quantised_penalties(cost, std::move(start.pi));
+    penalised = penalised_lists(cand, pi);
+  }
+  const auto& lists = pi.empty() ? cand : penalised;
   const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;
   const std::vector<int> order =
-      n >= from ? run_chain<TwoLevelTour>(cost, cand, initial, options, budget, first_pass, result.kicks, result.search_length)
-                : run_chain<ArrayTour>(cost, cand, initial, options, budget, first_pass, result.kicks, result.search_length);
+      n >= from ? run_chain<TwoLevelTour>(cost, lists, start.order, options, budget, first_pass, result.kicks, result.search_length, pi)
+                : run_chain<ArrayTour>(cost, lists, start.order, options, budget, first_pass, result.kicks, result.search_length, pi);
   result.order = rotate_to_zero(order);
   if (!is_permutation_of(result.order, n)) throw std::logic_error("solve_tsp: chained LK returned a non-tour");
   result.length = tour_length(cost, result.order);
