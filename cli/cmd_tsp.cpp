@@ -30,13 +30,14 @@ int run_tsp(const Args& args) {
                    "became the defaults the lists were 10, 2 and one-way)")(
         "greedy-start", "start from the plain greedy tour instead of the greedy tour over the penalised costs of "
                         "150 subgradient steps (the default since the fourteenth round; README)")(
-        "penalised-search", "search over the penalised costs c + pi_i + pi_j of the penalised start (LKH's transformed costs)")(
+        "plain-search", "search over the plain costs instead of the penalised costs c + pi_i + pi_j of the penalised "
+                        "start (the default since the fifteenth round; README)")(
         "no-bound", "skip the 1-tree lower bound")("json", "print JSON (includes the tour)")(
         "output,o", po::value<std::string>(), "write the tour as a TSPLIB .tour file");
     po::positional_options_description positional;
     positional.add("file", 1);
     po::variables_map vm;
-    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--mak-morton-from L] [--neighbours K] [--quadrant Q] [--one-way] [--greedy-start] [--penalised-search] [--no-bound] [--json] [-o TOUR]", options,
+    if (!parse_args(args, "vigil tsp FILE.tsp [--seed S] [--time-limit T [--cpu-clock]] [--kicks K] [--mak-morton-from L] [--neighbours K] [--quadrant Q] [--one-way] [--greedy-start] [--plain-search] [--no-bound] [--json] [-o TOUR]", options,
                     positional, vm))
       return 0;
     const double time_limit = vm["time-limit"].as<double>();
@@ -67,7 +68,7 @@ int run_tsp(const Args& args) {
     lk.quadrant = quadrant;
     lk.symmetric_candidates = vm.count("one-way") == 0;
     lk.penalised_start = vm.count("greedy-start") == 0;
-    lk.penalised_search = vm.count("penalised-search") > 0;
+    lk.penalised_search = vm.count("plain-search") == 0;
     lk.cpu_clock = vm.count("cpu-clock") > 0;
     const tsp::TspResult r = tsp::solve_tsp(inst.cost, lk);
     if (vm.count("output"))

@@ -156,6 +156,10 @@ TEST(PenalisedStart, TheSolverStartsFromIt) {
     o.seed = 2;
     o.kicks = kicks;
     o.lower_bound = false;
+    // Over the plain costs, so that the solves from the option and from the tour given differ only
+    // in where they start: a given tour brings no penalties to search over (the penalised search:
+    // tests/tsp_penalised_search_test.cpp).
+    o.penalised_search = false;
     LkOptions given = o, plain = o, greedy_given = o, callback_given = o;
     given.initial_tour = start;
     plain.penalised_start = false;

@@ -161,11 +161,13 @@ void expect_every_claimed_gain_real(int n, std::uint64_t points_seed, const std:
   for (int from : mak_morton_levels) {
     for (int two_level_from : {13, 1 << 30}) {
       for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+        // Over the penalised costs (the default) on odd seeds, the plain ones on even seeds.
         LkOptions o;
         o.lower_bound = false;
         o.two_level_from = two_level_from;
         o.seed = seed;
         o.mak_morton_from = from;
+        o.penalised_search = seed % 2 == 1;
         const TspResult r = solve_tsp(cost, o);
         ASSERT_TRUE(is_permutation_of(r.order, n));
         EXPECT_DOUBLE_EQ(r.length, tour_length(cost, r.order));

@@ -57,10 +57,12 @@ struct LkOptions {
   bool penalised_start = true;
   // Search over the penalised costs c(i,j) + pi_i + pi_j of that start's pi, as LKH searches
   // over its transformed costs (LKH's CreateCandidateSet adds Pi to every cost after the ascent;
-  // Helsgaun 2000). Every tour's length moves by the same 2 sum(pi), so the tours compared are
-  // ordered the same; what changes is which moves LK's gain criterion admits and the order of the
-  // candidates. Only with the penalised start, and only when its ascent ran.
-  bool penalised_search = false;
+  // Helsgaun 2000). Every tour's length moves by the same 2 sum(pi), so every move gains the same
+  // and the kicks keep the same tours; what changes is which moves LK's gain criterion (every
+  // partial sum positive) admits and the order in which the candidates are tried. Only with the
+  // penalised start, and only when its ascent ran; false: the plain costs. Measured: README,
+  // "Fifteenth round: the penalised search".
+  bool penalised_search = true;
   // The tour is an array below this many nodes and a two-level list (tsp/two_level_tour.hpp) from
   // it on; <= 0 means kTwoLevelFrom, the measured crossing point.
   int two_level_from = 0;
