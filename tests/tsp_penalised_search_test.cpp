@@ -1,8 +1,9 @@
 // The penalised search (LkOptions::penalised_search): LK over c(i,j) + pi_i + pi_j of the
 // penalised start's pi. Every claimed gain is exact on integral costs, up to costs of 1e9, on the
 // array and on the two-level list (lengths re-summed here with TSPLIB's rounding written out
-// again); the tours are optimal on small instances (a Held-Karp recursion written here); and the
-// option changes the search (the same start gives another first local optimum).
+// again), and the search is the plain one where costs are too large for that; the tours are
+// optimal on small instances (a Held-Karp recursion written here); and the option changes the
+// search (the same start gives another first local optimum).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -82,6 +83,18 @@ TEST(PenalisedSearch, EveryClaimedGainIsExact) {
       }
     }
   }
+}
+
+// Where n costs could add up to 2^50 (here 900 costs of up to 1.4e12) the penalised sums could
+// leave the doubles' exact range: the search is the plain one.
+TEST(PenalisedSearch, PlainWhereThePenalisedSumsCouldBeInexact) {
+  const std::vector<Point> p = uniform_points(900, 12, 1e12);
+  const CostFunction cost(Metric::Euc2D, p);
+  LkOptions plain = penalised(3);
+  plain.penalised_search = false;
+  const TspResult a = solve_tsp(cost, penalised(3)), b = solve_tsp(cost, plain);
+  EXPECT_EQ(a.order, b.order);
+  EXPECT_EQ(a.search_length, resummed(p, a.order));
 }
 
 // Callback costs without rounding (not integral): the gains are exact only up to rounding, which

@@ -670,14 +670,16 @@ StartTour start_tour(const CostFunction& cost, const std::vector<std::vector<Nei
 // The penalties rounded to multiples of a power of two s small enough that n costs of up to
 // max_cost_bound + 2 max |pi| stay below 2^50 s: then every penalised cost, every LK gain (a sum
 // of a few hundred of them) and every tour's penalised length is a multiple of s below 2^53 s,
-// computed exactly in doubles when the costs are integral, as LKH keeps its pi integral (scaled
-// by its PRECISION). The rounding moves each pi_i by at most s / 2, far below any cost step that
-// matters (s = 2^-18 on u2000).
+// computed exactly in doubles when the costs are integral (multiples of s, as s <= 1 is required),
+// as LKH keeps its pi integral (scaled by its PRECISION). The rounding moves each pi_i by at most
+// s / 2, far below any cost step that matters (s = 2^-18 on u2000). Empty (the plain search) when
+// s would exceed 1: n costs of 2^50 in all, far beyond any tour of metres or TSPLIB's.
 std::vector<double> quantised_penalties(const CostFunction& cost, std::vector<double> pi) {
   double largest = 0;
   for (double p : pi) largest = std::max(largest, std::abs(p));
   const double total = static_cast<double>(cost.size()) * (max_cost_bound(cost) + 2 * largest);
   const double s = std::ldexp(1.0, std::ilogb(std::max(total, 1.0)) + 1 - 50);
+  if (!(s <= 1)) return {};
   for (double& p : pi) p = s * std::nearbyint(p / s);
   return pi;
 }
@@ -738,7 +740,7 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
   std::vector<std::vector<Neighbour>> penalised;
   if (options.penalised_search && !start.pi.empty()) {
     pi = quantised_penalties(cost, std::move(start.pi));
-    penalised = penalised_lists(cand, pi);
+    if (!pi.empty()) penalised = penalised_lists(cand, pi);
   }
   const auto& lists = pi.empty() ? cand : penalised;
   const int from = options.two_level_from > 0 ? options.two_level_from : kTwoLevelFrom;

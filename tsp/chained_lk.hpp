@@ -1,6 +1,7 @@
 // Chained Lin-Kernighan for the symmetric TSP, after Applegate, Cook and Rohe, "Chained
 // Lin-Kernighan for large traveling salesman problems" (2003), i.e. Concorde's linkern:
-// LK moves (Lin and Kernighan 1973) repaired by double-bridge kicks placed near each other.
+// LK moves (Lin and Kernighan 1973) repaired by double-bridge kicks placed near each other;
+// started from, and searching over, the penalised costs of a short 1-tree ascent, as LKH does.
 #pragma once
 
 #include <cstdint>

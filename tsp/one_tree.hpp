@@ -48,7 +48,8 @@ OneTreeBound one_tree_bound(const CostFunction& cost, const OneTreeOptions& opti
 // README, "Fourteenth round: the penalised start".
 inline constexpr int kStartIterations = 150;
 
-// Node penalties pi for a start tour: kStartIterations steps of the bound's subgradient ascent
+// Node penalties pi for a start tour and for the search's costs (LkOptions::penalised_start,
+// penalised_search): kStartIterations steps of the bound's subgradient ascent
 // over `graph` (closed under symmetry here, with the edges of `tour` added), steered by `tour`'s
 // length. Only the iterations: no exact 1-tree follows, so its value is no bound, and the
 // penalties are those of the best 1-tree met on that graph. `graph` may be any candidate lists,
