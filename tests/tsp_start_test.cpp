@@ -99,14 +99,21 @@ TEST(StartPenalties, RaiseTheCompleteGraphsOneTree) {
   }
 }
 
-TEST(StartPenalties, EmptyWhenStoppedAndZeroForTinyInstances) {
+// Stopped after its kStartMinIterations-th 1-tree, the ascent gives the penalties of the best of
+// those: a 1-tree of the complete graph above the plain one and below the full ascent's. (After
+// five the best is still the plain one here: the first steps overshoot.)
+TEST(StartPenalties, StoppedEarlyAndZeroForTinyInstances) {
   const std::vector<Point> p = uniform_points(200, 4);
   const CostFunction cost(Metric::Euc2D, p);
   const auto cand = symmetric_closure(candidate_lists(cost, 8, 2));
   const std::vector<int> greedy = greedy_tour(cost, cand);
   int asked = 0;
-  EXPECT_TRUE(start_penalties(cost, cand, greedy, [&] { return ++asked >= 5; }).empty());
-  EXPECT_EQ(asked, 5);
+  const std::vector<double> cut = start_penalties(cost, cand, greedy, [&] { return ++asked >= kStartMinIterations; });
+  EXPECT_EQ(asked, kStartMinIterations);
+  ASSERT_EQ(cut.size(), p.size());
+  const double plain = one_tree_value(p, std::vector<double>(p.size(), 0.0));
+  EXPECT_GT(one_tree_value(p, cut), plain);
+  EXPECT_LT(one_tree_value(p, cut), one_tree_value(p, start_penalties(cost, cand, greedy)));
   const std::vector<Point> three = {{0, 0}, {1, 0}, {0, 1}};
   const CostFunction small(Metric::Euc2D, three);
   EXPECT_EQ(start_penalties(small, symmetric_closure(candidate_lists(small, 2, 0)), {0, 1, 2}),

@@ -650,18 +650,22 @@ StartTour start_tour(const CostFunction& cost, const std::vector<std::vector<Nei
                      const LkOptions& options, const Budget& budget) {
   std::vector<int> greedy = greedy_tour(cost, cand);
   if (!options.penalised_start) return {std::move(greedy), {}};
-  // Under a time limit the ascent must end by kStartShare of it. At its second step it goes on
-  // only if the time of one step (the first includes building the graph), times the steps left,
-  // would end it by then, so that a budget too short for it loses two steps, not the whole share.
+  // Under a time limit the ascent must end by kStartShare of it. At its second step it stops if
+  // the time of one step (the first includes building the graph), times the steps to
+  // kStartMinIterations, would overrun that share, so that a budget too short for it loses two
+  // steps, not the whole share. Otherwise it runs until the share is spent, and its penalties are
+  // used if it got to kStartMinIterations steps (the prediction may be wrong).
   int step = 0;
   double first = 0;
+  bool cut = false;
   std::vector<double> pi = start_penalties(cost, cand, greedy, [&] {
     if (budget.limit <= 0) return false;
     const double now = budget.elapsed(), share = kStartShare * budget.limit;
     if (++step == 1) first = now;
-    if (step == 2 && now + (now - first) * (kStartIterations - 2) > share) return true;
-    return now > share;
+    if (step == 2 && now + (now - first) * (kStartMinIterations - 2) > share) return cut = true;
+    return cut = now > share;
   });
+  if (cut && step < kStartMinIterations) pi.clear();
   if (pi.empty()) return {std::move(greedy), {}};
   std::vector<int> order = penalised_greedy_tour(cost, cand, pi);
   return {std::move(order), std::move(pi)};

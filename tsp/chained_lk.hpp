@@ -9,6 +9,7 @@
 
 #include "tsp/distance_matrix.hpp"
 #include "tsp/neighbours.hpp"
+#include "tsp/one_tree.hpp"
 
 namespace vigil::tsp {
 
@@ -52,8 +53,9 @@ struct LkOptions {
   // Without initial_tour: start from the greedy tour over the penalised costs c(i,j) + pi_i + pi_j
   // of kStartIterations steps of the bound's subgradient ascent (start_penalties, one_tree.hpp),
   // as LKH's start tours follow its penalised alpha-nearness (Helsgaun 2000); false: the plain
-  // greedy tour. With a time limit the ascent must end within kStartShare of it (judged at its
-  // second step), else the start is the plain greedy tour. Measured: README, "Fourteenth round:
+  // greedy tour. With a time limit the ascent must end within kStartShare of it; cut short there,
+  // its penalties are used if it got to kStartMinIterations steps, else the start is the plain
+  // greedy tour (judged first at its second step). Measured: README, "Fourteenth round:
   // the penalised start".
   bool penalised_start = true;
   // Search over the penalised costs c(i,j) + pi_i + pi_j of that start's pi, as LKH searches
@@ -79,6 +81,12 @@ inline constexpr int kTwoLevelFrom = 2000;
 
 // The share of a time limit the penalised start's ascent may spend (LkOptions::penalised_start).
 inline constexpr double kStartShare = 0.1;
+// The fewest ascent steps whose penalties a time-limited start uses when the share ends the ascent
+// before its kStartIterations (150), a sixth of them. Measured at 2 s of CPU (README, "Fifteenth
+// round", the cut ascent): the tours of u20000 and c20000, where 6-7 steps fit, got 0.04-0.07 %
+// longer with those penalties than from the greedy start; u10000 (42 steps), c10000 (57),
+// fnl4461, u5000 and c5000 (126-145) got 0.05-0.15 % shorter.
+inline constexpr int kStartMinIterations = kStartIterations / 6;
 
 struct TspResult {
   std::vector<int> order;    // closed tour as a permutation of 0..n-1, starting at node 0

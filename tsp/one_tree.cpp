@@ -419,10 +419,8 @@ std::vector<double> start_penalties(const CostFunction& cost, const std::vector<
   const int n = cost.size();
   if (n <= 3) return std::vector<double>(static_cast<std::size_t>(n), 0.0);
   SparseOneTree sparse_one_tree(iteration_graph(cost, graph, tour));
-  bool stopped = false;
   const Ascent ascent = ascend(cost, sparse_one_tree, tour_length(cost, tour), kStartIterations,
-                               (bound_period(n) + 1) / 2, [&] { return stopped = stop && stop(); });
-  if (stopped) return {};
+                               (bound_period(n) + 1) / 2, [&] { return stop && stop(); });
   return ascent.best_pi;
 }
 

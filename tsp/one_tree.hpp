@@ -53,9 +53,10 @@ inline constexpr int kStartIterations = 150;
 // over `graph` (closed under symmetry here, with the edges of `tour` added), steered by `tour`'s
 // length. Only the iterations: no exact 1-tree follows, so its value is no bound, and the
 // penalties are those of the best 1-tree met on that graph. `graph` may be any candidate lists,
-// so that callback costs are asked for those edges and the tour's only. `stop` is asked before
-// every step; once it says yes the ascent ends and the result is empty (penalties cut short are
-// no better start than none).
+// so that callback costs are asked for those edges and the tour's only. `stop` is asked after
+// every 1-tree (the k-th ask follows the k-th); once it says yes the ascent ends, with the
+// penalties of the best 1-tree met so far (the caller decides whether so few steps are worth
+// using: LkOptions::penalised_start).
 std::vector<double> start_penalties(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& graph,
                                     const std::vector<int>& tour, const std::function<bool()>& stop = {});
 

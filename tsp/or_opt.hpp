@@ -15,8 +15,9 @@ namespace vigil::tsp {
 // Finds the best improving Or-opt move of a segment that has t1 as one end (at most `max_len`
 // nodes, extending forward or backward from t1) and applies it with at most three calls
 // flip(a, b), each meaning tour.reverse_path(a, b). Returns the gain (the tour got shorter by
-// exactly this much under `cost`, a CostFunction or any cost(i, j) callable), 0 when no move gains more than eps; `ends` receives the nodes
-// whose tour edges changed.
+// exactly this much under `cost`, a CostFunction or any cost(i, j) callable such as the solver's
+// penalised costs), 0 when no move gains more than eps; `ends` receives the nodes whose tour
+// edges changed.
 template <class Tour, class Cost, class Flip>
 double or_opt_move(const Tour& tour, const Cost& cost, const std::vector<std::vector<Neighbour>>& cand, int t1,
                    int max_len, double eps, Flip&& flip, std::vector<int>& ends) {
