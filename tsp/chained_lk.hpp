@@ -82,10 +82,11 @@ inline constexpr int kTwoLevelFrom = 2000;
 // The share of a time limit the penalised start's ascent may spend (LkOptions::penalised_start).
 inline constexpr double kStartShare = 0.1;
 // The fewest ascent steps whose penalties a time-limited start uses when the share ends the ascent
-// before its kStartIterations (150), a sixth of them. Measured at 2 s of CPU (README, "Fifteenth
-// round", the cut ascent): the tours of u20000 and c20000, where 6-7 steps fit, got 0.04-0.07 %
-// longer with those penalties than from the greedy start; u10000 (42 steps), c10000 (57),
-// fnl4461, u5000 and c5000 (126-145) got 0.05-0.15 % shorter.
+// before its kStartIterations (150), a sixth of them. The first steps overshoot: after five the
+// best 1-tree is often still the plain one (tests/tsp_start_test.cpp). Measured at 2 s of CPU
+// (README, "Fifteenth round", the cut ascent): spending the share on the 6-7 steps that fit on
+// u20000 and c20000 made their tours 0.04-0.07 % longer than the greedy start's; the penalties of
+// u10000 (42 steps), c10000 (57), fnl4461, u5000 and c5000 (126-145) made them 0.05-0.15 % shorter.
 inline constexpr int kStartMinIterations = kStartIterations / 6;
 
 struct TspResult {
