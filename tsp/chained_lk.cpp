@@ -639,8 +639,8 @@ class Bound {
 // The start tour without a caller's (LkOptions::penalised_start): the greedy tour over the costs
 // c(i,j) + pi_i + pi_j of the candidate edges, pi from start_penalties, which puts the start
 // closer to the minimum 1-tree (penalised_greedy_tour, neighbours.hpp). The greedy tour over c
-// steers that ascent, and is the start when penalised_start is off or the ascent is cut short
-// (pi then empty).
+// steers that ascent, and is the start when penalised_start is off or a time limit cuts the
+// ascent short before kStartMinIterations steps (pi then empty).
 struct StartTour {
   std::vector<int> order;
   std::vector<double> pi;
