@@ -517,12 +517,14 @@ std::vector<int> rotate_to_zero(std::vector<int> order) {
 // Called once with the tour after the first LK pass, before the first kick (order, length).
 using FirstPass = std::function<void(const std::vector<int>&, double)>;
 
+// `largest` is solve_tsp's max_cost_bound of the costs (for a matrix a scan of all n^2 of them,
+// so it is computed once and passed on).
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Budget budget);
+                     const LkOptions& options, Budget budget, double largest);
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Budget budget, const FirstPass& first_pass);
+                     const LkOptions& options, Budget budget, double largest, const FirstPass& first_pass);
 TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& groups, const LkOptions& options,
-                           const Budget& budget);
+                           const Budget& budget, double largest);
 
 // The candidate lists of solve_tsp(cost, options): LkOptions' neighbours and quadrant, closed
 // under symmetry unless the options say one-way.
@@ -554,8 +556,8 @@ TspResult solve_tsp(const CostFunction& cost, const LkOptions& options) {
     return result;
   }
   const CoincidentNodes groups = coincident_nodes(cost);
-  if (groups.reduced()) return solve_coincident(cost, groups, options, budget);
-  return chained_lk(cost, default_candidates(cost, options), options, budget);
+  if (groups.reduced()) return solve_coincident(cost, groups, options, budget, largest);
+  return chained_lk(cost, default_candidates(cost, options), options, budget, largest);
 }
 
 TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& candidates,
@@ -571,7 +573,7 @@ TspResult solve_tsp(const CostFunction& cost, const std::vector<std::vector<Neig
   if (!(largest <= max_cost(n)))
     throw std::invalid_argument("solve_tsp: a cost of up to " + std::to_string(largest) +
                                 " exceeds the solver's limit 2^53 / n = " + std::to_string(max_cost(n)));
-  return chained_lk(cost, candidates, options, budget);
+  return chained_lk(cost, candidates, options, budget, largest);
 }
 
 namespace {
@@ -672,16 +674,16 @@ StartTour start_tour(const CostFunction& cost, const std::vector<std::vector<Nei
 }
 
 // The penalties rounded to multiples of a power of two s small enough that n costs of up to
-// max_cost_bound + 2 max |pi| stay below 2^50 s: then every penalised cost, every LK gain (a sum
+// `largest` (max_cost_bound) + 2 max |pi| stay below 2^50 s: then every penalised cost, every LK gain (a sum
 // of a few hundred of them) and every tour's penalised length is a multiple of s below 2^53 s,
 // computed exactly in doubles when the costs are integral (multiples of s, as s <= 1 is required),
 // as LKH keeps its pi integral (scaled by its PRECISION). The rounding moves each pi_i by at most
 // s / 2, far below any cost step that matters (s = 2^-18 on u2000). Empty (the plain search) when
 // s would exceed 1: n costs of 2^50 in all, far beyond any tour of metres or TSPLIB's.
-std::vector<double> quantised_penalties(const CostFunction& cost, std::vector<double> pi) {
-  double largest = 0;
-  for (double p : pi) largest = std::max(largest, std::abs(p));
-  const double total = static_cast<double>(cost.size()) * (max_cost_bound(cost) + 2 * largest);
+std::vector<double> quantised_penalties(double largest, std::vector<double> pi) {
+  double largest_pi = 0;
+  for (double p : pi) largest_pi = std::max(largest_pi, std::abs(p));
+  const double total = static_cast<double>(pi.size()) * (largest + 2 * largest_pi);
   const double s = std::ldexp(1.0, std::ilogb(std::max(total, 1.0)) + 1 - 50);
   if (!(s <= 1)) return {};
   for (double& p : pi) p = s * std::nearbyint(p / s);
@@ -723,18 +725,18 @@ std::vector<int> run_chain(const CostFunction& cost, const std::vector<std::vect
 
 // Chained LK from the greedy tour (or the caller's) over candidate lists `cand`, then the bound.
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Budget budget) {
+                     const LkOptions& options, Budget budget, double largest) {
   Bound bound(cost, options);
   LkOptions search = options;
   search.lower_bound = false;
-  TspResult result = chained_lk(cost, cand, search, budget, bound.first_pass_hook());
+  TspResult result = chained_lk(cost, cand, search, budget, largest, bound.first_pass_hook());
   bound.finish(result);
   return result;
 }
 
 // The search alone (options.lower_bound is not looked at), telling `first_pass` its first tour.
 TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Neighbour>>& cand,
-                     const LkOptions& options, Budget budget, const FirstPass& first_pass) {
+                     const LkOptions& options, Budget budget, double largest, const FirstPass& first_pass) {
   const int n = cost.size();
   TspResult result;
   StartTour start = is_permutation_of(options.initial_tour, n) ? StartTour{options.initial_tour, {}}
@@ -743,7 +745,7 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
   std::vector<double> pi;
   std::vector<std::vector<Neighbour>> penalised;
   if (options.penalised_search && !start.pi.empty()) {
-    pi = quantised_penalties(cost, std::move(start.pi));
+    pi = quantised_penalties(largest, std::move(start.pi));
     if (!pi.empty()) penalised = penalised_lists(cand, pi);
   }
   const auto& lists = pi.empty() ? cand : penalised;
@@ -767,8 +769,10 @@ TspResult chained_lk(const CostFunction& cost, const std::vector<std::vector<Nei
 // tour (triangle inequality), but TSPLIB's rounded costs can break that by at most 1 per copy.
 // The kicks default to one per point (linkern's n of the instance searched); the bound is the
 // full instance's.
+// The reduced points have the same bounding box, so `largest` (cost's) bounds their costs as
+// tightly as their own max_cost_bound would.
 TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& groups, const LkOptions& options,
-                           const Budget& budget) {
+                           const Budget& budget, double largest) {
   const int n = cost.size();
   const CostFunction reduced(cost.metric(), groups.points);
   LkOptions o = options;
@@ -780,7 +784,7 @@ TspResult solve_coincident(const CostFunction& cost, const CoincidentNodes& grou
     inner.order = held_karp(reduced).order;
     inner.search_length = tour_length(reduced, inner.order);
   } else {
-    inner = chained_lk(reduced, default_candidates(reduced, o), o, budget, bound.first_pass_hook(&groups));
+    inner = chained_lk(reduced, default_candidates(reduced, o), o, budget, largest, bound.first_pass_hook(&groups));
   }
   TspResult result;
   result.order = rotate_to_zero(expand_tour(groups, inner.order));
