@@ -1,6 +1,7 @@
 // Coincident nodes (tsp/coincident.hpp): the grouping against a pairwise comparison of the
 // coordinates, and solve_tsp on instances with copies against lengths and optima computed here
-// (TSPLIB's EUC_2D rounding written out again, brute force over the distinct points).
+// (TSPLIB's EUC_2D rounding written out in tests/euc2d_oracle.hpp, brute force over the distinct
+// points).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <numeric>
 
 #include "common/random.hpp"
+#include "tests/euc2d_oracle.hpp"
 #include "tsp/chained_lk.hpp"
 #include "tsp/coincident.hpp"
 #include "tsp/held_karp.hpp"
@@ -17,15 +19,7 @@ namespace {
 
 using namespace vigil::tsp;
 
-double euc2d(const Point& a, const Point& b) {
-  return std::floor(std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)) + 0.5);
-}
-
-double resummed(const std::vector<Point>& p, const std::vector<int>& order) {
-  double sum = 0;
-  for (std::size_t k = 0; k < order.size(); ++k) sum += euc2d(p[order[k]], p[order[(k + 1) % order.size()]]);
-  return sum;
-}
+using vigil::test::resummed;  // TSPLIB's EUC_2D, written in tests/euc2d_oracle.hpp
 
 // Every point's nodes form one run of the cycle: the number of tour edges between different
 // points equals the number of distinct points (when there are at least two).

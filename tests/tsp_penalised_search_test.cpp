@@ -1,9 +1,9 @@
 // The penalised search (LkOptions::penalised_search): LK over c(i,j) + pi_i + pi_j of the
 // penalised start's pi. Every claimed gain is exact on integral costs, up to costs of 1e9, on the
-// array and on the two-level list (lengths re-summed here with TSPLIB's rounding written out
-// again), and the search is the plain one where costs are too large for that; the tours are
-// optimal on small instances (a Held-Karp recursion written here); and the option changes the
-// search (the same start gives another first local optimum).
+// array and on the two-level list (lengths re-summed with TSPLIB's rounding written out in
+// tests/euc2d_oracle.hpp), and the search is the plain one where costs are too large for that;
+// the tours are optimal on small instances (a Held-Karp recursion written here); and the option
+// changes the search (the same start gives another first local optimum).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,30 +11,16 @@
 #include <limits>
 #include <vector>
 
-#include "common/random.hpp"
+#include "tests/euc2d_oracle.hpp"
 #include "tsp/chained_lk.hpp"
 
 namespace {
 
 using namespace vigil::tsp;
 
-std::vector<Point> uniform_points(int n, std::uint64_t seed, double side) {
-  vigil::Rng rng(seed);
-  std::vector<Point> p(static_cast<std::size_t>(n));
-  for (auto& q : p) q = {std::floor(rng.uniform(0, side)), std::floor(rng.uniform(0, side))};
-  return p;
-}
-
-double nint_distance(const std::vector<Point>& p, int i, int j) {
-  const double dx = p[i].x - p[j].x, dy = p[i].y - p[j].y;
-  return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
-}
-
-double resummed(const std::vector<Point>& p, const std::vector<int>& tour) {
-  double L = 0;
-  for (std::size_t k = 0; k < tour.size(); ++k) L += nint_distance(p, tour[k], tour[(k + 1) % tour.size()]);
-  return L;
-}
+using vigil::test::nint_distance;
+using vigil::test::resummed;
+using vigil::test::uniform_points;
 
 // The optimal tour length by the Held-Karp recursion over subsets (n <= 16).
 double optimum(const std::vector<Point>& p) {

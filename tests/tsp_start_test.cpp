@@ -11,7 +11,7 @@
 #include <tuple>
 #include <utility>
 
-#include "common/random.hpp"
+#include "tests/euc2d_oracle.hpp"
 #include "tests/one_tree_oracle.hpp"
 #include "tsp/chained_lk.hpp"
 #include "tsp/neighbours.hpp"
@@ -21,29 +21,14 @@ namespace {
 
 using namespace vigil::tsp;
 
-std::vector<Point> uniform_points(int n, std::uint64_t seed) {
-  vigil::Rng rng(seed);
-  std::vector<Point> p(static_cast<std::size_t>(n));
-  for (auto& q : p) q = {std::floor(rng.uniform(0, 10000)), std::floor(rng.uniform(0, 10000))};
-  return p;
-}
+using vigil::test::nint_distance;  // TSPLIB's EUC_2D, written in tests/euc2d_oracle.hpp
 
-// TSPLIB's EUC_2D, computed here from the coordinates.
-double nint_distance(const std::vector<Point>& p, int i, int j) {
-  const double dx = p[i].x - p[j].x, dy = p[i].y - p[j].y;
-  return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
-}
+std::vector<Point> uniform_points(int n, std::uint64_t seed) { return vigil::test::uniform_points(n, seed, 10000); }
 
 // The minimum 1-tree of the complete graph under c + pi, minus 2 sum(pi), over the costs computed
 // here (tests/one_tree_oracle.hpp).
 double one_tree_value(const std::vector<Point>& p, const std::vector<double>& pi) {
   return vigil::test::all_pairs_one_tree(static_cast<int>(p.size()), [&p](int i, int j) { return nint_distance(p, i, j); }, pi);
-}
-
-double length_of(const std::vector<Point>& p, const std::vector<int>& tour) {
-  double L = 0;
-  for (std::size_t k = 0; k < tour.size(); ++k) L += nint_distance(p, tour[k], tour[(k + 1) % tour.size()]);
-  return L;
 }
 
 std::set<std::pair<int, int>> tour_edges(const std::vector<int>& tour) {
@@ -91,7 +76,7 @@ TEST(StartPenalties, RaiseTheCompleteGraphsOneTree) {
     ASSERT_EQ(pi.size(), p.size());
     const double before = one_tree_value(p, std::vector<double>(p.size(), 0.0));
     const double after = one_tree_value(p, pi);
-    const double tour = length_of(p, greedy);
+    const double tour = vigil::test::resummed(p, greedy);
     // Uniform points: the plain 1-tree lies some 8-10 % below the optimum, an ascent's within
     // about 1 %; every 1-tree value lies below every tour.
     EXPECT_GT(after, 1.04 * before) << "seed " << seed;
@@ -176,7 +161,7 @@ TEST(PenalisedStart, TheSolverStartsFromIt) {
     EXPECT_EQ(a.order, solve_tsp(cost, cand, given).order) << kicks;
     EXPECT_EQ(g.order, solve_tsp(cost, cand, greedy_given).order) << kicks;
     EXPECT_NE(a.order, g.order) << kicks;
-    EXPECT_EQ(a.length, length_of(p, a.order));
+    EXPECT_EQ(a.length, vigil::test::resummed(p, a.order));
     EXPECT_EQ(solve_tsp(callback, cand, o).order, solve_tsp(callback, cand, callback_given).order) << kicks;
   }
   // A limit of 1 ns is over before the ascent's first step: the plain greedy start. The search then
